@@ -51,7 +51,9 @@ def frenet_numbers(f: SphereCurve, t: str, theta, dps: int = 60) -> dict:
 def _theta(theta: str):
     import sympy
 
-    return str(sympy.N(sympy.sympify(theta), 80))
+    from symgeom.exact.grammar import parse_angle
+
+    return str(sympy.N(parse_angle(theta), 80))
 
 
 def printed_forms(d: dict, printed_lambda2: bool = False) -> tuple:

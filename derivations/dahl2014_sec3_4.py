@@ -32,6 +32,7 @@ from derivations._dahl3 import (
     symbolic_shape,
     variable_blends,
 )
+from symgeom.bezier import BezierCurve
 from symgeom.canal_geometry.certify import certify_patch
 from symgeom.canal_geometry.continuity import (
     bezier_join_conditions,
@@ -384,18 +385,10 @@ def thm3_17():
     "is G2 with the end sphere if p_0 = p_1",
 )
 def rem3_18():
-    f = SphereCurve.from_bezier(
-        __import__("symgeom.bezier", fromlist=["BezierCurve"]).BezierCurve(
-            [[0, 0, 0, 0], [1, 0, 0, 1], [2, 1, 0, 1], [3, 3, 1, 2]]
-        )
-    )
+    f = SphereCurve.from_bezier(BezierCurve([[0, 0, 0, 0], [1, 0, 0, 1], [2, 1, 0, 1], [3, 3, 1, 2]]))
     e = end_sphere_contact(f, 0)
     check(e.light_like and e.predicted_g2, "||p1 - p0|| = 0 gives ||f'(0)||^2 = 0")
-    g = SphereCurve.from_bezier(
-        __import__("symgeom.bezier", fromlist=["BezierCurve"]).BezierCurve(
-            [[0, 0, 0, 1], [0, 0, 0, 1], [2, 1, 0, 1], [3, 3, 1, 2]]
-        )
-    )
+    g = SphereCurve.from_bezier(BezierCurve([[0, 0, 0, 1], [0, 0, 0, 1], [2, 1, 0, 1], [3, 3, 1, 2]]))
     e2 = end_sphere_contact(g, 0)
     check(e2.spine_stationary and e2.limit_direction is not None, "double control point")
     d = [x / 6 for x in e2.limit_direction]  # f''(0) = n(n-1)(p2 - p0) for p1 = p0, n = 3

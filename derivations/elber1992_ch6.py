@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 from flint import fmpq
 
 from derivations import ELBER
@@ -83,7 +85,7 @@ def eq6_1_3():
             Bi = BezierCurve([[1 if j == i else 0] for j in range(n + 1)])
             comp = Bi.compose(cc)
             one = BezierCurve([[1]])
-            lit = (one - cc).power(n - i) * cc.power(i) * fmpq(__import__("math").comb(n, i))
+            lit = (one - cc).power(n - i) * cc.power(i) * fmpq(math.comb(n, i))
             check(comp.equals(lit), f"B_{i}^{n}(c(t)) differs from (6.2)")
     return Proved(
         "a quadratic-by-cubic surface composed with a rational quadratic curve is rational and equal to the "

@@ -1,7 +1,7 @@
 """The JSON form of curves and surfaces: one schema for every symgeom command that reads or writes geometry.
 
-Schema (every number is an exact string that ``sympy.sympify`` parses, e.g. ``"7/20"`` or
-``"(5 + 2*sqrt(2))/3"``; symbols name parameters)::
+Schema (every number is an int or an exact string that the input grammar :mod:`symgeom.exact.grammar` reads,
+e.g. ``"7/20"``, ``"0.35"`` or ``"(5 + 2*sqrt(2))/3"``; names are parameters)::
 
     {
       "type": "bezier-curve" | "bezier-surface" | "bspline-curve" | "bspline-surface",
@@ -11,9 +11,18 @@ Schema (every number is an exact string that ``sympy.sympify`` parses, e.g. ``"7
       "points": [[x, y, z], ...]            # curves: a list of points; surfaces: rows along u, points[i][j]
     }
 
-Extra keys (``"spine"``, ``"surfaces"``, ...) are allowed and ignored by :func:`loads`. Reading is strict:
-wrong types, counts or non-exact numbers raise :class:`~symgeom.errors.InputError` (floats:
-:class:`~symgeom.errors.ExactnessError`). The round trip ``loads(dumps(obj))`` is exact.
+Extra keys (``"spine"``, ``"surfaces"``, ...) are allowed and ignored by :func:`loads`. Reading is strict and
+bounded (:mod:`symgeom.exact.jsondata`): wrong types, counts or non-exact numbers raise
+:class:`~symgeom.errors.InputError` (floats: :class:`~symgeom.errors.ExactnessError`) naming the place as a
+JSON Pointer (``/points/1/0``). The round trip ``loads(dumps(obj))`` is exact.
+
+>>> c = loads('{"type": "bezier-curve", "points": [["0", "0"], ["1/2", "1"], ["1", "0"]]}')
+>>> c.degree, number_to_string(c("1/2")[1])
+(2, '1/2')
+>>> loads('{"type": "bezier-curve", "points": [["0", "0"], ["1/2", 0.5]]}')
+Traceback (most recent call last):
+...
+symgeom.errors.ExactnessError: /points/1/1: 0.5 is a JSON float; write exact numbers as strings such as "7/20"
 """
 
 from __future__ import annotations
@@ -26,18 +35,21 @@ from symgeom.bezier import BezierCurve, BezierSurface
 from symgeom.bspline import BSplineCurve, BSplineSurface
 from symgeom.errors import ExactnessError, InputError
 from symgeom.exact.field import exact, to_sympy
+from symgeom.exact.jsondata import child, loads_json, read_json
 
 TYPES = ("bezier-curve", "bezier-surface", "bspline-curve", "bspline-surface")
 
 
 def number_to_string(x: Any) -> str:
-    """An exact scalar as a sympify-parsable string."""
+    """An exact scalar as a string that the input grammar reads back exactly."""
     import sympy
 
     return sympy.sstr(to_sympy(x))
 
 
 def number_from_json(v: Any, where: str = "number") -> Any:
+    """An exact number of a JSON document: an int or a string of the input grammar (``where``: its JSON
+    Pointer, for messages). JSON floats, booleans and other types are refused."""
     if isinstance(v, bool):
         raise InputError(f"{where}: {v!r} is not a number")
     if isinstance(v, float):
@@ -45,7 +57,7 @@ def number_from_json(v: Any, where: str = "number") -> Any:
     if isinstance(v, int):
         return exact(v)
     if isinstance(v, str):
-        return exact(v)
+        return exact(v, what=where)
     raise InputError(f"{where}: expected an exact number string, got {type(v).__name__}")
 
 
@@ -101,75 +113,111 @@ def _convert_net(net: Any, depth: int, where: str) -> Any:
     if depth == 0:
         if not isinstance(net, list) or not net:
             raise InputError(f"{where}: a point must be a non-empty list of numbers")
-        return [number_from_json(v, where) for v in net]
+        return [number_from_json(v, child(where, j)) for j, v in enumerate(net)]
     if not isinstance(net, list) or not net:
         raise InputError(f"{where}: expected a non-empty list")
-    return [_convert_net(x, depth - 1, f"{where}[{i}]") for i, x in enumerate(net)]
+    return [_convert_net(x, depth - 1, child(where, i)) for i, x in enumerate(net)]
 
 
-def from_dict(d: Any) -> Any:
-    """Build a curve or surface from the schema dict (strict validation)."""
+def _check_net_shape(net: list, surface: bool, where: str) -> None:
+    """Rows of equal length and points of equal dimension, said with a pointer to the first that differs."""
+    points = [p for row in net for p in row] if surface else net
+    if surface:
+        for i, row in enumerate(net):
+            if len(row) != len(net[0]):
+                raise InputError(f"{child(where, i)}: the row has {len(row)} points, the first row {len(net[0])}")
+    for k, p in enumerate(points):
+        if len(p) != len(points[0]):
+            at = child(where, *divmod(k, len(net[0]))) if surface else child(where, k)
+            raise InputError(f"{at}: the point has {len(p)} coordinates, the first point {len(points[0])}")
+
+
+def _is_int(x: Any) -> bool:
+    return isinstance(x, int) and not isinstance(x, bool)
+
+
+def from_dict(d: Any, where: str = "") -> Any:
+    """Build a curve or surface from the schema dict (strict validation; ``where``: the JSON Pointer of ``d``
+    in its document, for messages)."""
     if not isinstance(d, dict):
-        raise InputError("geometry JSON must be an object")
+        raise InputError(f"{where or '/'}: geometry JSON must be an object")
     t = d.get("type")
     if t not in TYPES:
-        raise InputError(f"'type' must be one of {', '.join(TYPES)}; got {t!r}")
+        raise InputError(f"{child(where, 'type')}: must be one of {', '.join(TYPES)}; got {t!r:.60}")
     rational = d.get("rational", False)
     if not isinstance(rational, bool):
-        raise InputError("'rational' must be true or false")
+        raise InputError(f"{child(where, 'rational')}: must be true or false")
     if "points" not in d:
-        raise InputError("missing 'points'")
+        raise InputError(f"{where or '/'}: missing 'points'")
     deg = d.get("degree")
     surface = t.endswith("surface")
-    net = _convert_net(d["points"], 2 if surface else 1, "points")
+    net = _convert_net(d["points"], 2 if surface else 1, child(where, "points"))
+    _check_net_shape(net, surface, child(where, "points"))
     if surface:
-        if not (isinstance(deg, list) and len(deg) == 2 and all(isinstance(x, int) for x in deg)):
-            raise InputError("'degree' of a surface must be [du, dv] (ints)")
-    elif deg is not None and not (isinstance(deg, int) and not isinstance(deg, bool)):
-        raise InputError("'degree' of a curve must be an int")
+        if not (isinstance(deg, list) and len(deg) == 2):
+            raise InputError(f"{child(where, 'degree')}: the degree of a surface must be [du, dv] (whole numbers)")
+        for i, x in enumerate(deg):
+            if not (_is_int(x) and x >= 0):
+                raise InputError(f"{child(where, 'degree', i)}: a degree is a whole number, got {x!r:.40}")
+    elif deg is not None and not (_is_int(deg) and deg >= 0):
+        raise InputError(f"{child(where, 'degree')}: the degree of a curve must be a whole number")
     if t == "bezier-curve":
         obj = BezierCurve(net, rational=rational)
         if deg is not None and obj.degree != deg:
-            raise InputError(f"'degree' {deg} does not match {len(net)} control points")
+            raise InputError(f"{child(where, 'degree')}: {deg} does not match {len(net)} control points")
         return obj
     if t == "bezier-surface":
         obj = BezierSurface(net, rational=rational)
         if list(obj.degree) != deg:
-            raise InputError(f"'degree' {deg} does not match the control net {obj.degree}")
+            raise InputError(f"{child(where, 'degree')}: {deg} does not match the control net {obj.degree}")
         return obj
     knots = d.get("knots")
     if t == "bspline-curve":
         if not isinstance(knots, list):
-            raise InputError("a bspline-curve needs 'knots' (a list)")
+            raise InputError(f"{child(where, 'knots')}: a bspline-curve needs 'knots' (a list)")
         if deg is None:
-            raise InputError("a bspline-curve needs 'degree'")
-        return BSplineCurve(deg, [number_from_json(k, "knots") for k in knots], net, rational=rational)
+            raise InputError(f"{where or '/'}: a bspline-curve needs 'degree'")
+        kn = [number_from_json(k, child(where, "knots", i)) for i, k in enumerate(knots)]
+        return BSplineCurve(deg, kn, net, rational=rational)
     if not (isinstance(knots, list) and len(knots) == 2 and all(isinstance(k, list) for k in knots)):
-        raise InputError("a bspline-surface needs 'knots': [knots_u, knots_v]")
-    ku = [number_from_json(k, "knots[0]") for k in knots[0]]
-    kv = [number_from_json(k, "knots[1]") for k in knots[1]]
+        raise InputError(f"{child(where, 'knots')}: a bspline-surface needs 'knots': [knots_u, knots_v]")
+    ku = [number_from_json(k, child(where, "knots", 0, i)) for i, k in enumerate(knots[0])]
+    kv = [number_from_json(k, child(where, "knots", 1, i)) for i, k in enumerate(knots[1])]
     return BSplineSurface(deg, (ku, kv), net, rational=rational)
 
 
-def loads(text: str) -> Any:
-    try:
-        d = json.loads(text)
-    except json.JSONDecodeError as err:
-        raise InputError(f"not valid JSON: {err}") from None
-    return from_dict(d)
+def loads(text: str, what: str = "geometry JSON") -> Any:
+    """A curve or surface from JSON text (bounded and strict, see :mod:`symgeom.exact.jsondata`)."""
+    return from_dict(loads_json(text, what))
 
 
 def load(path: str | Path) -> Any:
-    p = Path(path)
+    """A curve or surface from a JSON file (messages start with the file's name)."""
+    doc = read_json(path)
     try:
-        text = p.read_text()
-    except OSError as err:
-        raise InputError(f"cannot read {path}: {err.strerror}") from None
-    return loads(text)
+        return from_dict(doc)
+    except ExactnessError as err:
+        raise ExactnessError(f"{path}: {err}") from None
+    except InputError as err:
+        if type(err) is not InputError:
+            raise
+        raise InputError(f"{path}: {err}") from None
 
 
 def dump(obj: Any, path: str | Path, **extra: Any) -> None:
-    Path(path).write_text(dumps(obj, **extra) + "\n")
+    """Write the JSON of a curve or surface to ``path`` (atomically: a temporary file, then a rename)."""
+    import os
+    import tempfile
+
+    p = Path(path)
+    fd, tmp = tempfile.mkstemp(prefix=f".{p.name}.", suffix=".tmp", dir=p.parent if str(p.parent) else ".")
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as f:
+            f.write(dumps(obj, **extra) + "\n")
+        os.replace(tmp, p)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
 
 
 __all__ = ["TYPES", "dump", "dumps", "from_dict", "load", "loads", "number_from_json", "number_to_string", "to_dict"]

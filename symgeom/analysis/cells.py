@@ -287,6 +287,48 @@ def classify_cells(
     return out
 
 
+def find_zero(form: BernsteinForm, max_level: int = 12, max_cells: int = 20_000) -> tuple[str, tuple] | None:
+    """Exactly: does the polynomial scalar patch ``form`` (over Q) vanish somewhere on the closed unit square?
+
+    None when it has one strict sign there (certified by the Bernstein coefficients of a subdivision). Otherwise
+    ``(kind, (u, v))``: ``"zero"`` with an exact point where it vanishes (a cell corner, or a corner of a cell on
+    which it vanishes identically), ``"sign change"`` with the centre of a cell where both signs have been seen
+    (a continuous function of both signs on the connected square has a zero), or ``"undecided"`` with the centre
+    of a cell still undecided at ``max_level`` (a zero of even order off the dyadic points, typically)."""
+    root = IntGrid.from_form(form)
+    stack = [(fmpq(0), fmpq(1), fmpq(0), fmpq(1), root, 0)]
+    seen: set[int] = set()
+    count = 0
+    while stack:
+        u0, u1, v0, v1, g, level = stack.pop()
+        count += 1
+        centre = ((u0 + u1) / 2, (v0 + v1) / 2)
+        st = g.status()
+        if st == ZERO:
+            return "zero", (u0, v0)
+        if st in (POS, NEG):
+            seen.add(1 if st == POS else -1)
+            if len(seen) > 1:
+                return "sign change", centre
+            continue
+        c = g.c
+        for val, pt in ((c[0][0], (u0, v0)), (c[-1][0], (u1, v0)), (c[0][-1], (u0, v1)), (c[-1][-1], (u1, v1))):
+            if val == 0:
+                return "zero", pt
+            seen.add(1 if val > 0 else -1)
+        if len(seen) > 1:
+            return "sign change", centre
+        if level >= max_level or count > max_cells:
+            return "undecided", centre
+        um, vm = (u0 + u1) / 2, (v0 + v1) / 2
+        lo_u, hi_u = g.split_u()
+        for (a, b), h in (((u0, um), lo_u), ((um, u1), hi_u)):
+            lo_v, hi_v = h.split_v()
+            stack.append((a, b, v0, vm, lo_v, level + 1))
+            stack.append((a, b, vm, v1, hi_v, level + 1))
+    return None
+
+
 def restrict(form: BernsteinForm, cell: tuple[fmpq, fmpq, fmpq, fmpq]) -> BernsteinForm:
     """The patch of a Bezier surface over a cell [u0, u1] x [v0, v1], reparametrized to the unit square."""
     u0, u1, v0, v1 = cell
@@ -333,5 +375,6 @@ __all__ = [
     "RatioGrid",
     "classify_cells",
     "coefficient_range",
+    "find_zero",
     "restrict",
 ]

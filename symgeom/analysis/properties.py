@@ -57,6 +57,45 @@ class SurfaceAnalysis:
         self.surface = S
         self.rational = S.rational
 
+    def check_surface(self, where: str = "") -> None:
+        """Refuse a patch on which the property surfaces mean nothing (Elber 1992, sec. 4.1 assumes a regular
+        surface): a single point (F_u = F_v = 0 identically), a curve (n^ = F_u x F_v = 0 identically), or a
+        rational patch whose weight vanishes on the closed domain (it passes through infinity there). Raises
+        :class:`~symgeom.errors.DegenerateConfigurationError` (``where`` names the patch in the message)."""
+        from symgeom.errors import DegenerateConfigurationError
+
+        at = f" ({where})" if where else ""
+        if self.rational and self._h[0].is_zero():
+            raise DegenerateConfigurationError(
+                f"every weight of the rational surface{at} is 0: all its points are at infinity; give nonzero weights"
+            )
+        eu, ev = self._tangent_numerators
+        if all(x.is_zero() for x in (*eu, *ev)):
+            raise DegenerateConfigurationError(
+                f"the surface{at} is a single point (F_u = F_v = 0 identically, e.g. all control points equal): it "
+                "has no normal and no curvature; give a surface"
+            )
+        if all(x.is_zero() for x in self.normal_numerator):
+            raise DegenerateConfigurationError(
+                f"the surface{at} degenerates to a curve (its normal F_u x F_v is 0 identically): it has no "
+                "curvature; give a surface whose control net spans two directions"
+            )
+        if self.rational and self.surface.field.is_rational:
+            from symgeom.analysis.cells import find_zero
+
+            hit = find_zero(self._h[0])
+            if hit is not None:
+                kind, (u, v) = hit
+                what = {
+                    "zero": f"vanishes at (u, v) = ({u}, {v})",
+                    "sign change": f"changes sign (near (u, v) = ({u}, {v}))",
+                    "undecided": f"cannot be certified nonzero near (u, v) = ({u}, {v})",
+                }[kind]
+                raise DegenerateConfigurationError(
+                    f"the weight of the rational surface{at} {what}: the surface has a pole there (a point at "
+                    "infinity); give weights without zeros on the domain, e.g. all positive"
+                )
+
     # -- derivatives ----------------------------------------------------------------------------------------
     @cached_property
     def _h(self) -> list[BernsteinForm]:

@@ -59,6 +59,13 @@ def surface_patches(surface: Any) -> tuple[list[tuple[tuple[fmpq, fmpq, fmpq, fm
     raise InputError(f"expected a Bezier or B-spline surface or a list of Bezier patches, got {type(surface).__name__}")
 
 
+def _patch_name(k: int, dom: tuple, n: int) -> str:
+    """'patch k over [u0, u1] x [v0, v1]' for messages ('' for a single patch)."""
+    if n == 1:
+        return ""
+    return f"patch {k} over [{dom[0]}, {dom[1]}] x [{dom[2]}, {dom[3]}]"
+
+
 def _domain_of(patches) -> tuple[fmpq, fmpq, fmpq, fmpq]:
     return (
         min(d[0] for d, _ in patches),
@@ -257,6 +264,7 @@ def trichotomy(
     degrees: dict[str, Any] = {}
     for k, (dom, S) in enumerate(patches):
         A = SurfaceAnalysis(S)
+        A.check_surface(_patch_name(k, dom, len(patches)))
         analyses.append(A)
         P = A.gaussian_numerator
         Pr = P.reduce_degree()
@@ -375,6 +383,7 @@ def curvature_regions(
     polylines: list[np.ndarray] = []
     for k, (dom, S) in enumerate(patches):
         A = SurfaceAnalysis(S)
+        A.check_surface(_patch_name(k, dom, len(patches)))
         W, X = homogeneous_parts(A.xi)
         polys = {f"c{i}": X - W.scale(c) for i, c in enumerate(lv)}
 

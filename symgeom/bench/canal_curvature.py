@@ -14,6 +14,7 @@ from symgeom.canal_geometry.functions import value
 from symgeom.canal_geometry.shape import patch_curvature_certificate
 from symgeom.errors import VerificationError
 from symgeom.exact.field import to_sympy
+from symgeom.exact.grammar import as_sympy
 from symgeom.laguerre import OrientedPlane
 
 
@@ -47,10 +48,10 @@ def _field_kappa1(patch):
 
     K, t, u = field("t,u", QQ)
     ts, us = sp.symbols("t u")
-    F = [K.from_expr(sp.sympify(x)) for x in patch.surface.to_sympy(ts, us)]
-    s = [K.from_expr(sp.sympify(x)) for x in patch.spine.to_sympy(ts)]
+    F = [K.from_expr(as_sympy(x)) for x in patch.surface.to_sympy(ts, us)]
+    s = [K.from_expr(as_sympy(x)) for x in patch.spine.to_sympy(ts)]
     r = patch.radius_curve.to_sympy(ts) if patch.radius_curve is not None else patch.radius
-    r = K.from_expr(sp.sympify(r[0] if isinstance(r, (list, tuple)) else r))
+    r = K.from_expr(as_sympy(r[0] if isinstance(r, (list, tuple)) else r))
     n = [(a - b) / r for a, b in zip(s, F)]
     Ft = [x.diff(t) for x in F]
     Fu = [x.diff(u) for x in F]
@@ -69,9 +70,9 @@ def _field_kappa1(patch):
 def _naive_kappa1(patch):
     """tr S - 1/r with sympy expressions: F(t, u), N = (s - F)/r, derivatives, cancel."""
     t, u = sp.symbols("t u")
-    F = [sp.sympify(x) for x in patch.surface.to_sympy(t, u)]
-    s = [sp.sympify(x) for x in patch.spine.to_sympy(t)]
-    r = sp.sympify(patch.radius_curve.to_sympy(t)) if patch.radius_curve is not None else sp.sympify(patch.radius)
+    F = [as_sympy(x) for x in patch.surface.to_sympy(t, u)]
+    s = [as_sympy(x) for x in patch.spine.to_sympy(t)]
+    r = as_sympy(patch.radius_curve.to_sympy(t)) if patch.radius_curve is not None else as_sympy(patch.radius)
     if isinstance(r, (list, tuple)):
         r = r[0]
     n = [sp.cancel((a - b) / r) for a, b in zip(s, F)]

@@ -17,6 +17,7 @@ from flint import fmpq
 from symgeom.bench.harness import CaseResult, case, goal, time_call
 from symgeom.errors import VerificationError
 from symgeom.exact.field import to_sympy
+from symgeom.exact.grammar import as_sympy
 
 
 def _random_coords(seed: int, m: int, n: int) -> list[str]:
@@ -32,7 +33,7 @@ def _random_coords(seed: int, m: int, n: int) -> list[str]:
 
 def _sympy_dual(coords: list[str]):
     s, t = sp.symbols("s t")
-    F = [sp.sympify(c) for c in coords]
+    F = [as_sympy(c) for c in coords]
 
     def T(i, j, k):
         v = [F[i], F[j], F[k]]

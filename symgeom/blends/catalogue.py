@@ -14,7 +14,7 @@ from typing import Any
 
 from symgeom.bezier.convert import curve_from_functions
 from symgeom.blends.patch import BlendPatch
-from symgeom.errors import InputError
+from symgeom.errors import DegenerateConfigurationError, InputError
 from symgeom.exact.field import exact, shrink, sqrt_of
 from symgeom.laguerre.surfaces import Cone, NaturalQuadric, SphereSurface
 
@@ -37,6 +37,13 @@ def _sqrt(x):
     return sqrt_of(shrink(exact(x)))[0]
 
 
+def _nonzero(*items: tuple[str, Any, str]) -> None:
+    """Refuse parameters that are exactly 0 where the closed forms divide by them (or degenerate)."""
+    for name, x, why in items:
+        if x is not None and shrink(exact(x)) == 0:
+            raise DegenerateConfigurationError(f"{name} = 0: {why}; give {name} != 0")
+
+
 def quadratic_cone_cone(spine: str, a: Any, b: Any, R: Any, v0: Any, v1: Any) -> Configuration:
     """Thms 2.16-2.18: cones of the two families through the spine conic (2.50)-(2.51), (2.61)-(2.62),
     (2.65)-(2.66); u = 0 on the cone P (parameter v0), u = 1 on the cone Q (parameter v1)."""
@@ -44,6 +51,12 @@ def quadratic_cone_cone(spine: str, a: Any, b: Any, R: Any, v0: Any, v1: Any) ->
 
     a, R, v0, v1 = exact(a), exact(R), exact(v0), exact(v1)
     b = exact(b) if b is not None else None
+    _nonzero(
+        ("a", a, "the spine conic degenerates (a = 0)"),
+        ("b", b if spine != "parabolic" else 1, "the spine conic degenerates (b = 0)"),
+        ("v0", v0, "(2.51), (2.62), (2.66) put the cone's second sphere at infinity (they divide by v0)"),
+        ("v1", v1, "(2.51), (2.62), (2.66) put the cone's second sphere at infinity (they divide by v1)"),
+    )
     if spine == "elliptic":
         c = focal_distance(spine, a, b)
         P = Cone([c, 0, v0, R - v0], [-c, 0, -b * b / v0, R - b * b / v0])
@@ -77,6 +90,11 @@ def cylinder_cylinder(a: Any, b: Any, r0: Any, r1: Any, R: Any) -> Configuration
     a, b, r0, r1, R = (exact(x) for x in (a, b, r0, r1, R))
     if a * a + b * b != 1:
         raise InputError("Thm 2.19 needs a^2 + b^2 = 1")
+    _nonzero(
+        ("r0", r0, "the first offset cylinder is a line (radius 0)"),
+        ("r1", r1, "the second offset cylinder is a line (radius 0)"),
+        ("b", b, "the two cylinders' axes are parallel and the spine (2.69) vanishes"),
+    )
     P = Cone([a, b, -r0, R - r0], [0, 0, -r0, R - r0])
     Q = Cone([1, 0, -r1, R - r1], [0, 0, -r1, R - r1])
     al0 = _sqrt((r1 - r0) / r0)
@@ -101,6 +119,11 @@ def quartic_cone_cone(a: Any, b: Any, A: Any, r: Any, R: Any) -> Configuration:
     """Thm 2.21: offset cones p0 = (0, 0, -r; -r), p1 = (a, b, 0; 0) and q0 = (0, 0, -1; -1), q1 = (A, 0, 0; 0),
     touching at the origin; spine (2.74)-(2.75); 0 < r < 1, b > 0, A > 0."""
     a, b, A, r, R = (exact(x) for x in (a, b, A, r, R))
+    _nonzero(
+        ("r", r, "the first offset cone is a line (Thm 2.21 needs 0 < r < 1)"),
+        ("b", b, "the cones' touching point degenerates (Thm 2.21 needs b > 0)"),
+        ("A", A, "the second offset cone degenerates (Thm 2.21 needs A > 0)"),
+    )
     I = exact("I")
     P = Cone([0, 0, -r, R - r], [a, b, 0, R])
     Q = Cone([0, 0, -1, R - 1], [A, 0, 0, R])
@@ -151,6 +174,10 @@ def viviani(r: Any, R: Any) -> Configuration:
     """Thm 2.22: sphere S = (0, 0, -1; R - 1) and cylinder p0 = (0, 0, -r; R - r), p1 = (1, 0, -r; R - r),
     0 < r < 1; spine (2.80). u = 0 on the cylinder, u = 1 on the sphere (X is the cylinder's Gaussian image)."""
     r, R = exact(r), exact(R)
+    _nonzero(
+        ("r", r, "the cylinder is a line (Thm 2.22 needs 0 < r < 1)"),
+        ("1 - r", shrink(1 - r), "the Viviani spine (2.80) degenerates (Thm 2.22 needs 0 < r < 1)"),
+    )
     S = SphereSurface([0, 0, -1, R - 1])
     C = Cone([0, 0, -r, R - r], [1, 0, -r, R - r])
     t = exact("t")
@@ -170,8 +197,11 @@ def viviani(r: Any, R: Any) -> Configuration:
 
 def build(conf: Configuration, t0: Any = -1, t1: Any = 1) -> BlendPatch:
     """Alg. 2.13 on the configuration's spine over t in [t0, t1]."""
+    from symgeom.blends.patch import check_spine_poles, parameter_interval
     from symgeom.canal.algorithm import ball_curve, blend_from_curve
 
+    t0, t1 = parameter_interval(t0, t1)
+    check_spine_poles(conf.spine, t0, t1)
     f = ball_curve(conf.spine_curve(t0, t1), conf.radius)
     hints = None
     al = conf.constants.get("alpha")

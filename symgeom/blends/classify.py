@@ -64,6 +64,15 @@ def cone_cone_quadratic(P: Cone, Q: Cone) -> tuple:
 
 def classify_cones(P: Cone, Q: Cone) -> Classification:
     """Thm 2.15 for two cones (or cylinders)."""
+    flipped = Cone(OrientedSphere(Q.p0.center, -Q.p0.radius), OrientedSphere(Q.p1.center, -Q.p1.radius))
+    if P.same_surface(flipped):
+        return Classification(
+            False,
+            "degenerate: the same cone with opposite orientations",
+            "the two cones are one surface with opposite normals: a ball cannot touch one surface from both sides, "
+            "there is nothing to blend",
+            degenerate=True,
+        )
     A, B, C = cone_cone_quadratic(P, Q)
     data = {"A": A, "B": B, "C": C}
     if A == 0:
@@ -100,6 +109,10 @@ def classify_cones(P: Cone, Q: Cone) -> Classification:
     if rp == rq:
         if p.vector != q.vector:  # pragma: no cover - Thm 2.15: then the spheres coincide
             raise DegenerateConfigurationError("equal radii but different touching spheres")
+        if rp == 0:
+            # the common sphere is the common apex; when the plane of the two lines is space-like (A < 0) two
+            # balls of the spine touch both cones at that apex, where neither cone has a normal
+            data["common_apex"] = p.center
         return Classification(
             True,
             "two touching points",

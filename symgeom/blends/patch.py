@@ -6,7 +6,47 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from symgeom.bezier import BezierCurve, BezierSurface
+from symgeom.errors import FieldError, InputError
 from symgeom.laguerre.surfaces import NaturalQuadric
+
+
+def parameter_interval(t0: Any, t1: Any, default: tuple[Any, Any] = (-1, 1), what: str = "parameter interval") -> tuple:
+    """The exact interval [t0, t1] of the spine parameter (None: the default end), refused unless t0 < t1: a
+    zero-width interval would give a curve, not a patch, and a reversed one is not an interval."""
+    from symgeom.exact.field import FieldElement, exact, shrink
+
+    a = exact(default[0]) if t0 is None else shrink(exact(t0))
+    b = exact(default[1]) if t1 is None else shrink(exact(t1))
+    try:
+        d = shrink(b - a)
+        s = d.sign() if isinstance(d, FieldElement) else (d > 0) - (d < 0)
+    except FieldError:
+        return a, b  # symbolic ends: nothing to compare
+    if s == 0:
+        raise InputError(
+            f"the {what} [{a}, {b}] has zero width (t0 = t1): the patch would be a single curve; give t0 < t1"
+        )
+    if s < 0:
+        raise InputError(f"the {what} [{a}, {b}] is reversed (t0 > t1): give t0 < t1")
+    return a, b
+
+
+def check_spine_poles(spine: Any, t0: Any, t1: Any, var: str = "t") -> None:
+    """Refuse a spine (exact rational functions of ``var``) with a pole in the closed interval [t0, t1]: the
+    rolling ball would run off to infinity inside the blend. Decided exactly (root isolation of the
+    denominators); symbolic or irrational data are left to the exact patch verification."""
+    from symgeom.errors import DegenerateConfigurationError
+    from symgeom.laguerre.regularity import describe_root, poles_in
+
+    try:
+        roots = poles_in(spine, var, t0, t1)
+    except (FieldError, InputError):
+        return
+    if roots:
+        raise DegenerateConfigurationError(
+            f"the spine has a pole at {describe_root(roots[0], var)} in the parameter interval [{t0}, {t1}]: the "
+            "blend would pass through infinity; choose an interval without poles"
+        )
 
 
 @dataclass
@@ -64,4 +104,4 @@ class BlendPatch:
         return d
 
 
-__all__ = ["BlendPatch"]
+__all__ = ["BlendPatch", "check_spine_poles", "parameter_interval"]

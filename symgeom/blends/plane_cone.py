@@ -32,7 +32,7 @@ from flint import fmpq
 
 from symgeom.bezier import BezierCurve, BezierSurface
 from symgeom.bezier.convert import curve_from_functions, surface_from_functions
-from symgeom.blends.patch import BlendPatch
+from symgeom.blends.patch import BlendPatch, parameter_interval
 from symgeom.errors import DegenerateConfigurationError, FieldError, InputError
 from symgeom.exact.field import FieldElement, exact, shrink, sqrt_of
 from symgeom.laguerre.dandelin import focal_spheres, foci
@@ -118,7 +118,13 @@ def _validate(spine: str, a: Any, b: Any, R: Any, v0: Any):
         b = _positive(b, "b")
         if spine == "elliptic":
             try:
-                if _sign(shrink(a - b)) <= 0:
+                if _sign(shrink(a - b)) == 0:
+                    raise InputError(
+                        f"a = b = {a}: the spine is a circle, the cone's axis is perpendicular to the plane (coaxial "
+                        "case): the blend is a torus, not yet built by blend plane-cone; an elliptic spine needs "
+                        "0 < b < a"
+                    )
+                if _sign(shrink(a - b)) < 0:
                     raise InputError(f"an elliptic spine needs 0 < b < a, got a = {a}, b = {b}")
             except FieldError:
                 pass
@@ -180,6 +186,17 @@ def _patch_from_family(family: BezierSurface, t0: Any, t1: Any, v0: Any, k: Any)
     return P.segment(1, 0, v0)
 
 
+def _interval(spine: str, t0: Any, t1: Any) -> tuple:
+    """[t0, t1] (defaults per spine), t0 < t1, and on one branch of the hyperbolic spine (its pole is t = 0)."""
+    t0, t1 = parameter_interval(t0, t1, DEFAULT_T_RANGE[spine], "spine parameter interval")
+    if spine == "hyperbolic" and _sign(t0) * _sign(t1) <= 0:
+        raise DegenerateConfigurationError(
+            f"the hyperbolic spine has a pole at t = 0, inside [{t0}, {t1}]: choose t0, t1 on one branch (both > 0 "
+            "or both < 0)"
+        )
+    return t0, t1
+
+
 def plane_cone_blend(
     spine: str, a: Any, b: Any = None, R: Any = 1, v0: Any = None, t0: Any = None, t1: Any = None
 ) -> BlendPatch:
@@ -188,13 +205,7 @@ def plane_cone_blend(
     if v0 is None:
         raise InputError("v0 is required")
     a, b, R, v0 = _validate(spine, a, b, R, v0)
-    d0, d1 = DEFAULT_T_RANGE[spine]
-    t0 = d0 if t0 is None else exact(t0)
-    t1 = d1 if t1 is None else exact(t1)
-    if not _sign(shrink(t1 - t0)) > 0:
-        raise InputError(f"need t0 < t1, got [{t0}, {t1}]")
-    if spine == "hyperbolic" and _sign(t0) * _sign(t1) <= 0:
-        raise InputError("the hyperbolic spine has a pole at t = 0: choose t0, t1 on one branch (both > 0 or < 0)")
+    t0, t1 = _interval(spine, t0, t1)
     family = blend_family(spine, a, b, R)
     k = a if spine == "parabolic" else b
     surf = _patch_from_family(family, t0, t1, v0, k).normalize_weights()
@@ -225,6 +236,21 @@ def _cross(a, b):
     return [shrink(a[1] * b[2] - a[2] * b[1]), shrink(a[2] * b[0] - a[0] * b[2]), shrink(a[0] * b[1] - a[1] * b[0])]
 
 
+def coaxial_message(cone: Cone) -> str:
+    """The refusal of the coaxial plane/cone (or plane/cylinder) configuration."""
+    k = cone.kind_name
+    return (
+        f"the {k}'s axis is perpendicular to the plane (coaxial case): the blend is a torus, not yet built by blend "
+        f"plane-cone (the spine is a circle, its foci coincide: c = 0 in (2.8)-(2.9))"
+    )
+
+
+def is_coaxial(plane: OrientedPlane, cone: Cone) -> bool:
+    """Is the axis of the cone (or cylinder) parallel to the plane's normal? (exact)"""
+    d = cone.axis_direction()
+    return all(shrink(x) == 0 for x in _cross(d, list(plane.normal)))
+
+
 def canonical_frame(plane: OrientedPlane, cone: Cone, R: Any) -> dict:
     """Spine type, canonical parameters (a, b, c, v0) and the rigid motion x_c = M (x - O) to the canonical
     placement, from the focal spheres of the R-offsets of the plane and the cone."""
@@ -247,6 +273,8 @@ def canonical_frame(plane: OrientedPlane, cone: Cone, R: Any) -> dict:
         fpos, fneg = list(fo["minus"]), list(fo["plus"])
         diff = _sub(fpos, fneg)
         c2 = shrink(_dot(diff, diff) / 4)
+        if c2 == 0:
+            raise InputError(coaxial_message(cone))
         a2 = shrink(minkowski_norm_squared(Fpos - Fneg) / 4)
         b2 = shrink(a2 - c2) if fs.conic == "ellipse" else shrink(c2 - a2)
         a, b, c = _sqrt(a2), _sqrt(b2), _sqrt(c2)
@@ -263,6 +291,8 @@ def canonical_frame(plane: OrientedPlane, cone: Cone, R: Any) -> dict:
             raise DegenerateConfigurationError("internal: the apex height is not twice the focal height")
         Ap = [shrink(x - hA * y) for x, y in zip(A, n)]
         diff = _sub(f, Ap)
+        if all(x == 0 for x in diff):  # pragma: no cover - a parabolic section has its focus off the apex's foot
+            raise DegenerateConfigurationError("the focus of the parabolic section lies below the cone's apex")
         dist = _sqrt(_dot(diff, diff))
         a = shrink(v0 * v0 / dist)
         b, c = None, None
@@ -321,9 +351,7 @@ def plane_cone_blend_general(
 def _negative_v0_blend(fr: dict, t0: Any, t1: Any) -> BlendPatch:
     spine = fr["spine"]
     a, b, R, v0 = fr["a"], fr["b"], fr["R"], fr["v0"]
-    d0, d1 = DEFAULT_T_RANGE[spine]
-    t0 = d0 if t0 is None else exact(t0)
-    t1 = d1 if t1 is None else exact(t1)
+    t0, t1 = _interval(spine, t0, t1)
     family = blend_family(spine, a, b, R)
     surf = family.segment(0, t0, t1).segment(1, 0, v0).normalize_weights()
     sp = curve_from_functions(spine_functions(spine, a, b), "t", rational=True).segment(t0, t1)

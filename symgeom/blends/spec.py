@@ -14,9 +14,64 @@ from __future__ import annotations
 
 from typing import Any
 
-from symgeom.blends.patch import BlendPatch
-from symgeom.errors import InputError, NotRationalError
+from symgeom.blends.patch import BlendPatch, check_spine_poles, parameter_interval
+from symgeom.errors import DegenerateConfigurationError, InputError, NotRationalError
+from symgeom.exact.field import FieldElement, exact, shrink
 from symgeom.laguerre.surfaces import Cone, OrientedPlane, quadric_from_json
+
+
+def _check_curve_poles(f: Any, t0: Any, t1: Any) -> None:
+    """Refuse a rational curve of spheres whose weight vanishes in [t0, t1] (a pole: the spheres run off to
+    infinity inside the blend), exactly (Bernstein root isolation of the weight)."""
+    if not f.rational:
+        return
+    from flint import fmpq_poly
+
+    from symgeom.laguerre.regularity import describe_root
+
+    mono = f.to_monomial()[0]  # the weight, in the curve's own parameter
+    if any(isinstance(c, FieldElement) for c in mono):
+        return  # irrational or symbolic weights: the exact patch verification still applies
+    from symgeom.bezier.zeros import isolate_roots
+
+    roots = isolate_roots(fmpq_poly(list(mono)), min(t0, t1), max(t0, t1))
+    if roots:
+        raise DegenerateConfigurationError(
+            f"the spine has a pole at {describe_root(roots[0])} in the parameter interval [{t0}, {t1}] (the weight "
+            "of the curve of spheres vanishes there): choose an interval where the weight has no zero"
+        )
+
+
+def _parallel_planes(P0: OrientedPlane, P1: OrientedPlane, R: Any) -> Exception:
+    """The exact answer for two parallel planes, as the error to raise: the same plane (degenerate), facing
+    planes at distance 2R (degenerate: every ball between them touches both, at antipodal points, so neither the
+    spine nor the arc is determined), or no ball of radius R touching both (no blend)."""
+    same = all(a == b for a, b in zip(P0.normal, P1.normal))
+    h1 = P1.h if same else shrink(-P1.h)  # P1 as n0 . x = h1
+    gap = shrink(h1 - P0.h)
+    if gap == 0:
+        how = "the same oriented plane" if same else "one plane with opposite orientations"
+        return DegenerateConfigurationError(f"the two surfaces are {how}: there is nothing to blend")
+    if same:
+        return NotRationalError(
+            f"parallel planes with the same orientation ({abs(gap)} apart): no ball touches both with matching "
+            "normals, so there is no rolling-ball blend; reverse the orientation of one plane"
+        )
+    if gap.sign() < 0 if isinstance(gap, FieldElement) else gap < 0:
+        return NotRationalError(
+            f"parallel planes {-gap} apart whose normals point away from each other: no ball touches both, so there "
+            "is no rolling-ball blend; reverse the orientations"
+        )
+    if shrink(gap - 2 * R) == 0:
+        return DegenerateConfigurationError(
+            f"the parallel planes face each other at distance 2R = {gap}: every ball of radius {R} centred on the "
+            "middle plane touches both, at antipodal points, so neither the spine nor the arc of the blend is "
+            "determined"
+        )
+    return NotRationalError(
+        f"parallel planes facing each other at distance {gap}: a ball touches both only for R = {shrink(gap / 2)}, "
+        f"not R = {R}, so there is no rolling-ball blend of this radius"
+    )
 
 
 def _swap(patch: BlendPatch) -> BlendPatch:
@@ -43,13 +98,14 @@ def blend_from_spec(spec: Any) -> BlendPatch:
     surfs = spec.get("surfaces")
     if not isinstance(surfs, list) or len(surfs) != 2:
         raise InputError("the spec needs 'surfaces': a list of two surfaces")
-    s0, s1 = (quadric_from_json(s) for s in surfs)
+    s0, s1 = (quadric_from_json(s, f"/surfaces/{k}") for k, s in enumerate(surfs))
     interval = spec.get("parameter_interval")
     t0 = t1 = None
     if interval is not None:
         if not isinstance(interval, list) or len(interval) != 2:
             raise InputError("'parameter_interval' must be [t0, t1]")
-        t0, t1 = (number_from_json(x, "parameter_interval") for x in interval)
+        t0, t1 = (number_from_json(x, f"/parameter_interval/{i}") for i, x in enumerate(interval))
+        t0, t1 = parameter_interval(t0, t1, what="'parameter_interval'")
     if "radius" in spec and "spine" in spec:
         raise InputError("give either 'radius' (fixed radius) or 'spine' (variable radius), not both")
     if "spine" in spec:
@@ -60,12 +116,13 @@ def blend_from_spec(spec: Any) -> BlendPatch:
         f = io.from_dict(spec["spine"])
         if not isinstance(f, BezierCurve) or f.dimension != 4:
             raise InputError("'spine' must be a bezier-curve of dimension 4: spheres (x, y, z; r) in R^{3,1}")
+        _check_curve_poles(f, exact(0) if t0 is None else t0, exact(1) if t1 is None else t1)
         if t0 is not None:
             f = f.segment(t0, t1)
         return blend_from_curve(f, s0, s1, configuration=f"variable-radius {s0.kind}/{s1.kind} blend")
     if "radius" not in spec:
         raise InputError("the spec needs 'radius' (fixed radius) or 'spine' (a curve of spheres, variable radius)")
-    R = number_from_json(spec["radius"], "radius")
+    R = number_from_json(spec["radius"], "/radius")
     if isinstance(s0, OrientedPlane) and isinstance(s1, Cone):
         from symgeom.blends.plane_cone import plane_cone_blend_general
 
@@ -90,16 +147,21 @@ def blend_two_surfaces(s0, s1, R, t0=None, t1=None) -> BlendPatch:
     R = exact(R)
     if not (R > 0 if not isinstance(R, FieldElement) else R.sign() > 0):
         raise InputError(f"the radius must be positive, got {R}")
+    given = (t0, t1)
+    t0, t1 = parameter_interval(t0, t1)
     cl = classify(s0, s1)
+    if cl.configuration == "parallel planes":
+        raise _parallel_planes(s0, s1, R)
     if not cl.stable:
+        if cl.degenerate:
+            raise DegenerateConfigurationError(f"no blend for this pair: {cl.configuration} ({cl.reason})")
         raise NotRationalError(f"no rational blend for this pair: {cl.configuration} ({cl.reason})")
     if cl.configuration == "two touching points":
-        canon = _two_point_cones_canonical(s0, s1, R, t0, t1)
+        canon = _two_point_cones_canonical(s0, s1, R, *given)
         if canon is not None:
-            return canon
+            return _check_common_apex(canon, cl)
     spine = normalize_parameter(find_spine(s0, s1, R))
-    t0 = exact(-1) if t0 is None else exact(t0)
-    t1 = exact(1) if t1 is None else exact(t1)
+    check_spine_poles(spine, t0, t1)
     try:
         regular = pipe_radius_is_regular(spine, R, "t", t0, t1)
     except Exception:
@@ -113,6 +175,26 @@ def blend_two_surfaces(s0, s1, R, t0=None, t1=None) -> BlendPatch:
         patch.parameters["warning"] = (
             f"R = {R} is at or above the minimal radius of curvature of the spine on [{t0}, {t1}]: the full pipe "
             "surface self-intersects locally there (Dahl 2014, Thm 3.26); check that the blend arc avoids it"
+        )
+    return _check_common_apex(patch, cl)
+
+
+def _check_common_apex(patch: BlendPatch, cl: Any) -> BlendPatch:
+    """Cones with a common apex whose lines span a space-like plane of R^{3,1} (A < 0 in (2.48)): two balls of
+    the spine touch both cones at the apex, where neither has a normal; refuse the patch if it reaches one inside
+    (its exact verification fails there), keep it otherwise."""
+    apex = cl.data.get("common_apex")
+    if apex is None:
+        return patch
+    A = shrink(cl.data["A"])
+    if (A.sign() if isinstance(A, FieldElement) else (A > 0) - (A < 0)) >= 0:
+        return patch
+    cert = patch.verify()
+    if not cert.passed:
+        raise DegenerateConfigurationError(
+            f"the cones share their apex ({', '.join(str(x) for x in apex)}) and the rolling ball reaches it inside "
+            "the parameter interval, where neither cone has a normal (Thm 2.15, case 1 with a common sphere of "
+            "radius 0); choose a 'parameter_interval' that ends at it or avoids it"
         )
     return patch
 

@@ -302,21 +302,21 @@ def normalize_parameter(spine: list) -> list:
     the unit circle), making t in [-1, 1] a useful default interval. Exact (t -> 2^k t)."""
     from flint import fmpq
 
+    from symgeom.exact.field import field_of
+
     t = exact("t")
+    F = field_of(*spine)  # the components may live in different fields (Q(t) and Q(sqrt d)(t)): join them
     den = None
     for x in spine:
         if isinstance(x, FieldElement) and "t" in x.field.params:
-            den = x.den if den is None else den * (x.den / den.gcd(x.den))
-    if den is None:
-        return spine
+            xd = x._embed(F).den if x.field is not F else x.den
+            den = xd if den is None else den * (xd / den.gcd(xd))
+    if den is None or not isinstance(spine[0], FieldElement):
+        return spine  # (a constant first coordinate: kept unscaled, as always)
     from symgeom.exact.upoly import UPoly
 
     try:
-        D = UPoly.from_element(
-            FieldElement._make(
-                spine[0].field if isinstance(spine[0], FieldElement) else None, den, den.context().constant(1)
-            )
-        )
+        D = UPoly.from_element(FieldElement._make(F, den, den.context().constant(1)))
     except Exception:
         return spine
     if D.degree() < 1 or D[0] == 0:
@@ -358,7 +358,14 @@ def find_spine(s0: NaturalQuadric, s1: NaturalQuadric, R: Any) -> list:
             d = [shrink(b - a) for a, b in zip(S0.center, S1.center)]
             dd = shrink(sum(x * x for x in d))
             if dd == 0:
-                raise DegenerateConfigurationError("concentric spheres have no circle spine")
+                r0, r1 = s0.sphere.radius, s1.sphere.radius
+                if r0 == r1 or r0 == -r1:
+                    how = "the same oriented sphere" if r0 == r1 else "one sphere with opposite orientations"
+                    raise DegenerateConfigurationError(f"the two surfaces are {how}: there is nothing to blend")
+                raise DegenerateConfigurationError(
+                    "concentric spheres: their offsets are concentric and meet in no circle, so there is no "
+                    "rolling-ball blend"
+                )
             # radical plane: |x - c0|^2 - r0^2 = |x - c1|^2 - r1^2
             k = shrink((dd + S0.radius**2 - S1.radius**2) / (2 * dd))
             centre = [shrink(a + k * x) for a, x in zip(S0.center, d)]
@@ -369,8 +376,12 @@ def find_spine(s0: NaturalQuadric, s1: NaturalQuadric, R: Any) -> list:
         return circle_spine(centre, normal, r2)
     Q0, Q1 = quadric_form(o0), quadric_form(o1)
     if cl.configuration in ("one touching point", "cone and sphere"):
-        clo = classify(o0, o1)
-        return node_spine(Q0, Q1, list(clo.touching_point))
+        # the node is the touching point of the offset touching spheres (offsetting keeps the contact; the
+        # classification of the offsets may differ, e.g. an isolated point when R lies between the two radii)
+        p, q = (s.offset(R) for s in cl.touching_spheres)
+        if p.radius == q.radius:
+            raise DegenerateConfigurationError("the offset touching spheres coincide: no node, no quartic spine")
+        return node_spine(Q0, Q1, list(p.touching_point(q)))
     if cl.configuration == "two touching points":
         return _two_conics(Q0, Q1, o0, o1)[0]
     raise NotRationalError(f"no rational spine for the configuration '{cl.configuration}'")
@@ -419,6 +430,8 @@ def _two_conics(Q0, Q1, o0, o1) -> list:
         # the planes' common line: the singular points of K (A x + g = 0)
         Ms = sp.Matrix([[to_sympy(A[i][j]) for j in range(3)] for i in range(3)])
         sol = sp.linsolve((Ms, sp.Matrix([-to_sympy(x) for x in g])))
+        if not sol:
+            continue  # the two planes are parallel (their common line is at infinity)
         (pt,) = sol
         free = sorted(set().union(*[e.free_symbols for e in pt]), key=str)
         base = [exact(e.subs({s: 0 for s in free})) for e in pt]

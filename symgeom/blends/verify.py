@@ -29,7 +29,7 @@ from typing import Any
 from flint import fmpq
 
 from symgeom.bezier import BezierCurve, BezierSurface
-from symgeom.errors import FieldError, InputError, VerificationError
+from symgeom.errors import DegenerateConfigurationError, FieldError, InputError, VerificationError
 from symgeom.exact.field import FieldElement, exact, shrink
 from symgeom.laguerre.contact import contact_residual, point_residual, touching_curve
 from symgeom.laguerre.surfaces import NaturalQuadric
@@ -119,6 +119,30 @@ def _append_const(spine: BezierCurve, r) -> BezierCurve:
     return BezierCurve(pts, rational=True)
 
 
+def check_not_degenerate(patch: BezierSurface) -> tuple:
+    """Refuse a patch that is not a surface: F_t = F_u = 0 (a point) or F_t x F_u = 0 identically (a curve),
+    exactly on the Bernstein coefficients. Returns (F_t, F_u, F_t x F_u)."""
+    if patch.k != 2 or patch.dimension != 3:
+        raise InputError(
+            f"a blend patch is a surface in 3-space, got a {patch.k}-parameter object of dimension {patch.dimension}"
+        )
+    Ft, Fu = patch.derivative(0), patch.derivative(1)
+    if Ft.is_zero() and Fu.is_zero():
+        raise DegenerateConfigurationError(
+            "the patch is a single point (F_t = F_u = 0 identically): there is no surface to verify; a blend patch "
+            "needs a parameter interval of positive width and a nonzero radius"
+        )
+    Np = Ft.cross(Fu)
+    if Np.is_zero():
+        which = "t" if Ft.is_zero() else "u" if Fu.is_zero() else None
+        why = f"F_{which} = 0: it does not depend on {which}" if which else "F_t x F_u = 0 identically"
+        raise DegenerateConfigurationError(
+            f"the patch is a curve, not a surface ({why}); a blend patch needs a parameter interval of positive "
+            "width (t0 < t1) and characteristic arcs of positive length"
+        )
+    return Ft, Fu, Np
+
+
 def verify_blend_patch(
     patch: BezierSurface,
     spine: BezierCurve,
@@ -131,7 +155,12 @@ def verify_blend_patch(
     seed: int = 2026,
     raise_on_failure: bool = False,
 ) -> Certificate:
-    """Verify a blend patch exactly (see the module docstring); returns a :class:`Certificate`."""
+    """Verify a blend patch exactly (see the module docstring); returns a :class:`Certificate`.
+
+    A degenerate patch -- a point or a curve, F_t x F_u = 0 identically (e.g. from a zero-width parameter
+    interval) -- is refused with :class:`~symgeom.errors.DegenerateConfigurationError` before any check: every
+    identity above would hold trivially on it."""
+    _ft, _fu, Np = check_not_degenerate(patch)
     cert = Certificate()
     rng = random.Random(seed)
     if bidegree is not None:
@@ -173,8 +202,6 @@ def verify_blend_patch(
             del err
         cert.add(f"{tag} boundary is the touching curve (Lemma 2.4)", same, "exact projective equality")
     # normals along the boundaries: (F_t x F_u) x (F - s) = 0
-    Ft, Fu = patch.derivative(0), patch.derivative(1)
-    Np = Ft.cross(Fu)
     for u, tag in ((0, "u=0"), (1, "u=1")):
         par = Np.isocurve(1, u).cross(D.isocurve(1, u))
         cert.add(f"{tag} patch normal parallel to the ball normal", _is_zero_vector(par), "exact expansion")
@@ -260,4 +287,4 @@ def _circle_centre(spine: BezierCurve, radius_curve: BezierCurve | None, t: Any)
     return tuple(shrink(a - k * b) for a, b in zip(s, sd))
 
 
-__all__ = ["Certificate", "Check", "extrude", "verify_blend_patch"]
+__all__ = ["Certificate", "Check", "check_not_degenerate", "extrude", "verify_blend_patch"]

@@ -193,6 +193,7 @@ def canal_patch(
             )
     s = f.components([0, 1, 2])
     rcurve = f.component(3)
+    _check_finite(f)
     _check_space_like(f)
     T0 = touching_curve(f, surface0)
     T1 = touching_curve(f, surface1)
@@ -265,6 +266,39 @@ def canal_patch(
     ]
     surf = BezierSurface.from_monomial(dicts, (dt, 2), rational=True)
     return surf, CanalConstruction(alpha, beta, X, Y, lam, removed, split, rot, B, (info_claim, 2), cancelled)
+
+
+def _check_finite(f: BezierCurve) -> None:
+    """The curve of spheres must be a curve and finite on [0, 1]: a constant f (a single sphere, e.g. from a
+    zero-width parameter interval) has no envelope, and a zero of the weight in [0, 1] is a pole (the spheres run
+    off to infinity inside the patch). Decided exactly."""
+    from symgeom.bezier.zeros import isolate_roots
+    from symgeom.laguerre.regularity import describe_root
+
+    w, Q = homogeneous_upolys(f)
+    d = [q.derivative() * w - q * w.derivative() for q in Q]  # f' = d / w^2
+    if all(x.is_zero() for x in d):
+        raise DegenerateConfigurationError(
+            "the curve of spheres is a single sphere (f' = 0 identically, e.g. a zero-width parameter interval): "
+            "it sweeps no canal surface"
+        )
+    if Q[3].is_zero():
+        raise DegenerateConfigurationError(
+            "the radius of the curve of spheres is 0 identically: its spheres are points and sweep only the spine "
+            "curve, not a surface; a blend needs balls of nonzero radius"
+        )
+    if not f.rational:
+        return
+    try:
+        wp = w.to_fmpq_poly()
+    except Exception:
+        return  # weights with radicals: the exact patch verification still applies
+    roots = isolate_roots(wp, fmpq(0), fmpq(1))
+    if roots:
+        raise DegenerateConfigurationError(
+            f"the curve of spheres has a pole at {describe_root(roots[0])} of [0, 1] (its weight vanishes there): "
+            "the blend would pass through infinity; use a curve with nonzero weights on the interval"
+        )
 
 
 def _check_space_like(f: BezierCurve) -> None:

@@ -30,7 +30,11 @@ class Kappa1Agreement:
 
 
 def certify_kappa1(surface: Any, spine: Any, radius: Any) -> Kappa1Agreement:
-    """Both routes of the module docstring; raises :class:`VerificationError` if they disagree."""
+    """Both routes of the module docstring; raises :class:`VerificationError` if they disagree (and
+    :class:`~symgeom.errors.DegenerateConfigurationError` for a patch that is a point or a curve)."""
+    from symgeom.blends.verify import check_not_degenerate
+
+    check_not_degenerate(surface)
     cert = canal_curvature_certificate(surface, spine, radius)
     curve = patch_curve(spine, radius)
     F = surface_functions(surface, ("t", "u"))

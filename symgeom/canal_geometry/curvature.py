@@ -103,10 +103,11 @@ def parse_angle(theta: Any, dps: int = 30) -> Angle:
 
     if is_float_like(theta):
         raise ExactnessError(f"the angle {theta!r} is a float; give an exact expression such as '7/10' or 'pi/3'")
-    text = str(theta)
-    from symgeom.exact.field import parse_expression
+    from symgeom.exact.grammar import as_sympy
+    from symgeom.exact.grammar import parse_angle as read_angle
 
-    e = parse_expression(text) if isinstance(theta, str) else sympy.sympify(theta)
+    e = read_angle(theta, "--theta") if isinstance(theta, str) else as_sympy(theta, "the angle")
+    text = str(theta)
     if e.free_symbols:
         raise InputError(f"the angle {text!r} must be a number (radians), not an expression in {e.free_symbols}")
     if e.has(sympy.Float):

@@ -198,6 +198,11 @@ def dupin_cyclide_patch(c: Sequence[Any], c_hat: Sequence[Any], v_max: Any = 1) 
         )
     rho, rho_h = cv[3], ch[3]
     den = shrink(rho_h - rho)
+    if den == 0:
+        raise DegenerateConfigurationError(
+            "the two curves of spheres have the same radius identically: spheres at zero distance with equal radii "
+            "coincide or touch along no single point, so (rho_hat x - rho x_hat)/(rho_hat - rho) is undefined"
+        )
     D = [shrink((rho_h * cv[i] - rho * ch[i]) / den) for i in range(3)]
     Fh, polys = _homogenize([exact(1), *D], ("u", "v"))
     dicts = _dicts(Fh, polys, ("v", "u"))

@@ -108,6 +108,7 @@ def envelope_geometry(
 
     from symgeom.canal_geometry.curvature import parse_angle, to_mp
 
+    curve.check_finite_at(t)  # a pole of s or r at t: refused, not a division by zero in mpmath
     fs = frame_functions(curve)
     work = 2 * dps + 30
     with mpmath.workdps(work):

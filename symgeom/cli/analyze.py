@@ -15,6 +15,9 @@ import argparse
 import json
 from typing import Any
 
+from flint import fmpq
+
+from symgeom.cli._common import positive_rational_option
 from symgeom.errors import InputError
 
 COMMAND = "analyze"
@@ -39,18 +42,25 @@ def run(args: argparse.Namespace) -> int:
     from symgeom.bezier import BezierSurface
     from symgeom.bspline import BSplineSurface
 
+    tolerance = positive_rational_option(args.tolerance, "--tolerance", fmpq(1, 2))
+    if tolerance < fmpq(1, 4096):
+        raise InputError(f"--tolerance: at least 1/4096 (the cells are squares of that side), got {args.tolerance}")
+    levels = None
+    if args.levels:
+        levels = [positive_rational_option(s.strip(), "--levels") for s in args.levels.split(",") if s.strip()]
+        if not 1 <= len(levels) <= 32:
+            raise InputError("--levels: from 1 to 32 comma-separated positive numbers")
     obj = io.load(args.input)
     if not isinstance(obj, (BezierSurface, BSplineSurface)):
         raise InputError(f"{args.input} holds a {type(obj).__name__}; 'analyze curvature' needs a surface")
     if obj.dimension != 3:
         raise InputError(f"'analyze curvature' needs a surface in 3-space, got dimension {obj.dimension}")
     T = trichotomy(
-        obj, args.tolerance, bounds=not args.no_bounds, trimming_curves=not args.no_curves, orientation=args.orientation
+        obj, tolerance, bounds=not args.no_bounds, trimming_curves=not args.no_curves, orientation=args.orientation
     )
     data = T.to_json(with_cells=args.cells)
-    if args.levels:
-        levels = [s.strip() for s in args.levels.split(",") if s.strip()]
-        CR = curvature_regions(obj, levels, args.tolerance, trimming_curves=not args.no_curves)
+    if levels:
+        CR = curvature_regions(obj, levels, tolerance, trimming_curves=not args.no_curves)
         data["bounded_curvature"] = CR.to_json()
     if args.json:
         print(json.dumps(data, indent=2))
@@ -64,14 +74,13 @@ def run(args: argparse.Namespace) -> int:
         smp = f"({float(r.sample[0]):.4f}, {float(r.sample[1]):.4f})"
         print(f"{r.index:3d} {r.label:8s} {float(r.area):10.5f} {len(r.cells):6d}  {smp:24s} {xs:>14s}  {r.boundaries}")
     print(f"trimming curves: {len(T.polylines)}, singular contour points: {len(T.singular_points)}")
-    if args.levels:
+    if levels:
         print(f"bounded curvature regions: {[r.label for r in CR.regions]}")
     return 0
 
 
 def eval_q(s: str):
-    from flint import fmpq
-
+    """A rational that symgeom printed (``"p/q"`` or ``"p"``) as an ``fmpq``."""
     if "/" in s:
         a, b = s.split("/")
         return fmpq(int(a), int(b))

@@ -11,9 +11,9 @@ from __future__ import annotations
 
 import argparse
 import json
-from pathlib import Path
 from typing import Any
 
+from symgeom.cli._common import exact_option, rational_option, read_json_option, write_output
 from symgeom.errors import InputError, VerificationError
 
 COMMAND = "blend"
@@ -47,19 +47,20 @@ def run(args: argparse.Namespace) -> int:
     if args.spec:
         from symgeom.blends.spec import blend_from_spec
 
-        try:
-            spec = json.loads(Path(args.spec).read_text())
-        except OSError as err:
-            raise InputError(f"cannot read {args.spec}: {err.strerror}") from None
-        except json.JSONDecodeError as err:
-            raise InputError(f"{args.spec} is not valid JSON: {err}") from None
-        patch = blend_from_spec(spec)
+        if args.kind is not None:
+            raise InputError(f"give either a configuration ({args.kind}) or --spec, not both")
+        patch = blend_from_spec(read_json_option(args.spec, "--spec"))
     elif args.kind == "plane-cone":
         spine = _need(args, "spine")
         b = None if spine == "parabolic" else _need(args, "b")
         if spine == "parabolic" and args.b is not None:
             raise InputError("the parabolic spine takes --a, --R and --v0 (no --b)")
-        patch = plane_cone_blend(spine, _need(args, "a"), b, _need(args, "R"), _need(args, "v0"), args.t0, args.t1)
+        a, R, v0 = (exact_option(_need(args, n), f"--{n}") for n in ("a", "R", "v0"))
+        b = None if b is None else exact_option(b, "--b")
+        t0, t1 = (None if x is None else rational_option(x, f"--{n}") for n, x in (("t0", args.t0), ("t1", args.t1)))
+        if t0 is not None and t1 is not None and not t0 < t1:
+            raise InputError(f"--t0 {args.t0} must be smaller than --t1 {args.t1}")
+        patch = plane_cone_blend(spine, a, b, R, v0, t0, t1)
     else:
         raise InputError("give a configuration (plane-cone) or --spec SPEC.json")
     cert = patch.verify()
@@ -70,7 +71,7 @@ def run(args: argparse.Namespace) -> int:
     if args.format == "json":
         text = json.dumps(data, indent=2)
         if args.output:
-            Path(args.output).write_text(text + "\n")
+            write_output(args.output, text + "\n", [args.spec])
         else:
             print(text)
         return 0

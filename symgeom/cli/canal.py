@@ -20,9 +20,9 @@ from __future__ import annotations
 
 import argparse
 import json
-from pathlib import Path
 from typing import Any
 
+from symgeom.cli._common import exact_option, rational_option, read_json_option
 from symgeom.errors import InputError
 
 COMMAND = "canal"
@@ -44,19 +44,15 @@ def add_parser(sub: Any) -> None:
     c.add_argument("--check", action="store_true", help="also compute the curvatures directly from the envelope")
 
 
-def parse_vector(text: str, n: int = 3) -> list:
-    """``"[x, y, z]"`` as exact scalars or rational functions (floats refused)."""
-    import sympy
-    from sympy.parsing.sympy_parser import parse_expr, rationalize, standard_transformations
-
+def parse_vector(text: str, n: int = 3, what: str = "vector") -> list:
+    """``"[x, y, z]"`` as exact scalars or rational functions of ``t`` (read by the input grammar; floats
+    refused)."""
     from symgeom.exact.field import from_sympy
+    from symgeom.exact.grammar import parse_vector as read_vector
 
-    try:
-        e = parse_expr(text, transformations=(*standard_transformations, rationalize), evaluate=True)
-    except Exception as err:
-        raise InputError(f"cannot parse {text!r}: {err}") from None
-    if not isinstance(e, (list, tuple, sympy.Tuple)) or len(e) != n:
-        raise InputError(f'expected a list of {n} expressions such as "[t, t**2/2, 0]", got {text!r}')
+    e = read_vector(text, variables=("t",), what=what)
+    if len(e) != n:
+        raise InputError(f'{what}: expected a list of {n} expressions such as "[t, t**2/2, 0]", got {len(e)}')
     return [from_sympy(x) for x in e]
 
 
@@ -89,7 +85,6 @@ def _fmt(v: Any, digits: int) -> dict:
 
 def _run_point(args: argparse.Namespace) -> int:
     from symgeom.canal_geometry.curvature import principal_curvatures_at
-    from symgeom.exact.field import exact
     from symgeom.laguerre.curves import SphereCurve
 
     for name in ("spine", "radius", "t", "theta"):
@@ -97,14 +92,10 @@ def _run_point(args: argparse.Namespace) -> int:
             raise InputError(f"--{name} is required (or give --spec SPEC.json)")
     if args.digits < 1 or args.digits > 1000:
         raise InputError("--digits must be between 1 and 1000")
-    spine = parse_vector(args.spine)
-    r = exact(args.radius)
+    spine = parse_vector(args.spine, what="--spine")
+    r = exact_option(args.radius, "--radius", variables=("t",))
     _check_symbols([*spine, r], {"t"}, "the spine and radius")
-    t = exact(args.t)
-    from symgeom.exact.field import FieldElement
-
-    if isinstance(t, FieldElement):
-        raise InputError(f"--t must be a rational number, got {args.t}")
+    t = rational_option(args.t, "--t")
     curve = SphereCurve(spine, r, "t")
     pc = principal_curvatures_at(curve, t, args.theta, args.digits)
     mk = curve.minkowski_frenet(t)
@@ -172,13 +163,7 @@ def _run_spec(args: argparse.Namespace) -> int:
     from symgeom.blends.spec import blend_from_spec
     from symgeom.canal_geometry.certify import certify_patch
 
-    try:
-        spec = json.loads(Path(args.spec).read_text())
-    except OSError as err:
-        raise InputError(f"cannot read {args.spec}: {err.strerror}") from None
-    except json.JSONDecodeError as err:
-        raise InputError(f"{args.spec} is not valid JSON: {err}") from None
-    patch = blend_from_spec(spec)
+    patch = blend_from_spec(read_json_option(args.spec, "--spec"))
     a = certify_patch(patch)
     c = a.certificate
     data = {

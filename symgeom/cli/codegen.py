@@ -6,16 +6,27 @@
 
 Writes the source (and a header for C and CUDA) and ``report.json`` into DIR. The kernel is compiled with the
 machine's compiler, run at exact test points and compared with the exact values; a kernel whose error exceeds
-its bound is written with ``"status": "failed"`` in its report and the command exits 1. Without the target's
-compiler the verification is skipped (the report says why) and the exit status is 0.
+its bound exits 1 (written, with ``"status": "failed"`` in its report, only when DIR did not exist: an existing
+DIR is replaced by successful runs only). Without the target's compiler the verification is skipped (the report
+says why) and the exit status is 0.
+
+Every input is data: the names must be plain identifiers that no target reserves
+(:func:`symgeom.codegen.expression.check_identifier`), the flags must pass the whitelist of
+:mod:`symgeom.codegen.flags`, the numbers must be in range (``--points`` 1..10^6, ``--time-points`` 0..10^7,
+``--seed`` 0..2^63 - 1, ``--tolerance`` > 0), all checked before any work. DIR is written atomically
+(:func:`symgeom.codegen.report.write_folder`): it must not be or hold the input file, and an existing DIR must
+be empty or an earlier output.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import os
+import re
 import shlex
 import sys
+from pathlib import Path
 from typing import Any
 
 from symgeom.errors import InputError
@@ -31,34 +42,91 @@ def add_parser(sub: Any) -> None:
     p = sub.add_parser("codegen", help="generate verified numeric kernels (C, numpy, CUDA, Rust) of an exact object")
     p.add_argument("--target", required=True, choices=list(BACKENDS), help="kernel language")
     p.add_argument("--input", "-i", required=True, help="geometry JSON (e.g. `symgeom blend` output) or expression")
-    p.add_argument("--name", required=True, help="kernel name (a C identifier)")
-    p.add_argument("-o", "--output", required=True, help="output directory")
+    p.add_argument("--name", required=True, help="kernel name (an identifier that no target language reserves)")
+    p.add_argument(
+        "-o", "--output", required=True, help="output folder, written atomically (new, empty or an earlier output)"
+    )
     p.add_argument("--quantity", default="point", choices=list(QUANTITIES), help="what to compute (default point)")
     p.add_argument("--strategy", default="auto", choices=list(STRATEGIES), help="evaluation strategy (default auto)")
     p.add_argument("--tolerance", help="auto: largest bound relative to the output scale (default 1e-11)")
-    p.add_argument("--points", type=int, default=512, help="test points of the verification (default 512)")
-    p.add_argument("--seed", type=int, default=0, help="seed of the random test points (default 0)")
-    p.add_argument("--flags", help="compiler flags (default: -O2; rust: --edition 2021 -O)")
-    p.add_argument("--time-points", type=int, default=200_000, help="points for the timing (0: no timing)")
+    p.add_argument("--points", default="512", help="test points of the verification, 1..1000000 (default 512)")
+    p.add_argument("--seed", default="0", help="seed of the random test points, 0..2^63-1 (default 0)")
+    p.add_argument(
+        "--flags",
+        help='compiler flags from a whitelist (symgeom.codegen.flags), written --flags="-O3 -march=native" '
+        "(default -O2; rust: --edition 2021 -O)",
+    )
+    p.add_argument("--time-points", default="200000", help="points for the timing, 0..10000000 (0: no timing)")
     p.add_argument("--no-verify", action="store_true", help="write the kernel without compiling and checking it")
     p.add_argument("--json", action="store_true", help="print report.json to stdout")
 
 
-def run(args: argparse.Namespace) -> int:
-    from symgeom.codegen.inputs import load_input
-    from symgeom.codegen.report import generate
+_INTEGER = re.compile(r"[+-]?[0-9]{1,20}")
 
-    if args.points < 1:
-        raise InputError("--points must be at least 1")
-    if args.time_points < 0:
-        raise InputError("--time-points must be >= 0")
+
+def _integer(text: Any, option: str, lo: int, hi: int) -> int:
+    """An option's integer value (ASCII digits) in [lo, hi], else InputError naming the option."""
+    s = str(text).strip()
+    if not _INTEGER.fullmatch(s) or not lo <= int(s) <= hi:
+        shown = ascii(s[:40]) + ("..." if len(s) > 40 else "")
+        raise InputError(f"{option} must be an integer from {lo} to {hi}, got {shown}")
+    return int(s)
+
+
+def _check_output_and_input(output: str, input_path: str) -> None:
+    """Refuse an output folder that is, or holds, the input file (a run must never destroy its input)."""
+    from symgeom.codegen.report import shown_path
+
+    try:
+        out, inp = Path(output).resolve(), Path(input_path).resolve()
+    except (OSError, RuntimeError) as err:  # RuntimeError: a loop of symbolic links
+        raise InputError(f"-o {shown_path(output)} or --input {shown_path(input_path)}: {err}") from None
+    same = out == inp
+    if not same and out.exists() and inp.exists():
+        try:
+            same = os.path.samefile(out, inp)
+        except OSError:
+            same = False
+    if same:
+        raise InputError(f"-o {shown_path(output)} is the input file; choose another output folder")
+    if out in inp.parents:
+        raise InputError(
+            f"-o {shown_path(output)} holds the input file {shown_path(input_path)}, which replacing it would "
+            "delete; choose another output folder"
+        )
+
+
+def run(args: argparse.Namespace) -> int:
+    from symgeom.codegen.backends import backend
+    from symgeom.codegen.expression import check_identifier
+    from symgeom.codegen.flags import check_flags
+    from symgeom.codegen.harness import MAX_POINTS, MAX_SEED, MAX_TIME_POINTS
+    from symgeom.codegen.inputs import load_input
+    from symgeom.codegen.report import check_output_folder, generate, shown_path
+
+    # every check before any work
+    points = _integer(args.points, "--points", 1, MAX_POINTS)
+    time_points = _integer(args.time_points, "--time-points", 0, MAX_TIME_POINTS)
+    seed = _integer(args.seed, "--seed", 0, MAX_SEED)
     tol = None
     if args.tolerance is not None:
         from symgeom.exact.coerce import to_rational
 
         tol = to_rational(args.tolerance, "--tolerance")
+        if not tol > 0:
+            raise InputError(f"--tolerance must be positive, got {args.tolerance!r}")
+    flags = None
+    if args.flags is not None:
+        try:
+            flags = shlex.split(args.flags)
+        except ValueError as err:
+            raise InputError(f"--flags {args.flags!r} cannot be split into arguments: {err}") from None
+        check_flags(flags, backend(args.target).toolchain_kind)
+    check_identifier(args.name, "--name")
+    _check_output_and_input(args.output, args.input)
+    out_folder = check_output_folder(args.output)
+    existed = os.path.lexists(out_folder)
     obj = load_input(args.input)
-    flags = shlex.split(args.flags) if args.flags is not None else None
     g = generate(
         obj,
         args.target,
@@ -67,12 +135,22 @@ def run(args: argparse.Namespace) -> int:
         args.strategy,
         tolerance=tol,
         check=not args.no_verify,
-        points=args.points,
-        seed=args.seed,
+        points=points,
+        seed=seed,
         flags=flags,
-        time_points=args.time_points,
+        time_points=time_points,
         raise_on_failure=False,
     )
+    failed = g.verification is not None and g.verification.status == "failed"
+    if failed and existed:  # an existing folder is replaced by a successful run only
+        if args.json:
+            print(json.dumps(g.report(), indent=2))
+        print(
+            f"symgeom: error: the kernel failed verification: {g.verification.reason} "
+            f"({shown_path(args.output)} left unchanged)",
+            file=sys.stderr,
+        )
+        return 1
     paths = g.write(args.output)
     rep = g.report()
     if args.json:

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import re
 from typing import Any
 
 from symgeom.errors import InputError
@@ -75,7 +76,7 @@ def _classify(args: argparse.Namespace) -> int:
     from symgeom.isotropic.classify import classify
     from symgeom.isotropic.families import im_circle_families
 
-    r = classify(args.quadric)
+    r = classify(_parse_quadric(args.quadric))
     note = None
     try:
         fams = im_circle_families(r.canonical)
@@ -130,44 +131,40 @@ def _classify(args: argparse.Namespace) -> int:
     return 0
 
 
-def split_list(text: str) -> list[str]:
-    """'[a, b, c]' -> ['a', 'b', 'c'] (commas at bracket depth 0)."""
-    t = text.strip()
-    if len(t) < 2 or t[0] not in "[(" or t[-1] not in "])":
-        raise InputError('--surface must be a bracketed list "[x(s,t), y(s,t), z(s,t)]"')
-    t = t[1:-1]
-    out, depth, cur = [], 0, ""
-    for ch in t:
-        if ch in "([{":
-            depth += 1
-        elif ch in ")]}":
-            depth -= 1
-        if ch == "," and depth == 0:
-            out.append(cur)
-            cur = ""
-        else:
-            cur += ch
-    out.append(cur)
-    return [x.strip() for x in out if x.strip()]
-
-
 def _parse_surface(text: str, variables: tuple[str, str]):
+    """``--surface "[x(s,t), y(s,t), z(s,t)]"`` read by the input grammar (other names are parameters)."""
+    from symgeom.exact.grammar import parse_vector
     from symgeom.isotropic.polymap import PolyVector
 
-    items = split_list(text)
+    items = parse_vector(text, what="--surface")
     if len(items) != 3:
-        raise InputError(f'--surface must have three coordinates "[x(s,t), y(s,t), z(s,t)]", got {len(items)}')
+        raise InputError(f'--surface: three coordinates "[x(s,t), y(s,t), z(s,t)]", got {len(items)}')
     return PolyVector.from_functions(items, variables)
+
+
+def _parse_quadric(text: str):
+    """``--quadric "x**2 + y**2 - z"`` or ``"lhs = rhs"`` read by the input grammar."""
+    from symgeom.exact.grammar import parse_expression
+
+    parts = text.split("=") if isinstance(text, str) else [text]
+    if len(parts) > 2 or not all(p.strip() for p in parts):
+        raise InputError(f"--quadric: expected a polynomial or an equation 'lhs = rhs', got {text!r:.60}")
+    sides = [parse_expression(p, what="--quadric") for p in parts]
+    return sides[0] - sides[1] if len(sides) == 2 else sides[0]
 
 
 def _dual(args: argparse.Namespace) -> int:
     from symgeom import io
+    from symgeom.exact.grammar import RESERVED
     from symgeom.isotropic.duality import dual_surface, undual
     from symgeom.isotropic.polymap import PolyVector
 
     variables = tuple(v.strip() for v in args.variables.split(","))
-    if len(variables) != 2 or not all(variables):
-        raise InputError("--variables takes two names, e.g. s,t")
+    if len(variables) != 2 or len(set(variables)) != 2:
+        raise InputError("--variables: two different names, e.g. s,t")
+    for v in variables:
+        if not re.fullmatch(r"[A-Za-z][A-Za-z0-9_]{0,63}", v, re.ASCII) or v in RESERVED:
+            raise InputError(f"--variables: {v!r:.40} is not a name (a letter, then letters, digits or _)")
     if bool(args.surface) == bool(args.input):
         raise InputError("give exactly one of --surface or --input")
     if args.surface:

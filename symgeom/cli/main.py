@@ -1,9 +1,11 @@
 """The ``symgeom`` command.
 
 Subcommands: ``verify`` (re-derive every published result), ``bench`` (speed against baselines in the same
-run), ``eval`` (exact or float evaluation of a geometry JSON file), ``blend`` (closed-form rolling-ball
-blends). Errors print one line on stderr and exit non-zero (2 for bad input, 1 when a verification or goal
-fails, 70 for an internal error); set ``SYMGEOM_DEBUG=1`` for a traceback.
+run), ``eval`` (exact or float evaluation of a geometry JSON file), and one module of ``symgeom.cli`` per
+further verb. The error contract: a user mistake (a bad option, a malformed file, a limit exceeded, degenerate
+geometry) prints exactly one line ``symgeom: error: ...`` on stderr and exits 2; 1 means a verification or a
+goal failed; 70 is kept for internal errors (bugs); set ``SYMGEOM_DEBUG=1`` for a traceback. Size limits
+(:mod:`symgeom.exact.guards`) are changed with ``--limit NAME=N`` before the verb, or ``SYMGEOM_LIMITS``.
 """
 
 from __future__ import annotations
@@ -36,13 +38,50 @@ def _command_modules() -> list:
     return mods
 
 
+class UsageError(InputError):
+    """A command line that argparse cannot read (unknown option, missing value, bad choice)."""
+
+
+class _ArgumentParser(argparse.ArgumentParser):
+    """argparse with the one error contract: a usage mistake raises :class:`UsageError` (one line, exit 2)
+    instead of printing the usage text and exiting inside the parser."""
+
+    def error(self, message: str):  # type: ignore[override]
+        verb = self.prog.removeprefix("symgeom").strip()
+        raise UsageError(f"{verb}: {message}" if verb else message)
+
+
+def _one_line(text: str) -> str:
+    """A message as one printable line (line breaks and undecodable bytes escaped)."""
+    s = text.encode("utf-8", "backslashreplace").decode("utf-8")
+    return s.replace("\r", "\\r").replace("\n", "\\n")
+
+
+def _apply_limits(items: Sequence[str] | None) -> None:
+    from symgeom.exact.guards import parse_limit_assignments, set_limits
+
+    env = os.environ.get("SYMGEOM_LIMITS")
+    if env:
+        set_limits(**parse_limit_assignments([env], "SYMGEOM_LIMITS"))
+    if items:
+        set_limits(**parse_limit_assignments(items, "--limit"))
+
+
 def _parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(
+    from symgeom.cli._common import bounded_int
+
+    p = _ArgumentParser(
         prog="symgeom",
         description="Exact symbolic computation for computer-aided geometric design "
         "(Dahl 2014, Elber 1992, Jaiswal et al. 2001).",
     )
     p.add_argument("--version", action="version", version=f"symgeom {__version__}")
+    p.add_argument(
+        "--limit",
+        action="append",
+        metavar="NAME=N",
+        help="raise or lower a size limit of the input (e.g. max_input_degree=5000); see README 'Input is data'",
+    )
     sub = p.add_subparsers(dest="command", metavar="COMMAND")
 
     v = sub.add_parser("verify", help="re-derive the published results and print their verdicts")
@@ -54,7 +93,7 @@ def _parser() -> argparse.ArgumentParser:
     b = sub.add_parser("bench", help="benchmarks with their baselines measured in the same run")
     b.add_argument("cases", nargs="*", metavar="CASE", help="case names (default: all)")
     b.add_argument("--json", action="store_true", help="print JSON instead of the table")
-    b.add_argument("--repeat", type=int, default=7, help="timed runs per method (default 7)")
+    b.add_argument("--repeat", type=bounded_int(1, 1000), default=7, help="timed runs per method (default 7)")
     b.add_argument("--strict", action="store_true", help="exit 1 if a stated goal is not met")
 
     for mod in _command_modules():
@@ -116,8 +155,6 @@ def _cmd_verify(args: argparse.Namespace) -> int:
 def _cmd_bench(args: argparse.Namespace) -> int:
     from symgeom.bench import cases
 
-    if args.repeat < 1:
-        raise InputError("--repeat must be at least 1")
     avail = cases()
     names = args.cases or list(avail)
     for n in names:
@@ -161,8 +198,10 @@ def _cmd_eval(args: argparse.Namespace) -> int:
     from symgeom import io
     from symgeom.bezier import BezierSurface
     from symgeom.bspline import BSplineSurface
-    from symgeom.exact import exact
+    from symgeom.cli._common import exact_option
 
+    if len(args.at) > 10_000:
+        raise InputError("--at: at most 10000 parameter values")
     obj = io.load(args.input)
     surface = isinstance(obj, (BezierSurface, BSplineSurface))
     out = []
@@ -170,7 +209,7 @@ def _cmd_eval(args: argparse.Namespace) -> int:
         parts = [s.strip() for s in at.split(",")]
         if len(parts) != (2 if surface else 1):
             raise InputError(f"--at {at!r}: give {'u,v' if surface else 't'}")
-        vals = [exact(p) for p in parts]
+        vals = [exact_option(p, "--at") for p in parts]
         val = obj(*vals)
         coords = val if isinstance(val, tuple) else (val,)
         out.append(
@@ -185,18 +224,36 @@ def _cmd_eval(args: argparse.Namespace) -> int:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    parser = _parser()
-    args = parser.parse_args(argv)
-    if args.command is None:
-        parser.print_help()
-        return 0
-    handlers = {"verify": _cmd_verify, "bench": _cmd_bench, "eval": _cmd_eval}
-    for mod in _command_modules():
-        handlers[mod.COMMAND] = mod.run
+    """Run the ``symgeom`` command line (``argv`` without the program name); returns the exit code. Limits
+    changed with ``--limit`` hold for this call only."""
+    import dataclasses
+
+    from symgeom.exact.guards import LIMITS
+
+    saved = dataclasses.asdict(LIMITS)
     try:
+        return _main(argv)
+    finally:
+        for k, v in saved.items():
+            setattr(LIMITS, k, v)
+
+
+def _main(argv: Sequence[str] | None) -> int:
+    try:
+        parser = _parser()
+        args = parser.parse_args(argv)
+        if args.command is None:
+            parser.print_help()
+            return 0
+        _apply_limits(args.limit)
+        handlers = {"verify": _cmd_verify, "bench": _cmd_bench, "eval": _cmd_eval}
+        for mod in _command_modules():
+            handlers[mod.COMMAND] = mod.run
         return handlers[args.command](args)
     except SymgeomError as err:
-        print(f"symgeom: error: {err}", file=sys.stderr)
+        if os.environ.get("SYMGEOM_DEBUG"):
+            raise
+        print(f"symgeom: error: {_one_line(str(err))}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print("symgeom: interrupted", file=sys.stderr)
@@ -206,7 +263,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     except Exception as err:  # never a traceback for the user, unless asked for
         if os.environ.get("SYMGEOM_DEBUG"):
             raise
-        msg = str(err).splitlines()[0] if str(err) else ""
+        msg = _one_line(str(err).splitlines()[0]) if str(err) else ""
         print(
             f"symgeom: internal error: {type(err).__name__}: {msg} (set SYMGEOM_DEBUG=1 for a traceback)",
             file=sys.stderr,

@@ -18,9 +18,9 @@ import argparse
 import json
 import sys
 import time
-from pathlib import Path
 from typing import Any
 
+from symgeom.cli._common import read_json_option, write_output
 from symgeom.errors import InputError
 
 COMMAND = "march"
@@ -72,30 +72,31 @@ class _Progress:
 
 
 def run(args: argparse.Namespace) -> int:
+    from symgeom.numeric.context import real_value
     from symgeom.numeric.result import marched_blend
-    from symgeom.numeric.spec import _number, faces_from_spec, law_from_spec, options_from_spec
+    from symgeom.numeric.spec import (
+        faces_from_spec,
+        law_from_spec,
+        options_from_spec,
+        precision_option,
+    )
 
-    try:
-        spec = json.loads(Path(args.spec).read_text())
-    except OSError as err:
-        raise InputError(f"cannot read {args.spec}: {err.strerror}") from None
-    except json.JSONDecodeError as err:
-        raise InputError(f"{args.spec} is not valid JSON: {err}") from None
+    spec = read_json_option(args.spec, "--spec")
     if not isinstance(spec, dict):
         raise InputError("a march spec is a JSON object")
     f1, f2, objs = faces_from_spec(spec)
     law = law_from_spec(spec, args.radius, args.radius_law)
     opts = options_from_spec(spec)
-    tol = _number(args.tolerance, "--tolerance") if args.tolerance is not None else opts.pop("tolerance", 1e-8)
+    tol = real_value(args.tolerance, "--tolerance") if args.tolerance is not None else opts.pop("tolerance", 1e-8)
     opts.pop("tolerance", None)
     if not tol > 0:
         raise InputError(f"the tolerance must be positive, got {tol}")
     if args.precision is not None:
-        opts["precision"] = args.precision if args.precision == "float" else int(_number(args.precision, "--precision"))
+        opts["precision"] = precision_option(args.precision, "--precision")
     if args.components is not None:
         opts["components"] = args.components
     if args.angle_tolerance is not None:
-        opts["angle_tolerance"] = _number(args.angle_tolerance, "--angle-tolerance")
+        opts["angle_tolerance"] = real_value(args.angle_tolerance, "--angle-tolerance")
     progress = _Progress(args.progress or sys.stderr.isatty())
     try:
         result = marched_blend(
@@ -106,7 +107,7 @@ def run(args: argparse.Namespace) -> int:
     if args.json or args.output:
         text = json.dumps(result.to_json(samples=args.samples), indent=2)
         if args.output:
-            Path(args.output).write_text(text + "\n")
+            write_output(args.output, text + "\n", [args.spec])
         if args.json:
             print(text)
     if not args.json:

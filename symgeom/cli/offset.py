@@ -15,9 +15,9 @@ from __future__ import annotations
 
 import argparse
 import sys
-from pathlib import Path
 from typing import Any
 
+from symgeom.cli._common import bounded_int, exact_option, positive_rational_option, write_output
 from symgeom.errors import InputError
 
 COMMAND = "offset"
@@ -52,7 +52,12 @@ def add_parser(sub: Any) -> None:
     p.add_argument(
         "--bits", default="64", help="round perturbed control points to multiples of 2^-bits ('exact': no rounding)"
     )
-    p.add_argument("--max-steps", type=int, default=60, help="refinement + perturbation steps (default 60)")
+    p.add_argument(
+        "--max-steps",
+        type=bounded_int(1, 200),
+        default=60,
+        help="refinement + perturbation steps (1 to 200, default 60)",
+    )
     p.add_argument("-o", "--output", help="write the JSON here instead of stdout")
 
 
@@ -60,12 +65,9 @@ def _bits(s: str) -> int | None:
     if s == "exact":
         return None
     try:
-        b = int(s)
-    except ValueError:
-        raise InputError("--bits must be an int >= 8 or 'exact'") from None
-    if b < 8:
-        raise InputError("--bits must be >= 8")
-    return b
+        return bounded_int(8, 4096)(s)
+    except argparse.ArgumentTypeError as err:
+        raise InputError(f"--bits: 'exact' or a {err}") from None
 
 
 def run(args: argparse.Namespace) -> int:
@@ -75,17 +77,14 @@ def run(args: argparse.Namespace) -> int:
     from symgeom.analysis.trichotomy import round_up
     from symgeom.bezier import BezierCurve, BezierSurface
     from symgeom.bspline import BSplineCurve, BSplineSurface
-    from symgeom.exact.field import exact
 
     obj = io.load(args.input)
-    if args.max_steps < 1:
-        raise InputError("--max-steps must be at least 1")
     if (args.distance is None) == (args.distance_function is None):
         raise InputError("give exactly one of --distance and --distance-function")
-    distance = exact(args.distance) if args.distance is not None else io.load(args.distance_function)
-    tol = exact(args.tolerance)
-    if not tol > 0:
-        raise InputError("--tolerance must be positive")
+    distance = exact_option(args.distance, "--distance") if args.distance is not None else None
+    if distance is None:
+        distance = io.load(args.distance_function)
+    tol = positive_rational_option(args.tolerance, "--tolerance")
     if args.euclidean:
         if args.distance is None:
             raise InputError("--euclidean needs a constant --distance")
@@ -137,7 +136,7 @@ def run(args: argparse.Namespace) -> int:
         extra["euclidean_error_bound"] = euclidean_bound(bound, d_const)
     text = io.dumps(out_obj, **extra)
     if args.output:
-        Path(args.output).write_text(text + "\n")
+        write_output(args.output, text + "\n", [args.input, args.distance_function])
     else:
         print(text)
     if not met:

@@ -12,9 +12,9 @@ from __future__ import annotations
 
 import argparse
 import json
-from pathlib import Path
 from typing import Any
 
+from symgeom.cli._common import bounded_int, write_output
 from symgeom.errors import InputError
 
 COMMAND = "oracle"
@@ -25,9 +25,11 @@ def add_parser(sub: Any) -> None:
         "oracle", help="exact test vectors: parameters and exact values (points, derivatives, curvature)"
     )
     p.add_argument("--input", "-i", required=True, help="geometry JSON or expression JSON")
-    p.add_argument("--points", type=int, required=True, help="number of test points")
-    p.add_argument("--seed", type=int, default=0, help="seed of the random points (default 0)")
-    p.add_argument("--digits", type=int, default=17, help="significant digits of the decimals (default 17)")
+    p.add_argument("--points", type=bounded_int(1, 100_000), required=True, help="number of test points")
+    p.add_argument("--seed", type=bounded_int(0, 2**63 - 1), default=0, help="seed of the random points (default 0)")
+    p.add_argument(
+        "--digits", type=bounded_int(1, 1000), default=17, help="significant digits of the decimals (default 17)"
+    )
     p.add_argument("--format", choices=["json", "csv"], default="json")
     p.add_argument(
         "--quantity",
@@ -41,17 +43,13 @@ def run(args: argparse.Namespace) -> int:
     from symgeom.codegen.inputs import load_input
     from symgeom.codegen.oracle import oracle, to_csv
 
-    if args.points < 1:
-        raise InputError("--points must be at least 1")
-    if not 1 <= args.digits <= 1000:
-        raise InputError("--digits must be in 1..1000")
     quantities = [q.strip() for q in args.quantity.split(",") if q.strip()]
     obj = load_input(args.input)
     data = oracle(obj, args.points, args.seed, args.digits, quantities)
     text = json.dumps(data, indent=1) if args.format == "json" else to_csv(data)
     if args.output:
         try:
-            Path(args.output).write_text(text if text.endswith("\n") else text + "\n")
+            write_output(args.output, text if text.endswith("\n") else text + "\n", [args.input])
         except OSError as err:
             raise InputError(f"cannot write {args.output}: {err.strerror}") from None
     else:

@@ -26,22 +26,56 @@ from flint import fmpq, fmpq_mpoly
 
 from symgeom.codegen.ir import Program
 from symgeom.codegen.ranges import bernstein_coefficients, context
-from symgeom.errors import InputError
+from symgeom.errors import InputError, ResourceLimitError
 from symgeom.exact.field import FieldElement, exact, from_sympy, parse_expression
+from symgeom.exact.grammar import as_sympy
 
-_IDENT = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
+_IDENT = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")  # used with fullmatch: no "$" that would let "kern\n" through
+_IDENT_MAX = 63  # C99's significant length of an internal identifier
+_TEMPORARY = re.compile(r"[tirGH][0-9]+")  # t<i> temporaries, i<d> piece indices, numpy's registers r, G, H
 
 
 def check_identifier(name: str, what: str) -> str:
-    """A name usable in C, CUDA, Rust and Python code (not a keyword of any of them)."""
-    from symgeom.codegen.backends.base import RESERVED
+    """``name`` if it is usable as an identifier in the C, CUDA, Rust and Python (numpy) code, else InputError.
 
-    if not isinstance(name, str) or not _IDENT.match(name):
-        raise InputError(f"{what} {name!r} is not an identifier (letters, digits and _, not starting with a digit)")
-    if re.match(r"^(t|i)[0-9]+$", name) or name.startswith("_"):
-        raise InputError(f"{what} {name!r} collides with the names of generated temporaries (t<i>, i<d>, _...)")
-    if name in RESERVED or keyword.iskeyword(name):
-        raise InputError(f"{what} {name!r} is a reserved word in one of the target languages")
+    The name must be 1 to 63 ASCII letters, digits and underscores, not starting with a digit (the whole
+    string: no trailing newline, no look-alike letters), not a keyword, standard-library or built-in name of
+    any target (:data:`symgeom.codegen.backends.base.RESERVED_BY_LANGUAGE`), and not one of the names the
+    generator uses for its temporaries (``t<i>``, ``i<d>``, ``r<i>``, ``G<i>``, ``H<i>``, anything starting
+    with ``_``). ``what`` names the option or field in the message (``--name``, ``variable``, ...).
+
+    >>> check_identifier("blend", "--name")
+    'blend'
+    >>> check_identifier("free", "--name")
+    Traceback (most recent call last):
+    ...
+    symgeom.errors.InputError: --name 'free' is reserved: a keyword, standard-library or built-in name of C; \
+choose another name
+    """
+    from symgeom.codegen.backends.base import reserved_in
+
+    rule = f"use 1 to {_IDENT_MAX} ASCII letters, digits and _, not starting with a digit"
+    if not isinstance(name, str):
+        raise InputError(f"{what} must be a string ({rule}), got {type(name).__name__}")
+    shown = ascii(name if len(name) <= 80 else name[:80]) + ("..." if len(name) > 80 else "")
+    if len(name) > _IDENT_MAX:
+        raise InputError(f"{what} {shown} has {len(name)} characters: {rule}")
+    if not _IDENT.fullmatch(name):
+        raise InputError(f"{what} {shown} is not an identifier: {rule}")
+    langs = reserved_in(name)
+    if not langs and (keyword.iskeyword(name) or keyword.issoftkeyword(name)):
+        langs = ["Python"]
+    if langs:
+        kinds = [x for x in langs if x != "the generated code"]
+        why = [f"a keyword, standard-library or built-in name of {', '.join(kinds)}"] if kinds else []
+        if len(kinds) < len(langs):
+            why.append("a name the generated code uses itself")
+        raise InputError(f"{what} {name!r} is reserved: {' and '.join(why)}; choose another name")
+    if _TEMPORARY.fullmatch(name) or name.startswith("_"):
+        raise InputError(
+            f"{what} {name!r} collides with the names of generated temporaries (t<i>, i<d>, r<i>, G<i>, H<i>, "
+            "names starting with _); choose another name"
+        )
     return name
 
 
@@ -80,7 +114,12 @@ class Expression:
         self.domain = tuple(box)
         self.sympy_exprs = []
         for e in expressions:
-            se = parse_expression(e) if isinstance(e, str) else sympy.sympify(e)
+            try:
+                se = parse_expression(e, what="expression") if isinstance(e, str) else as_sympy(e, "expression")
+            except ResourceLimitError:
+                raise
+            except InputError as err:
+                raise InputError(f"not a rational function of the variables: {err}") from None
             if se.has(sympy.Float):
                 from symgeom.errors import ExactnessError
 
@@ -297,24 +336,55 @@ def _lift(prog: Program, e: Any, env: dict) -> Frac:
 
 
 def expression_from_json(d: dict) -> Expression:
-    for key in ("variables", "domain", "expressions"):
-        if key not in d:
-            raise InputError(f"an expression input needs {key!r}")
-    exprs = d["expressions"]
-    if not isinstance(exprs, list) or not all(isinstance(x, str) for x in exprs):
-        raise InputError("'expressions' must be a list of strings")
-    if not isinstance(d["variables"], list):
-        raise InputError("'variables' must be a list of names")
-    if not isinstance(d["domain"], list):
-        raise InputError("'domain' must be a list of [lo, hi] pairs")
+    """The :class:`Expression` of its JSON form (see the module docstring); messages name the place as a JSON
+    Pointer (``/expressions/1``, ``/domain/0/1``)."""
     from symgeom.io import number_from_json
 
+    for key in ("variables", "domain", "expressions"):
+        if key not in d:
+            raise InputError(f"/{key}: an expression input needs {key!r}")
+    exprs = d["expressions"]
+    if not isinstance(exprs, list) or not exprs:
+        raise InputError("/expressions: must be a non-empty list of strings")
+    for i, x in enumerate(exprs):
+        if not isinstance(x, str):
+            raise InputError(f"/expressions/{i}: must be a string such as \"u**2 - v\"")
+    variables = d["variables"]
+    if not isinstance(variables, list):
+        raise InputError("/variables: must be a list of names")
+    for i, v in enumerate(variables):
+        _at(f"/variables/{i}", check_identifier, v, "variable")
+    names = d.get("names")
+    if names is not None:
+        if not isinstance(names, list):
+            raise InputError("/names: must be a list of names")
+        for i, n in enumerate(names):
+            _at(f"/names/{i}", check_identifier, n, "output name")
+    if not isinstance(d["domain"], list):
+        raise InputError("/domain: must be a list of [lo, hi] pairs")
     domain = []
-    for iv in d["domain"]:
+    for k, iv in enumerate(d["domain"]):
         if not isinstance(iv, list) or len(iv) != 2:
-            raise InputError("each domain interval must be [lo, hi]")
-        domain.append([number_from_json(x, "domain") for x in iv])
-    return Expression(exprs, d["variables"], domain, d.get("names"))
+            raise InputError(f"/domain/{k}: each domain interval must be [lo, hi]")
+        domain.append([number_from_json(x, f"/domain/{k}/{j}") for j, x in enumerate(iv)])
+    vs = [str(v) for v in variables]
+    parsed = []
+    for i, e in enumerate(exprs):
+        try:
+            parsed.append(parse_expression(e, variables=vs, what=f"/expressions/{i}"))
+        except ResourceLimitError:
+            raise
+        except InputError as err:
+            raise InputError(f"not a rational function of the variables: {err}") from None
+    return Expression(parsed, variables, domain, names)
+
+
+def _at(where: str, fn, *args):
+    """``fn(*args)`` with ``where`` put in front of the message of an :class:`InputError`."""
+    try:
+        return fn(*args)
+    except InputError as err:
+        raise InputError(f"{where}: {err}") from None
 
 
 __all__ = ["Expression", "check_identifier", "expression_from_json", "nest"]

@@ -19,13 +19,17 @@ For a kernel and a target, :func:`verify`
    differs from the object's;
 6. times the kernel on ``time_points`` uniformly random points (median of ``repeat`` runs after a warm-up).
 
-A missing compiler gives ``status: "skipped"`` with the reason (the proof and the bound still hold).
+A missing compiler gives ``status: "skipped"`` with the reason (the proof and the bound still hold). The kernel
+name must pass :func:`check_kernel_name` and the flags the whitelist of :mod:`symgeom.codegen.flags`, whether
+the compiler is there or not.
 """
 
 from __future__ import annotations
 
 import math
+import operator
 import statistics
+import sys
 import time
 from dataclasses import dataclass, field
 from typing import Any
@@ -35,8 +39,10 @@ from flint import arb, fmpq
 
 from symgeom.codegen.bounds import PointwiseAnalyzer, upper_of
 from symgeom.codegen.constants import arb_lower, arb_upper, double_to_fmpq, enclosure, to_double
+from symgeom.codegen.expression import check_identifier
+from symgeom.codegen.flags import check_flags
 from symgeom.codegen.sampling import sample_points
-from symgeom.errors import VerificationError
+from symgeom.errors import InputError, VerificationError
 from symgeom.exact.field import FieldElement
 
 
@@ -114,19 +120,57 @@ class VerificationReport:
         )
 
 
+MAX_POINTS = 1_000_000
+MAX_TIME_POINTS = 10_000_000
+MAX_SEED = 2**63 - 1
+
+
+def check_int(value: Any, what: str, lo: int, hi: int) -> int:
+    """``value`` as an int if it is an integer (not a bool) in [lo, hi], else InputError naming ``what``."""
+    try:
+        v = operator.index(value) if not isinstance(value, bool) else None
+    except TypeError:
+        v = None
+    if v is None or not lo <= v <= hi:
+        raise InputError(f"{what} must be an integer from {lo} to {hi}, got {value!r}")
+    return v
+
+
 def _ulp(q_double: float) -> float:
     return math.ulp(q_double) if q_double != 0 else 2.0**-1074
 
 
+def check_kernel_name(name: str, kernel: Any, target: str, what: str = "kernel name") -> str:
+    """``name`` if it can name the kernel's code on ``target``: an identifier (:func:`check_identifier`) that
+    is none of the kernel's variables nor a prefix ``NAME_`` of one (the code defines ``NAME_point``,
+    ``NAME_piece_...``, ``NAME_slice``, ...), and for numpy not a module of Python's standard library (the
+    kernel is the module ``NAME.py``). InputError otherwise."""
+    check_identifier(name, what)
+    for x in kernel.inputs:
+        if x == name or x.startswith(f"{name}_"):
+            raise InputError(
+                f"{what} {name!r} collides with the kernel's variable {x!r} (the code defines {name}, "
+                f"{name}_point, {name}_piece_...); choose another name"
+            )
+    if target == "numpy" and name in sys.stdlib_module_names:
+        raise InputError(
+            f"{what} {name!r} is a module of the Python standard library, which the generated {name}.py would "
+            "shadow; choose another name"
+        )
+    return name
+
+
 def compiled(kernel: Any, target: str, name: str, files: dict[str, str] | None = None, flags=None):
     """(evaluator, toolchain description, flags) of the kernel on ``target``; evaluator is None (with the
-    reason in place of the description) when the target's compiler is missing."""
+    reason in place of the description) when the target's compiler is missing. The name and the flags are
+    checked first (InputError)."""
     from symgeom.codegen import toolchain
     from symgeom.codegen.backends import backend
 
     be = backend(target)
+    check_kernel_name(name, kernel, target)
+    fl = check_flags(be.default_flags if flags is None else flags, be.toolchain_kind)
     files = files or be.render(kernel, name)
-    fl = list(be.default_flags if flags is None else flags)
     if be.toolchain_kind is None:
         return be.build(None, files, name, fl, len(kernel.inputs)), "python (numpy)", fl
     tool = toolchain.find(be.toolchain_kind)
@@ -150,6 +194,9 @@ def verify(
     keep_errors: bool = False,
 ) -> VerificationReport:
     """Compile, run and check the kernel (see the module docstring)."""
+    points = check_int(points, "points", 1, MAX_POINTS)
+    time_points = check_int(time_points, "time_points", 0, MAX_TIME_POINTS)
+    seed = check_int(seed, "seed", 0, MAX_SEED)
     fn, tool_desc, fl = compiled(kernel, target, name, files, flags)
     if fn is None:
         return VerificationReport(target, "skipped", reason=tool_desc, flags=fl)
@@ -308,4 +355,14 @@ def _compare(kernel: Any, samples, out: np.ndarray) -> VerificationReport:
     return rep
 
 
-__all__ = ["VerificationReport", "compiled", "time_kernel", "verify"]
+__all__ = [
+    "MAX_POINTS",
+    "MAX_SEED",
+    "MAX_TIME_POINTS",
+    "VerificationReport",
+    "check_int",
+    "check_kernel_name",
+    "compiled",
+    "time_kernel",
+    "verify",
+]

@@ -3,11 +3,8 @@ of ``symgeom blend`` output are ignored) or an expression object (:mod:`symgeom.
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 from typing import Any
-
-from symgeom.errors import InputError
 
 
 def from_json_data(d: Any) -> Any:
@@ -20,17 +17,11 @@ def from_json_data(d: Any) -> Any:
 
 
 def load_input(path: str | Path) -> Any:
-    """The object described by the JSON file at ``path``."""
-    p = Path(path)
-    try:
-        text = p.read_text()
-    except OSError as err:
-        raise InputError(f"cannot read {path}: {err.strerror}") from None
-    try:
-        d = json.loads(text)
-    except json.JSONDecodeError as err:
-        raise InputError(f"{path} is not valid JSON: {err}") from None
-    return from_json_data(d)
+    """The object described by the JSON file at ``path`` (read bounded and strict by
+    :func:`symgeom.exact.jsondata.read_json`)."""
+    from symgeom.exact.jsondata import read_json
+
+    return from_json_data(read_json(path))
 
 
 __all__ = ["from_json_data", "load_input"]

@@ -5,12 +5,25 @@ outputs, domain, pieces), the strategy and why (the candidates with their costs 
 counts, the proof that the program equals the exact object, the promised error bound with its model and
 derivation, and the verification: compiler, flags, test points, measured errors (absolute, relative, ulps),
 error / bound ratios, and the timing.
+
+:meth:`GeneratedKernel.write` writes a folder atomically: the files go into a fresh temporary folder next to
+the destination, which is renamed into place only when every file is written (an existing destination, which
+must be empty or an earlier output of ``symgeom codegen``, is moved aside first and removed afterwards). An
+error or an interrupt leaves the destination as it was and no temporary folder behind.
 """
 
 from __future__ import annotations
 
+import contextlib
 import json
 import math
+import os
+import secrets
+import shutil
+import signal
+import stat
+import threading
+from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -19,7 +32,7 @@ from flint import fmpq
 
 from symgeom.codegen.backends import backend
 from symgeom.codegen.expression import check_identifier
-from symgeom.codegen.harness import VerificationReport, verify
+from symgeom.codegen.harness import VerificationReport, check_kernel_name, verify
 from symgeom.codegen.kernel import Kernel, build_kernel
 from symgeom.errors import InputError
 
@@ -90,21 +103,151 @@ class GeneratedKernel:
         return d
 
     def write(self, directory: str | Path) -> list[Path]:
-        """Write the source files and ``report.json`` into ``directory`` (created if needed)."""
+        """Write the source files and ``report.json`` into the folder ``directory``, atomically (see the module
+        docstring); its parents are created if needed. Returns the paths written."""
+        texts = dict(self.files)
+        texts["report.json"] = json.dumps(self.report(), indent=2) + "\n"
+        write_folder(directory, texts)
         out = Path(directory)
+        return [out / f for f in sorted(self.files)] + [out / "report.json"]
+
+
+def shown_path(p: str | Path) -> str:
+    """A path as text for a one-line message (escaped when it holds line breaks or other control characters)."""
+    t = str(p)
+    return t if t.isprintable() else ascii(t)
+
+
+def check_output_folder(directory: str | Path) -> Path:
+    """The resolved path of ``directory`` if :func:`write_folder` may write it: not the file system root, not a
+    file, not holding the current folder, and new, empty or an earlier output of ``symgeom codegen`` (a
+    ``report.json`` of this format), so that replacing it loses nothing else. InputError otherwise."""
+    what = f"the output folder {shown_path(directory)}"
+    try:
+        target = Path(directory).resolve()
+    except (OSError, RuntimeError) as err:  # RuntimeError: a loop of symbolic links
+        raise InputError(f"{what} cannot be resolved: {err}") from None
+    if target.parent == target:
+        raise InputError(f"{what} is the root of the file system; choose a new folder")
+    with contextlib.suppress(OSError):
+        cwd = Path.cwd().resolve()
+        if cwd == target or target in cwd.parents:
+            raise InputError(f"{what} holds the current folder, which it would replace; choose a new folder")
+    if os.path.lexists(target):
+        if not target.is_dir():
+            raise InputError(f"{what} exists and is not a folder; choose a new folder")
         try:
-            out.mkdir(parents=True, exist_ok=True)
+            with os.scandir(target) as it:
+                empty = next(it, None) is None
         except OSError as err:
-            raise InputError(f"cannot create {directory}: {err.strerror}") from None
-        paths = []
-        for fname, text in sorted(self.files.items()):
-            p = out / fname
-            p.write_text(text)
-            paths.append(p)
-        p = out / "report.json"
-        p.write_text(json.dumps(self.report(), indent=2) + "\n")
-        paths.append(p)
-        return paths
+            raise InputError(f"cannot read {what}: {err.strerror}") from None
+        if not empty and not _is_earlier_output(target):
+            raise InputError(
+                f"{what} exists and is not an output of symgeom codegen (no report.json), so it is not replaced; "
+                "choose a new or empty folder"
+            )
+    return target
+
+
+def _is_earlier_output(folder: Path) -> bool:
+    try:
+        d = json.loads((folder / "report.json").read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return False
+    return isinstance(d, dict) and d.get("format") == FORMAT
+
+
+def write_folder(directory: str | Path, texts: dict[str, str]) -> Path:
+    """Create the folder ``directory`` holding the files ``texts`` ({plain file name: text}, UTF-8), atomically:
+    the files are written into a fresh temporary folder in the same parent, which is then renamed to
+    ``directory``; an existing ``directory`` (see :func:`check_output_folder`) is renamed aside first and removed
+    once the new one is in place. On any error or interrupt the destination is left as it was (put back if it
+    was moved) and the temporary folders are removed. Returns the resolved destination."""
+    for name in texts:
+        if not name or Path(name).name != name or name in (".", "..") or not name.isprintable():
+            raise InputError(f"internal: {name!r} is not a plain file name")
+    target = check_output_folder(directory)
+    parent = target.parent
+    try:
+        parent.mkdir(parents=True, exist_ok=True)
+    except OSError as err:
+        raise InputError(f"cannot create {shown_path(parent)}: {err.strerror}") from None
+    new = _fresh_folder(parent, target.name, "new")
+    try:
+        try:
+            if target.is_dir():
+                os.chmod(new, stat.S_IMODE(target.stat().st_mode))
+            for name, text in texts.items():
+                (new / name).write_text(text, encoding="utf-8")
+        except OSError as err:
+            raise InputError(f"cannot write {shown_path(directory)}: {err.strerror or err}") from None
+        with _interrupts_deferred():
+            _install(new, target)
+    finally:
+        if new.exists():
+            shutil.rmtree(new, ignore_errors=True)
+    return target
+
+
+def _fresh_folder(parent: Path, name: str, tag: str) -> Path:
+    """A new empty folder ``.NAME.symgeom-TAG-XXXXXXXX`` in ``parent`` (created with the process's umask)."""
+    for _ in range(64):
+        p = parent / f".{name[:96]}.symgeom-{tag}-{secrets.token_hex(4)}"
+        try:
+            os.mkdir(p)
+        except FileExistsError:
+            continue
+        except OSError as err:
+            raise InputError(f"cannot create a folder in {shown_path(parent)}: {err.strerror}") from None
+        return p
+    raise InputError(f"cannot create a temporary folder in {shown_path(parent)}")
+
+
+def _install(new: Path, target: Path) -> None:
+    """Rename ``new`` to ``target``, replacing an existing ``target`` (moved aside, then removed)."""
+    if not os.path.lexists(target):
+        try:
+            os.rename(new, target)
+        except OSError as err:
+            raise InputError(f"cannot create {shown_path(target)}: {err.strerror}") from None
+        return
+    holder = _fresh_folder(target.parent, target.name, "old")
+    previous = holder / "previous"
+    try:
+        os.rename(target, previous)
+        os.rename(new, target)
+    except BaseException as err:
+        if os.path.lexists(previous) and not os.path.lexists(target):
+            os.rename(previous, target)
+        shutil.rmtree(holder, ignore_errors=True)
+        if isinstance(err, OSError):
+            raise InputError(f"cannot replace {shown_path(target)}: {err.strerror}") from None
+        raise
+    shutil.rmtree(holder, ignore_errors=True)
+
+
+@contextlib.contextmanager
+def _interrupts_deferred() -> Iterator[None]:
+    """Hold back SIGINT (KeyboardInterrupt) until the block is done, when running in the main thread: the
+    renames that replace a folder are not cut in half."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    caught: list[int] = []
+    try:
+        old = signal.signal(signal.SIGINT, lambda signum, frame: caught.append(signum))
+    except (ValueError, OSError):  # no signal handling here (e.g. an embedded interpreter)
+        yield
+        return
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, old)
+    if caught:  # deliver it now, as the previous handler would have
+        if callable(old):
+            old(signal.SIGINT, None)
+        elif old == signal.SIG_DFL:
+            os.kill(os.getpid(), signal.SIGINT)
 
 
 def generate(
@@ -127,6 +270,7 @@ def generate(
     check_identifier(name, "kernel name")
     be = backend(target)
     kernel = build_kernel(obj, quantity, strategy, tolerance=tolerance)
+    check_kernel_name(name, kernel, target)
     files = be.render(kernel, name)
     rep = None
     if check:
@@ -144,4 +288,14 @@ def generate(
     return GeneratedKernel(kernel, target, name, files, rep)
 
 
-__all__ = ["DERIVATION", "FORMAT", "MODEL", "GeneratedKernel", "float_up", "generate"]
+__all__ = [
+    "DERIVATION",
+    "FORMAT",
+    "MODEL",
+    "GeneratedKernel",
+    "check_output_folder",
+    "float_up",
+    "generate",
+    "shown_path",
+    "write_folder",
+]

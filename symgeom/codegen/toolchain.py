@@ -9,6 +9,9 @@ A missing compiler is not an error of the kernel: :func:`find` returns None and 
 verification as skipped, with the reason. A compiler that rejects a generated source is an error
 (:class:`~symgeom.errors.VerificationError` with the compiler's first message). Loading uses ctypes (cffi is
 not required). Libraries are built in one temporary directory per process, removed at exit.
+
+Only the first word of ``$CC``, ``$NVCC`` and ``$RUSTC`` is used (the compiler, never flags), and the flags of
+every build pass :func:`symgeom.codegen.flags.check_flags` (a whitelist) before they reach the compiler's argv.
 """
 
 from __future__ import annotations
@@ -25,6 +28,7 @@ from pathlib import Path
 
 import numpy as np
 
+from symgeom.codegen.flags import check_flags
 from symgeom.errors import VerificationError
 
 
@@ -67,8 +71,9 @@ def find(kind: str) -> Toolchain | None:
         return _FOUND[kind]
     env, names, extra = _CANDIDATES[kind]
     paths = []
-    if os.environ.get(env):
-        paths.append(os.environ[env].split()[0])
+    words = os.environ.get(env, "").split()
+    if words:  # the compiler only: flags in the variable are not passed
+        paths.append(words[0])
     paths += [p for p in (shutil.which(n) for n in names) if p]
     paths += [p for p in extra if os.path.exists(p)]
     result = None
@@ -100,7 +105,14 @@ _LIBS: dict[str, ctypes.CDLL] = {}
 
 def build_shared(tool: Toolchain, files: dict[str, str], source: str, flags: list[str]) -> ctypes.CDLL:
     """Write ``files`` to a fresh directory, compile ``source`` (one of them) into a shared library with
-    ``flags`` and load it (cached by content and flags)."""
+    ``flags`` and load it (cached by content and flags). ``flags`` must pass the whitelist of
+    :mod:`symgeom.codegen.flags` (InputError otherwise); ``files`` are plain file names."""
+    flags = check_flags(flags, tool.kind)
+    for k in files:
+        if Path(k).name != k or k in (".", "..") or k.startswith("-"):
+            raise VerificationError(f"internal: {k!r} is not a plain file name")
+    if Path(source).name != source or source not in files:
+        raise VerificationError(f"internal: the source {source!r} is not one of the files")
     h = hashlib.sha256()
     h.update(tool.path.encode())
     for k in sorted(files):

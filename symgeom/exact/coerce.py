@@ -26,7 +26,7 @@ _HOW = (
     "symgeom.exact.from_float(x)"
 )
 
-_RATIONAL_STRING = re.compile(r"^\s*([+-]?\d+)\s*(?:/\s*(\d+))?\s*$")
+_RATIONAL_STRING = re.compile(r"[ \t]*([+-]?[0-9]{1,300})[ \t]*(?:/[ \t]*([0-9]{1,300}))?[ \t]*", re.ASCII)
 
 
 def is_float_like(x: Any) -> bool:
@@ -98,20 +98,21 @@ def to_rational(x: Any, what: str = "value") -> fmpq:
 
 
 def _rational_from_string(s: str, what: str) -> fmpq:
-    m = _RATIONAL_STRING.match(s)
+    """A rational number written as text: ``p/q`` directly, anything else (``0.35``, ``1e-3``, ``(1 + 2)/3``)
+    through the input grammar (:mod:`symgeom.exact.grammar`, bounded and never executed)."""
+    m = _RATIONAL_STRING.fullmatch(s)
     if m:
         p = int(m.group(1))
         q = int(m.group(2)) if m.group(2) is not None else 1
         if q == 0:
             raise InputError(f"{what} {s!r} has a zero denominator")
         return fmpq(p, q)
-    try:
-        f = Fraction(s.strip())  # exact decimals: "0.35", "1e-3", "-2.5"
-    except (ValueError, ZeroDivisionError):
-        raise InputError(
-            f"{what} {s!r} is not an exact rational number (expected forms like '7/20', '-3', '0.35')"
-        ) from None
-    return fmpq(f.numerator, f.denominator)
+    from symgeom.exact.grammar import parse_expression
+
+    e = parse_expression(s, variables=(), constants=(), functions=(), what=str(what))
+    if not e.is_Rational:
+        raise InputError(f"{what} {s!r} is not an exact rational number (expected forms like '7/20', '-3', '0.35')")
+    return fmpq(int(e.p), int(e.q))
 
 
 def from_float(x: float) -> fmpq:

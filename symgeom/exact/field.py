@@ -37,9 +37,11 @@ from flint import ctx as flint_ctx
 
 from symgeom.errors import ExactnessError, FieldError, InputError, NotRationalError
 from symgeom.exact.coerce import is_float_like, refuse_float, to_rational
+from symgeom.exact.grammar import as_sympy, parse_expression
 
 _IDENT = re.compile(r"^[A-Za-z][A-Za-z0-9_]*$")
 _MAX_FACTOR_DIGITS = 60
+_PLAIN_RATIONAL = re.compile(r"[ \t]*[+-]?[0-9]{1,300}[ \t]*(?:/[ \t]*[0-9]{1,300})?[ \t]*", re.ASCII)
 
 Scalar = Union[fmpq, "FieldElement"]
 
@@ -936,14 +938,14 @@ def _gcd(a: int, b: int) -> int:
 # --------------------------------------------------------------------------------------------------------
 
 
-def exact(x: Any, field: Field | None = None) -> Scalar:
+def exact(x: Any, field: Field | None = None, what: str = "value") -> Scalar:
     """Convert ``x`` to an exact scalar: an ``fmpq`` for rationals, otherwise a :class:`FieldElement` of the
     smallest field that holds it (or of ``field``).
 
     Accepts everything :func:`~symgeom.exact.coerce.to_rational` accepts, :class:`FieldElement`, sympy
     expressions built from rationals, symbols (parameters), ``I`` and square roots, and strings that
-    ``sympy`` parses to such expressions (``"(5 + 2*sqrt(2))/3"``, ``"a/(1 + a**2)"``). Decimal literals in
-    strings are read as exact decimals. Floats are refused.
+    the input grammar reads as such expressions (``"(5 + 2*sqrt(2))/3"``, ``"a/(1 + a**2)"``; see
+    :mod:`symgeom.exact.grammar`). Decimal literals in strings are read as exact decimals. Floats are refused.
     """
     if field is not None:
         return field(x)
@@ -954,11 +956,10 @@ def exact(x: Any, field: Field | None = None) -> Scalar:
     if isinstance(x, (int, fmpz, Fraction)) and not isinstance(x, bool):
         return to_rational(x)
     if isinstance(x, str):
-        try:
-            return to_rational(x)
-        except (InputError, ExactnessError):
-            pass
-        return from_sympy(parse_expression(x))
+        m = _PLAIN_RATIONAL.fullmatch(x)
+        if m:
+            return to_rational(x, what)
+        return from_sympy(parse_expression(x, what=what))
     refuse_float(x)
     mod = type(x).__module__
     if mod.startswith("sympy"):
@@ -966,27 +967,12 @@ def exact(x: Any, field: Field | None = None) -> Scalar:
     return to_rational(x)
 
 
-def parse_expression(s: str):
-    """Parse a string to a sympy expression, reading decimal literals as exact rationals."""
-    import sympy
-    from sympy.parsing.sympy_parser import parse_expr, rationalize, standard_transformations
-
-    if not isinstance(s, str):
-        raise InputError(f"expected a string, got {s!r}")
-    try:
-        e = parse_expr(s, transformations=(*standard_transformations, rationalize), evaluate=True)
-    except Exception as err:  # sympy raises many kinds of errors for bad syntax
-        raise InputError(f"cannot parse {s!r} as an exact expression: {err}") from None
-    if not isinstance(e, sympy.Basic):
-        raise InputError(f"{s!r} is not an expression")
-    return e
-
-
 def from_sympy(e: Any, field: Field | None = None) -> Scalar:
-    """Convert a sympy expression (rationals, symbols, I, square roots, + - * / and integer powers)."""
+    """Convert a sympy expression (rationals, symbols, I, square roots, + - * / and integer powers); a string
+    is read by :func:`symgeom.exact.grammar.parse_expression` (never by sympy's parser)."""
     import sympy
 
-    e = sympy.sympify(e)
+    e = as_sympy(e)
     if e.has(sympy.Float):
         raise ExactnessError(f"{e} contains a floating point number; write it as an exact rational")
     v = _walk(e)

@@ -82,9 +82,9 @@ class GaussianPolynomial:
         """From a sympy expression (or string) polynomial in ``var`` with Gaussian rational coefficients."""
         import sympy
 
-        from symgeom.exact.field import parse_expression
+        from symgeom.exact.grammar import as_sympy
 
-        e = parse_expression(expr) if isinstance(expr, str) else sympy.sympify(expr)
+        e = as_sympy(expr, "polynomial")
         t = sympy.Symbol(var)
         if e.free_symbols - {t}:
             raise InputError(f"{e} has symbols other than {var}")

@@ -12,7 +12,8 @@ The limits are deliberately generous for CAGD work (degrees in the thousands) an
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
+from contextlib import contextmanager
 from dataclasses import dataclass
 
 from symgeom.errors import InputError, ResourceLimitError
@@ -32,19 +33,92 @@ class Limits:
     """Largest degree of a Bezier object in one direction (its binomial-scaled coefficients grow like
     binom(n, n/2), so degree 10^5 would need gigabytes)."""
 
+    # -- user input (read by symgeom.exact.grammar and symgeom.exact.jsondata before any work) --------------
+    max_text_length: int = 100_000
+    """Longest expression text, in characters."""
+    max_literal_digits: int = 2_000
+    """Most significant digits of one number literal (every exact double needs at most 767)."""
+    max_decimal_exponent: int = 2_000
+    """Largest |N| of a decimal exponent ``1e-N`` (the smallest double is about 4.9e-324)."""
+    max_input_power: int = 10_000
+    """Largest |n| of a power ``x**n`` written in the input."""
+    max_input_degree: int = 1_000
+    """Largest degree (a bound from the parse) of an expression read from the input."""
+    max_input_bits: int = 200_000
+    """Largest size, in bits, of the numbers an expression read from the input can produce."""
+    max_input_terms: int = 1_000_000
+    """Most terms (a bound from the parse) of an expression read from the input, once expanded."""
+    max_radicand_bits: int = 200
+    """Largest numeric radicand of ``sqrt`` (square roots of numbers are factored into primes)."""
+    max_nesting: int = 100
+    """Deepest nesting of parentheses, signs, powers and function calls in an expression."""
+    max_json_bytes: int = 64 * 2**20
+    """Largest JSON input file, in bytes."""
+    max_json_depth: int = 64
+    """Deepest nesting of JSON arrays and objects."""
+    max_json_values: int = 2_000_000
+    """Most values (numbers, strings, arrays, objects) in one JSON input."""
+
 
 LIMITS = Limits()
 
 
+MAX_LIMIT = 10**12
+"""No limit can be raised beyond this (a safety net against typing an extra zero or ten)."""
+
+
 def set_limits(**kwargs: int) -> Limits:
-    """Change the limits (``max_degree``, ``max_dense_terms``, ``max_exponent``); returns the new limits."""
+    """Change the limits (any field of :class:`Limits`); returns the limits in force.
+
+    >>> set_limits(max_input_degree=2000).max_input_degree
+    2000
+    >>> set_limits(max_input_degree=1000).max_input_degree
+    1000
+    """
     for k, v in kwargs.items():
         if not hasattr(LIMITS, k):
             raise InputError(f"unknown limit {k!r}; known: {', '.join(vars(LIMITS))}")
-        if not isinstance(v, int) or v <= 0:
-            raise InputError(f"limit {k} must be a positive int, got {v!r}")
+        if not isinstance(v, int) or isinstance(v, bool) or not 0 < v <= MAX_LIMIT:
+            raise InputError(f"limit {k} must be a whole number from 1 to {MAX_LIMIT}, got {v!r}")
+    for k, v in kwargs.items():
         setattr(LIMITS, k, v)
     return LIMITS
+
+
+@contextmanager
+def limits(**kwargs: int) -> Iterator[Limits]:
+    """Change limits inside a ``with`` block only.
+
+    >>> with limits(max_input_power=20):
+    ...     LIMITS.max_input_power
+    20
+    """
+    old = {k: getattr(LIMITS, k) for k in kwargs if hasattr(LIMITS, k)}
+    set_limits(**kwargs)
+    try:
+        yield LIMITS
+    finally:
+        for k, v in old.items():
+            setattr(LIMITS, k, v)
+
+
+def parse_limit_assignments(items: Sequence[str], what: str = "--limit") -> dict[str, int]:
+    """``["max_input_degree=2000", ...]`` (also comma-separated) as a dict of limits, checked.
+
+    >>> parse_limit_assignments(["max_nesting=200,max_input_power=50"])
+    {'max_nesting': 200, 'max_input_power': 50}
+    """
+    out: dict[str, int] = {}
+    for item in items:
+        for part in item.split(","):
+            name, eq, value = part.strip().partition("=")
+            name, value = name.strip(), value.strip()
+            if not eq or not hasattr(LIMITS, name):
+                raise InputError(f"{what}: expected NAME=N with NAME one of {', '.join(vars(LIMITS))}; got {part!r}")
+            if not (value.isascii() and value.isdigit()) or len(value) > 13 or not 0 < int(value) <= MAX_LIMIT:
+                raise InputError(f"{what}: {name} must be a whole number from 1 to {MAX_LIMIT}, got {value!r}")
+            out[name] = int(value)
+    return out
 
 
 def check_degrees(degrees: Sequence[int], what: str = "result") -> None:
@@ -135,6 +209,7 @@ def checked_compose(p, images: Sequence, ctx, what: str = "composition"):
 
 __all__ = [
     "LIMITS",
+    "MAX_LIMIT",
     "Limits",
     "check_bezier_degrees",
     "check_degrees",
@@ -142,6 +217,8 @@ __all__ = [
     "checked_compose",
     "checked_mul",
     "checked_pow",
+    "limits",
     "mpoly_degrees",
+    "parse_limit_assignments",
     "set_limits",
 ]

@@ -314,6 +314,10 @@ def ruled_blend(K1: Cone, K2: Cone, arc1: tuple | None = None, arc2: tuple | Non
 
     ``arc1``/``arc2``: (start, end[, through]) points of the circles (default: the circles' own parameters 0..1).
     The blend touches K1 along v = 0 and K2 along v = 1 (u runs along the arcs)."""
+    if K1.same_surface(K2):
+        raise DegenerateConfigurationError(
+            "the two cones are the same oriented cone (one line of R^{3,1}): there is nothing to blend"
+        )
     c1, c2 = dual_circle(K1), dual_circle(K2)
     A1 = arc(c1, *arc1) if arc1 else _default_arc(c1)
     A2 = arc(c2, *arc2) if arc2 else _default_arc(c2)

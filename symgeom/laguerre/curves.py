@@ -201,13 +201,37 @@ class SphereCurve:
     def radius(self):
         return self.f[3]
 
+    @cached_property
+    def _denominators(self) -> list:
+        """The denominators of s(t) and r(t) as polynomials in t (their roots are the poles)."""
+        from symgeom.laguerre.regularity import denominator
+
+        return [denominator(x, self.var) for x in self.f]
+
+    def check_finite_at(self, t: Any) -> None:
+        """Refuse a parameter value where the spine s(t) or the radius r(t) has a pole (a root of a
+        denominator): the sphere f(t), and every invariant of sec. 3.3-3.4 there, is undefined."""
+        tt = exact(t)
+        if isinstance(tt, FieldElement):
+            return  # symbolic or irrational parameter: evaluation decides
+        names = ("x(t)", "y(t)", "z(t)", "r(t)")
+        for k, (x, den) in enumerate(zip(self.f, self._denominators)):
+            if den.degree() > 0 and den(tt) == 0:
+                what = "the radius function" if k == 3 else "the spine"
+                raise DegenerateConfigurationError(
+                    f"{what} has a pole at {self.var} = {tt} ({names[k].replace('t', self.var)} = {x} is undefined "
+                    f"there): choose a parameter value where s({self.var}) and r({self.var}) are finite"
+                )
+
     def at(self, t: Any) -> list:
         """f(t), exactly."""
         tt = exact(t)
+        self.check_finite_at(tt)
         return [_value(x, self.var, tt) for x in self.f]
 
     def _at(self, xs, t):
         tt = exact(t)
+        self.check_finite_at(tt)
         return [_value(x, self.var, tt) for x in xs]
 
     # -- Minkowski quantities --------------------------------------------------------------------------
@@ -217,7 +241,9 @@ class SphereCurve:
         return shrink(minkowski_product(self.d1, self.d1))
 
     def speed_squared_at(self, t: Any):
-        return _value(self.speed_squared, self.var, exact(t))
+        tt = exact(t)
+        self.check_finite_at(tt)
+        return _value(self.speed_squared, self.var, tt)
 
     def tangent_type(self, t: Any) -> str:
         """Causal character of f'(t) (sec. 1.1.2; the curve must be space-like for a real envelope)."""
@@ -366,7 +392,9 @@ class SphereCurve:
 
     def value(self, name: str, t: Any):
         """The exact value of the rational invariant ``name`` (an attribute of this class) at ``t``."""
-        return _value(getattr(self, name), self.var, exact(t))
+        tt = exact(t)
+        self.check_finite_at(tt)
+        return _value(getattr(self, name), self.var, tt)
 
     def lambda1_squared_at(self, t: Any):
         return self.value("lambda1_squared", t)
@@ -378,6 +406,7 @@ class SphereCurve:
         """The Euclidean Frenet frame (t, n, b) of the spine at ``t`` ((3.13), (3.15)), exactly (in Q(square
         roots)), with nu, kappa, and nu^2, kappa^2, tau."""
         tt = exact(t)
+        self.check_finite_at(tt)
         d1 = self._at(self.d1[:3], tt)
         d2 = self._at(self.d2[:3], tt)
         v2 = _dot(d1, d1)

@@ -60,6 +60,57 @@ def derivative(x: Any, var: str):
 _d = derivative
 
 
+def denominator(x: Any, var: str = "t") -> fmpq_poly:
+    """The denominator of an exact rational function of ``var`` (in lowest terms) as an fmpq_poly in ``var``: its
+    real roots are exactly the poles of x. Constants (and elements free of ``var``) have denominator 1; a
+    denominator that depends on other parameters raises FieldError."""
+    if not isinstance(x, FieldElement) or x.den.is_constant():
+        return fmpq_poly([1])
+    F = x.field
+    idx = F.nrad + F.params.index(var) if var in F.params else None
+    coeffs: dict[int, fmpq] = {}
+    for mono, c in zip(x.den.monoms(), x.den.coeffs()):
+        if any(int(e) for k, e in enumerate(mono) if k != idx):
+            raise FieldError(f"the denominator of {x} depends on parameters other than {var}")
+        k = int(mono[idx]) if idx is not None else 0
+        coeffs[k] = coeffs.get(k, fmpq(0)) + c
+    n = max(coeffs)
+    return fmpq_poly([coeffs.get(k, fmpq(0)) for k in range(n + 1)])
+
+
+def has_pole_at(x: Any, var: str, t: Any) -> bool:
+    """Exactly: is the rational function x of ``var`` undefined at the rational value t (a root of its
+    denominator)?"""
+    return denominator(x, var)(exact(t)) == 0
+
+
+def describe_root(root: Any, var: str = "t") -> str:
+    """'t = 1/2' for an exact root, 't ~ 0.41421 (in (2/5, 1/2))' for an isolated irrational one (a
+    :class:`symgeom.bezier.zeros.Root`)."""
+    if root.is_exact:
+        return f"{var} = {root.lo}"
+    return f"{var} ~ {float((root.lo + root.hi) / 2):.6g} (in ({root.lo}, {root.hi}))"
+
+
+def poles_in(xs: Sequence[Any], var: str, lo: Any, hi: Any) -> list:
+    """The poles in the closed interval [lo, hi] (rational end points) of the exact rational functions ``xs`` of
+    ``var``: the real roots there of their denominators, as sorted :class:`symgeom.bezier.zeros.Root` objects
+    (exact rationals or isolating intervals), exactly."""
+    from symgeom.bezier.zeros import isolate_roots
+
+    a, b = exact(lo), exact(hi)
+    if isinstance(a, FieldElement) or isinstance(b, FieldElement):
+        raise InputError(f"a parameter interval needs rational end points, got [{a}, {b}]")
+    den = fmpq_poly([1])
+    for x in xs:
+        d = denominator(x, var)
+        if d.degree() > 0:
+            den = den * d
+    if den.degree() <= 0:
+        return []
+    return isolate_roots(den, min(a, b), max(a, b))
+
+
 def curvature_squared(spine: Sequence[Any], var: str = "t"):
     """kappa^2 = |s' x s''|^2 / |s'|^6 of a rational space curve given by exact rational functions of ``var``."""
     s = [exact(x) for x in spine]
@@ -177,9 +228,13 @@ __all__ = [
     "canal_radius_is_regular",
     "canal_regularity_function",
     "curvature_squared",
+    "denominator",
     "derivative",
+    "describe_root",
+    "has_pole_at",
     "minimal_radius_of_curvature_estimate",
     "pipe_radius_is_regular",
+    "poles_in",
     "printed_condition_3_45_at",
     "rational_positive_on",
 ]

@@ -177,7 +177,13 @@ class SphereSurface(NaturalQuadric):
         return tuple(shrink((c - q) / self.sphere.radius) for c, q in zip(self.sphere.center, p))
 
     def offset(self, d: Any) -> SphereSurface:
-        return SphereSurface(self.sphere.offset(d))
+        s = self.sphere.offset(d)
+        if s.radius == 0:
+            raise DegenerateConfigurationError(
+                f"the {d}-offset of the sphere of radius {self.sphere.radius} is its centre, a point: the radius {d} "
+                "equals the sphere's, so the ball fills the sphere (choose a smaller radius)"
+            )
+        return SphereSurface(s)
 
     def transform(self, matrix, translation) -> SphereSurface:
         m = _check_rotation(matrix)
@@ -201,6 +207,16 @@ class Cone(NaturalQuadric):
         self.p0 = as_sphere(p0)
         self.p1 = as_sphere(p1)
         d = self.p1 - self.p0
+        if all(x == 0 for x in d):
+            raise DegenerateConfigurationError(
+                f"the two spheres of the cone coincide ({self.p0}): they span no line of R^{{3,1}}; a cone needs "
+                "two distinct inscribed spheres (Dahl 2014, eq. (2.3))"
+            )
+        if self.p0.radius == 0 and self.p1.radius == 0:
+            raise DegenerateConfigurationError(
+                f"both spheres of the cone have radius 0 ({self.p0}, {self.p1}): a cone needs at least one sphere "
+                "of nonzero radius; two points give a line (a radius-0 sphere alone is the cone's vertex)"
+            )
         self.direction = d
         self.norm2 = shrink(minkowski_norm_squared(d))
         s = _sign_or_none(self.norm2)
@@ -277,7 +293,13 @@ class Cone(NaturalQuadric):
         return tuple(shrink((c - x) / s.radius) for c, x in zip(s.center, q.center))
 
     def offset(self, d: Any) -> Cone:
-        return Cone(self.p0.offset(d), self.p1.offset(d))
+        q0, q1 = self.p0.offset(d), self.p1.offset(d)
+        if q0.radius == 0 and q1.radius == 0:
+            raise DegenerateConfigurationError(
+                f"the {d}-offset of the cylinder of radius {self.p0.radius} is its axis, a line: the radius {d} "
+                "equals the cylinder's, so the ball fills the cylinder (choose a smaller radius)"
+            )
+        return Cone(q0, q1)
 
     def transform(self, matrix, translation) -> Cone:
         m = _check_rotation(matrix)
@@ -309,32 +331,41 @@ class Cone(NaturalQuadric):
         return f"Cone({self.p0}, {self.p1})"
 
 
-def quadric_from_json(d: Any) -> NaturalQuadric:
+def quadric_from_json(d: Any, where: str = "") -> NaturalQuadric:
     """Parse ``{"type": "plane", "normal": [...], "offset": h}``, ``{"type": "sphere", "sphere": [x, y, z, r]}``
-    or ``{"type": "cone" | "cylinder", "spheres": [[x, y, z, r], [x, y, z, r]]}`` (exact strings)."""
+    or ``{"type": "cone" | "cylinder", "spheres": [[x, y, z, r], [x, y, z, r]]}`` (exact numbers; ``where`` is
+    the JSON Pointer of ``d``, for messages)."""
+    from symgeom.exact.jsondata import child
     from symgeom.io import number_from_json
 
+    def numbers(v: Any, n: int, at: str) -> list:
+        if not isinstance(v, list) or len(v) != n:
+            raise InputError(f"{at}: expected a list of {n} numbers")
+        return [number_from_json(x, child(at, i)) for i, x in enumerate(v)]
+
+    def vector(key: str, n: int) -> list:
+        return numbers(d[key], n, child(where, key))
+
     if not isinstance(d, dict) or "type" not in d:
-        raise InputError("a surface is an object with a 'type'")
+        raise InputError(f"{where or '/'}: a surface is an object with a 'type'")
     t = d["type"]
     try:
         if t == "plane":
-            return OrientedPlane(
-                [number_from_json(x, "normal") for x in d["normal"]], number_from_json(d["offset"], "offset")
-            )
+            return OrientedPlane(vector("normal", 3), number_from_json(d["offset"], child(where, "offset")))
         if t == "sphere":
-            return SphereSurface([number_from_json(x, "sphere") for x in d["sphere"]])
+            return SphereSurface(vector("sphere", 4))
         if t in ("cone", "cylinder"):
             sp = d["spheres"]
+            at = child(where, "spheres")
             if not isinstance(sp, list) or len(sp) != 2:
-                raise InputError("a cone needs 'spheres': two inscribed oriented spheres [x, y, z, r]")
-            c = Cone(*[[number_from_json(x, "spheres") for x in s] for s in sp])
+                raise InputError(f"{at}: a {t} needs two inscribed oriented spheres [x, y, z, r]")
+            c = Cone(*[numbers(s, 4, child(at, i)) for i, s in enumerate(sp)])
             if t == "cylinder" and not c.is_cylinder:
-                raise InputError("the two spheres of a cylinder must have equal radii")
+                raise InputError(f"{at}: the two spheres of a cylinder must have equal radii")
             return c
     except KeyError as err:
-        raise InputError(f"surface of type {t!r} is missing {err}") from None
-    raise InputError(f"unknown surface type {t!r} (plane, sphere, cone, cylinder)")
+        raise InputError(f"{where or '/'}: a surface of type {t!r} needs the key {err}") from None
+    raise InputError(f"{child(where, 'type')}: unknown surface type {t!r:.40} (plane, sphere, cone, cylinder)")
 
 
 __all__ = ["Cone", "NaturalQuadric", "OrientedPlane", "SphereSurface", "quadric_from_json"]

@@ -152,6 +152,41 @@ def mp(dps: int = 30) -> MPContext:
     return MPContext(dps)
 
 
+def real_value(v: Any, what: str) -> float:
+    """A numeric option (tolerance, a start point's coordinate): an int or an exact string such as ``"1e-8"``
+    (read by the input grammar), as a float; ``what`` names the option or JSON Pointer. JSON floats are refused,
+    as everywhere in symgeom's input.
+
+    >>> real_value("1e-8", "/tolerance")
+    1e-08
+    """
+    from symgeom.exact.coerce import to_rational
+
+    if isinstance(v, bool) or not isinstance(v, (int, float, str)):
+        raise InputError(f"{what}: must be a number such as '1e-8', got {v!r:.40}")
+    if isinstance(v, float):
+        from symgeom.errors import ExactnessError
+
+        raise ExactnessError(f'{what}: {v!r} is a JSON float; write numbers as strings such as "1e-8" or "1/2"')
+    q = to_rational(v, what)
+    try:
+        f = float(FLOAT.num(q))
+    except OverflowError:
+        f = float("inf")
+    if f in (float("inf"), float("-inf")):
+        raise InputError(f"{what}: {v!r:.40} is beyond the range of floats")
+    return f
+
+
+MAX_DIGITS = 200
+"""Most decimal digits of an mpmath context (the marcher's cost grows faster than the square of the digits)."""
+
+
+def smallest_tolerance(ctx: Any) -> float:
+    """The smallest distance tolerance a context can meet: 1e-14 in floats, 10**-(dps - 4) in mpmath."""
+    return 1e-14 if not ctx.is_mp() else 10.0 ** -(ctx.dps - 4)
+
+
 def context_for(precision: Any) -> FloatContext | MPContext:
     """``None``/``"float"``/``15`` -> the float context; an int > 15 -> mpmath at that many digits; a context
     is returned unchanged."""
@@ -160,6 +195,8 @@ def context_for(precision: Any) -> FloatContext | MPContext:
     if isinstance(precision, (FloatContext, MPContext)):
         return precision
     if isinstance(precision, int) and not isinstance(precision, bool):
+        if not 1 <= precision <= MAX_DIGITS:
+            raise InputError(f"precision: a number of digits from 1 to {MAX_DIGITS}, got {precision}")
         return FLOAT if precision <= 15 else MPContext(precision)
     raise InputError(f"precision must be 'float' or a number of digits (int), got {precision!r}")
 
@@ -248,6 +285,7 @@ __all__ = [
     "dot",
     "mp",
     "norm",
+    "real_value",
     "scale",
     "solve3",
     "sub",

@@ -137,8 +137,8 @@ def _bisect(A, B, pa, pb, da, db, hint=None, iters: int = 60):
     for _ in range(iters):
         m = (lo + hi) / 2
         params = tuple(a + m * (b - a) for a, b in zip(pa, pb))
-        x, _n = A.evaluate(params, FLOAT)
         try:
+            x, _n = A.evaluate(params, FLOAT)  # an isolated singular point of A (no normal): no edge point here
             hint = B.foot(x, FLOAT, hint)
             d = float(hint.distance)
         except (FootError, ZeroDivisionError):
@@ -150,7 +150,10 @@ def _bisect(A, B, pa, pb, da, db, hint=None, iters: int = 60):
         else:
             hi = m
     params = tuple(a + (lo + hi) / 2 * (b - a) for a, b in zip(pa, pb))
-    return A.evaluate(params, FLOAT)[0]
+    try:
+        return A.evaluate(params, FLOAT)[0]
+    except (FootError, ZeroDivisionError):
+        return None
 
 
 def _polish(pair: Pair, x, tol) -> Assignment | None:

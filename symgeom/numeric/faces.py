@@ -101,18 +101,21 @@ def box_excess(point: tuple, bounds: tuple | None) -> float:
     return e / diag
 
 
-def parse_bounds(b: Any) -> tuple | None:
-    """``[[xmin, ymin, zmin], [xmax, ymax, zmax]]`` (exact strings or numbers) as a pair of float tuples."""
+def parse_bounds(b: Any, where: str = "bounds") -> tuple | None:
+    """``[[xmin, ymin, zmin], [xmax, ymax, zmax]]`` (exact strings or ints) as a pair of float tuples; ``where``
+    names the value in messages (a JSON Pointer)."""
     if b is None:
         return None
-    from symgeom.numeric.context import FLOAT
+    from symgeom.numeric.context import real_value
 
-    if not isinstance(b, (list, tuple)) or len(b) != 2 or any(len(x) != 3 for x in b):
-        raise InputError("bounds must be [[xmin, ymin, zmin], [xmax, ymax, zmax]]")
-    lo = tuple(FLOAT.num(x) for x in b[0])
-    hi = tuple(FLOAT.num(x) for x in b[1])
-    if any(h <= l for l, h in zip(lo, hi)):
-        raise InputError(f"bounds: every minimum must be below its maximum, got {b}")
+    if not isinstance(b, (list, tuple)) or len(b) != 2 or any(not isinstance(x, list) or len(x) != 3 for x in b):
+        raise InputError(f"{where}: must be [[xmin, ymin, zmin], [xmax, ymax, zmax]]")
+    lo = tuple(real_value(x, f"{where}/0/{i}") for i, x in enumerate(b[0]))
+    hi = tuple(real_value(x, f"{where}/1/{i}") for i, x in enumerate(b[1]))
+    if any(not h > lo_ for lo_, h in zip(lo, hi)):
+        raise InputError(f"{where}: every minimum must be below its maximum")
+    if any(abs(x) > 1e12 for x in (*lo, *hi)):
+        raise InputError(f"{where}: coordinates beyond 1e12 (the marcher works in floats)")
     return lo, hi
 
 

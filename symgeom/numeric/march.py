@@ -21,7 +21,7 @@ from symgeom.bezier import BezierSurface
 from symgeom.bspline import BSplineSurface
 from symgeom.errors import InputError, MarchingError
 from symgeom.laguerre.surfaces import NaturalQuadric
-from symgeom.numeric.context import FLOAT, context_for, dist, to_floats, vec
+from symgeom.numeric.context import FLOAT, context_for, dist, smallest_tolerance, to_floats, vec
 from symgeom.numeric.edge import edge_points
 from symgeom.numeric.faces import Face
 from symgeom.numeric.parametric import ParametricFace
@@ -88,15 +88,21 @@ def march(
     opts = options or MarchOptions(tolerance=float(tolerance))
     if options is not None and tolerance != 1e-8:
         opts.tolerance = float(tolerance)
+    ctx = context_for(precision)
+    lo = smallest_tolerance(ctx)
     if angle_tolerance is not None:
-        if not angle_tolerance > 0:
-            raise InputError(f"the angle tolerance must be positive, got {angle_tolerance}")
+        if not lo <= angle_tolerance <= 1:
+            raise InputError(
+                f"the angle tolerance must be from {lo:g} to 1 radian at this precision, got {angle_tolerance:g}"
+            )
         opts.angle_tolerance = float(angle_tolerance)
-    if not opts.tolerance > 0:
-        raise InputError(f"the tolerance must be positive, got {opts.tolerance}")
+    if not lo <= opts.tolerance <= 1:
+        raise InputError(
+            f"the tolerance must be from {lo:g} to 1 at this precision ({ctx.name}), got {opts.tolerance:g}; "
+            "smaller tolerances need more digits (precision)"
+        )
     if components not in ("first", "all"):
         raise InputError("components must be 'first' or 'all'")
-    ctx = context_for(precision)
     pair = Pair(f1, f2, ctx)
     edges = edge_points(pair, opts.edge_grid)
     if start is not None:

@@ -33,6 +33,28 @@ MARGIN = 0.25
 """Newton may leave the domain by this fraction of its size (extension of the end pieces)."""
 
 
+def check_marchable(surface: BezierSurface | BSplineSurface, label: str) -> None:
+    """Refuse, exactly and before any float is computed, a surface the marcher cannot project onto: a single
+    point or a curve (F_u x F_v = 0 identically: no normal anywhere) or a rational surface whose weight vanishes
+    in its domain (a pole: the surface runs off to infinity). Isolated singular points are allowed (the march
+    reports them)."""
+    from symgeom.analysis.properties import SurfaceAnalysis
+
+    if surface.field.params or surface.field.has_imaginary_unit:
+        return  # not a real numeric surface: the evaluator refuses it
+    if isinstance(surface, BezierSurface):
+        patches = [(None, surface)]
+    else:
+        patches = surface.bezier_patches()
+    for dom, S in patches:
+        where = (
+            label
+            if dom is None or len(patches) == 1
+            else f"{label}, knot cell [{dom[0]}, {dom[1]}] x [{dom[2]}, {dom[3]}]"
+        )
+        SurfaceAnalysis(S).check_surface(where)
+
+
 class ParametricFace(Face):
     """A Bezier or B-spline surface (polynomial or rational) with orientation +1 (normal along S_u x S_v)
     or -1; the domain is its parameter rectangle."""
@@ -43,9 +65,10 @@ class ParametricFace(Face):
         if orientation not in (1, -1):
             raise InputError(f"orientation must be 1 (normal S_u x S_v) or -1, got {orientation!r}")
         self.surface = surface
-        self.ev = SurfaceEvaluator(surface)
         self.orientation = orientation
         self.label = label or ("bezier-surface" if isinstance(surface, BezierSurface) else "bspline-surface")
+        check_marchable(surface, self.label)
+        self.ev = SurfaceEvaluator(surface)
         u0, u1, v0, v1 = self.ev.domain
         self.domain = (u0, u1, v0, v1)
         self._nets = None

@@ -123,17 +123,24 @@ class GeneralRadius(RadiusLaw):
 _LAWS = {"constant": ConstantRadius, "arc-length": ArcLengthRadius, "range": RangeRadius}
 
 
-def parse_radius_law(text: str) -> RadiusLaw:
-    """``"arc-length:1"``, ``"range:1/2"`` or ``"constant:3/10"`` (the constant is exact)."""
+def parse_radius_law(text: str, what: str = "radius law") -> RadiusLaw:
+    """``"arc-length:1"``, ``"range:1/2"`` or ``"constant:3/10"`` (the constant is exact, read by the input
+    grammar); ``what`` names the option or JSON Pointer in messages."""
     if not isinstance(text, str) or ":" not in text:
-        raise InputError(f"a radius law is 'arc-length:C', 'range:C' or 'constant:R', got {text!r}")
+        raise InputError(f"{what}: a radius law is 'arc-length:C', 'range:C' or 'constant:R', got {text!r:.60}")
     kind, _, c = text.partition(":")
     kind = kind.strip()
     if kind not in _LAWS:
-        raise InputError(f"unknown radius law {kind!r}: use arc-length:C (r = C/theta), range:C (r = C/tan(theta/2))")
+        raise InputError(
+            f"{what}: unknown radius law {kind!r:.40}: use arc-length:C (r = C/theta), range:C (r = C/tan(theta/2)) "
+            "or constant:R"
+        )
     if not c.strip():
-        raise InputError(f"the radius law {kind} needs a constant, e.g. {kind}:1")
-    return _LAWS[kind](c.strip())
+        raise InputError(f"{what}: the radius law {kind} needs a constant, e.g. {kind}:1")
+    value = exact(c.strip(), what=what)
+    if kind != "constant" and not value > 0:
+        raise InputError(f"{what}: the constant of the radius law {kind} must be positive, got {c.strip()}")
+    return _LAWS[kind](value)
 
 
 def as_law(radius: Any) -> RadiusLaw:

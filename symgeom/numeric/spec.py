@@ -24,6 +24,7 @@ from typing import Any
 
 from symgeom.errors import InputError
 from symgeom.laguerre.surfaces import Cone, NaturalQuadric, OrientedPlane, SphereSurface, quadric_from_json
+from symgeom.numeric.context import real_value
 from symgeom.numeric.faces import Face, parse_bounds
 from symgeom.numeric.parametric import ParametricFace
 from symgeom.numeric.quadrics import quadric_face
@@ -35,31 +36,32 @@ GEOMETRY_TYPES = ("bezier-surface", "bspline-surface")
 
 def _surface(d: Any, k: int) -> tuple[Any, dict]:
     if not isinstance(d, dict) or "type" not in d:
-        raise InputError(f"surface {k + 1}: a surface is an object with a 'type'")
+        raise InputError(f"/surfaces/{k}: a surface is an object with a 'type'")
     t = d["type"]
     if t in LAGUERRE_TYPES:
-        return quadric_from_json(d), d
+        return quadric_from_json(d, f"/surfaces/{k}"), d
     if t in GEOMETRY_TYPES:
         from symgeom import io
 
-        obj = io.from_dict(d)
+        obj = io.from_dict(d, f"/surfaces/{k}")
         return obj, d
     raise InputError(
-        f"surface {k + 1}: unknown type {t!r} (Laguerre: {', '.join(LAGUERRE_TYPES)}; geometry: "
+        f"/surfaces/{k}/type: unknown type {t!r:.60} (Laguerre: {', '.join(LAGUERRE_TYPES)}; geometry: "
         f"{', '.join(GEOMETRY_TYPES)})"
     )
 
 
-def _number(v: Any, what: str) -> float:
-    """A numeric option (tolerance, ...): a number or a string."""
-    from symgeom.numeric.context import FLOAT
+def precision_option(v: Any, what: str) -> Any:
+    """``"float"`` or a whole number of digits (1 to :data:`~symgeom.numeric.context.MAX_DIGITS`)."""
+    from symgeom.numeric.context import MAX_DIGITS
 
-    if isinstance(v, bool):
-        raise InputError(f"{what} must be a number, got {v!r}")
-    try:
-        return float(v) if isinstance(v, (int, float)) else float(FLOAT.num(v))
-    except Exception:
-        raise InputError(f"{what} must be a number such as '1e-8', got {v!r}") from None
+    if v == "float":
+        return v
+    if isinstance(v, str) and v.strip().isascii() and v.strip().isdigit() and len(v.strip()) < 6:
+        v = int(v)
+    if not isinstance(v, int) or isinstance(v, bool) or not 1 <= v <= MAX_DIGITS:
+        raise InputError(f"{what}: 'float' or a whole number of digits from 1 to {MAX_DIGITS}, got {v!r:.40}")
+    return v
 
 
 def default_bounds(objs: list[Any]) -> tuple:
@@ -103,18 +105,18 @@ def faces_from_spec(spec: dict) -> tuple[Face, Face, list[Any]]:
         raise InputError("the spec needs 'surfaces': a list of two surfaces")
     parsed = [_surface(d, k) for k, d in enumerate(surfs)]
     objs = [p[0] for p in parsed]
-    common = parse_bounds(spec.get("bounds")) if spec.get("bounds") is not None else None
+    common = parse_bounds(spec.get("bounds"), "/bounds") if spec.get("bounds") is not None else None
     faces = []
     for k, (obj, d) in enumerate(parsed):
         if isinstance(obj, NaturalQuadric):
-            b = parse_bounds(d["bounds"]) if d.get("bounds") is not None else common
+            b = parse_bounds(d["bounds"], f"/surfaces/{k}/bounds") if d.get("bounds") is not None else common
             if b is None and not isinstance(obj, SphereSurface):
                 b = default_bounds(objs)
             faces.append(quadric_face(obj, b, f"{d['type']} {k + 1}"))
         else:
             o = d.get("orientation", 1)
             if o not in (1, -1):
-                raise InputError(f"surface {k + 1}: 'orientation' must be 1 or -1, got {o!r}")
+                raise InputError(f"/surfaces/{k}/orientation: must be 1 or -1, got {o!r:.40}")
             faces.append(ParametricFace(obj, o, f"{d['type']} {k + 1}"))
     return faces[0], faces[1], objs
 
@@ -126,13 +128,13 @@ def law_from_spec(spec: dict, radius: Any = None, radius_law: Any = None) -> Rad
     if radius is not None:
         return ConstantRadius(_exact_string(radius, "--radius"))
     if radius_law is not None:
-        return parse_radius_law(radius_law)
+        return parse_radius_law(radius_law, "--radius-law")
     if "radius" in spec and "radius_law" in spec:
         raise InputError("the spec gives both 'radius' and 'radius_law'")
     if "radius_law" in spec:
-        return parse_radius_law(spec["radius_law"])
+        return parse_radius_law(spec["radius_law"], "/radius_law")
     if "radius" in spec:
-        return ConstantRadius(_exact_string(spec["radius"], "radius"))
+        return ConstantRadius(_exact_string(spec["radius"], "/radius"))
     raise InputError("no radius: give 'radius' or 'radius_law' in the spec, or --radius / --radius-law")
 
 
@@ -146,21 +148,31 @@ def _exact_string(v: Any, what: str):
 
 def options_from_spec(spec: dict) -> dict:
     out: dict = {}
+    """The marcher's options of a spec (``tolerance``, ``start``, ``components``, ``angle_tolerance``,
+    ``precision``), read and checked; the ranges that depend on the precision are checked by
+    :func:`symgeom.numeric.march.march`."""
     if "tolerance" in spec:
-        out["tolerance"] = _number(spec["tolerance"], "tolerance")
+        out["tolerance"] = real_value(spec["tolerance"], "/tolerance")
     if "start" in spec:
         s = spec["start"]
         if not isinstance(s, list) or len(s) != 3:
-            raise InputError("'start' must be a point [x, y, z]")
-        out["start"] = [_number(x, "start") for x in s]
+            raise InputError("/start: must be a point [x, y, z]")
+        out["start"] = [real_value(x, f"/start/{i}") for i, x in enumerate(s)]
     if "components" in spec:
+        if spec["components"] not in ("first", "all"):
+            raise InputError(f"/components: must be 'first' or 'all', got {spec['components']!r:.40}")
         out["components"] = spec["components"]
     if "angle_tolerance" in spec:
-        out["angle_tolerance"] = _number(spec["angle_tolerance"], "angle_tolerance")
+        out["angle_tolerance"] = real_value(spec["angle_tolerance"], "/angle_tolerance")
     if "precision" in spec:
-        p = spec["precision"]
-        out["precision"] = p if p == "float" else int(_number(p, "precision"))
+        out["precision"] = precision_option(spec["precision"], "/precision")
     return out
 
 
-__all__ = ["default_bounds", "faces_from_spec", "law_from_spec", "options_from_spec"]
+__all__ = [
+    "default_bounds",
+    "faces_from_spec",
+    "law_from_spec",
+    "options_from_spec",
+    "precision_option",
+]

@@ -116,7 +116,7 @@ def test_fast_math_is_refused(blend_kernel):
 def test_fma_contraction_keeps_the_bound(blend_kernel):
     need("cc")
     rep = verify(
-        blend_kernel, "c", "fma", points=96, flags=["-O3", "-march=native", "-ffp-contract=fast"], time_points=0
+        blend_kernel, "c", "fmac", points=96, flags=["-O3", "-march=native", "-ffp-contract=fast"], time_points=0
     )
     assert rep.passed and rep.max_rel_error < 1e-13
 

@@ -87,12 +87,14 @@ def test_codegen_refuses_floats_and_missing_files(tmp_path):
     f = tmp_path / "f.json"
     f.write_text('{"type": "bezier-curve", "points": [[0.5], [1]]}')
     for path in (f, tmp_path / "missing.json"):
-        r = _cli("codegen", "--target", "c", "-i", str(path), "--name", "k", "-o", str(tmp_path))
+        r = _cli("codegen", "--target", "c", "-i", str(path), "--name", "kern", "-o", str(tmp_path / "out"))
         assert r.returncode == 2 and r.stderr.count("\n") == 1 and "Traceback" not in r.stderr
+        assert ("float" if path == f else "cannot read") in r.stderr, r.stderr
 
 
 def test_codegen_exit_1_when_the_bound_is_exceeded(tmp_path, blend_json, monkeypatch, capsys):
     monkeypatch.setattr(bounds, "U", fmpq(0))  # a wrong analysis: the harness must catch it
+    out = tmp_path / "out"  # a new folder: the failed kernel is written there (an existing one stays untouched)
     rc = main(
         [
             "codegen",
@@ -103,7 +105,7 @@ def test_codegen_exit_1_when_the_bound_is_exceeded(tmp_path, blend_json, monkeyp
             "--name",
             "bad",
             "-o",
-            str(tmp_path),
+            str(out),
             "--strategy",
             "horner",
             "--points",
@@ -115,7 +117,7 @@ def test_codegen_exit_1_when_the_bound_is_exceeded(tmp_path, blend_json, monkeyp
     assert rc == 1
     err = capsys.readouterr().err
     assert "failed verification" in err and err.count("\n") == 1
-    assert json.loads((tmp_path / "report.json").read_text())["verification"]["status"] == "failed"
+    assert json.loads((out / "report.json").read_text())["verification"]["status"] == "failed"
 
 
 def test_oracle_json_and_csv(tmp_path, blend_json):

@@ -16,7 +16,7 @@ def test_values_and_programs():
     for s in ("factored", "de-casteljau", "horner", "expanded"):
         k = build_kernel(E, strategy=s)
         assert k.piecewise.pieces[(0, 0)].program.evaluate_outputs(list(p)) == E.value(p)
-        assert verify(k, "numpy", "e", points=40, time_points=0).passed
+        assert verify(k, "numpy", "expr", points=40, time_points=0).passed
 
 
 def test_factored_keeps_common_subexpressions():

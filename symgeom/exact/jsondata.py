@@ -1,0 +1,144 @@
+"""JSON input, bounded and strict, with JSON Pointers (RFC 6901) to say where a value was wrong.
+
+Every JSON document a user gives symgeom (a geometry file, a blend or march spec, a codegen input) is read by
+:func:`read_json` or :func:`loads_json`: the file's size, the nesting depth, the number of values and the digits
+of integers are bounded (:data:`symgeom.exact.guards.LIMITS`: ``max_json_bytes``, ``max_json_depth``,
+``max_json_values``, ``max_literal_digits``) before anything is computed; ``NaN``/``Infinity`` and duplicate
+keys are refused. Numbers that are not integers stay JSON floats, which the exact readers refuse (write exact
+decimals as strings: ``"0.1"`` is 1/10).
+
+Error messages name the place with a JSON Pointer, the form JSON Schema validators use: ``/points/1/0`` is
+the first coordinate of the second point.
+
+>>> loads_json('{"points": [["0", "1"], ["1/2", "1"]]}')
+{'points': [['0', '1'], ['1/2', '1']]}
+>>> pointer("points", 1, 0)
+'/points/1/0'
+>>> loads_json('{"a": 1, "a": 2}')
+Traceback (most recent call last):
+...
+symgeom.errors.InputError: JSON input: the key 'a' appears twice in one object
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any
+
+from symgeom.errors import InputError, ResourceLimitError
+from symgeom.exact.guards import LIMITS
+
+
+def pointer(*parts: Any) -> str:
+    """The JSON Pointer of a path of keys and indices (``""`` is the whole document).
+
+    >>> pointer("surfaces", 0, "a/b")
+    '/surfaces/0/a~1b'
+    """
+    return "".join("/" + str(p).replace("~", "~0").replace("/", "~1") for p in parts)
+
+
+def child(where: str, *parts: Any) -> str:
+    """The pointer ``where`` extended by ``parts``.
+
+    >>> child("/points", 2, 1)
+    '/points/2/1'
+    """
+    return where + pointer(*parts)
+
+
+def _int(text: str) -> int:
+    digits = text.lstrip("-").lstrip("0")
+    if len(digits) > LIMITS.max_literal_digits:
+        raise ResourceLimitError(
+            f"a JSON integer has {len(digits)} digits, above the limit max_literal_digits = "
+            f"{LIMITS.max_literal_digits} (--limit max_literal_digits=N raises it)"
+        )
+    return int(text)
+
+
+def _constant(name: str) -> Any:
+    raise InputError(f"{name} is not a JSON number; symgeom reads exact numbers only")
+
+
+def _pairs(pairs: list[tuple[str, Any]]) -> dict:
+    out: dict = {}
+    for k, v in pairs:
+        if k in out:
+            raise InputError(f"the key {k!r} appears twice in one object")
+        out[k] = v
+    return out
+
+
+def _check_shape(doc: Any, what: str) -> None:
+    """Depth and number of values, walked without recursion."""
+    stack = [(doc, 1)]
+    count = 0
+    while stack:
+        v, depth = stack.pop()
+        count += 1
+        if count > LIMITS.max_json_values:
+            raise ResourceLimitError(
+                f"{what}: more than {LIMITS.max_json_values} JSON values (limit max_json_values; "
+                "--limit max_json_values=N raises it)"
+            )
+        if isinstance(v, (list, dict)):
+            if depth > LIMITS.max_json_depth:
+                raise ResourceLimitError(
+                    f"{what}: JSON nested deeper than the limit max_json_depth = {LIMITS.max_json_depth} "
+                    "(--limit max_json_depth=N raises it)"
+                )
+            items = v.values() if isinstance(v, dict) else v
+            stack.extend((x, depth + 1) for x in items)
+
+
+def loads_json(text: str | bytes, what: str = "JSON input") -> Any:
+    """Parse JSON text strictly and within the limits (see the module docstring)."""
+    if isinstance(text, bytes):
+        try:
+            text = text.decode("utf-8")
+        except UnicodeDecodeError as err:
+            raise InputError(f"{what}: not UTF-8 text (byte {err.start})") from None
+    if len(text) > LIMITS.max_json_bytes:
+        raise ResourceLimitError(
+            f"{what}: {len(text)} characters, above the limit max_json_bytes = {LIMITS.max_json_bytes} "
+            "(--limit max_json_bytes=N raises it)"
+        )
+    try:
+        doc = json.loads(text, parse_int=_int, parse_constant=_constant, object_pairs_hook=_pairs)
+    except json.JSONDecodeError as err:
+        raise InputError(f"{what}: not valid JSON: {err.msg} (line {err.lineno}, column {err.colno})") from None
+    except RecursionError:
+        raise ResourceLimitError(
+            f"{what}: JSON nested deeper than the limit max_json_depth = {LIMITS.max_json_depth}"
+        ) from None
+    except ResourceLimitError as err:
+        raise ResourceLimitError(f"{what}: {err}") from None
+    except InputError as err:
+        raise InputError(f"{what}: {err}") from None
+    _check_shape(doc, what)
+    return doc
+
+
+def read_json(path: str | Path, what: str | None = None) -> Any:
+    """Read a JSON file strictly and within the limits; ``what`` names it in messages (default: the path)."""
+    what = what or str(path)
+    p = Path(path)
+    try:
+        size = p.stat().st_size
+        if p.is_dir():
+            raise InputError(f"{what}: is a folder, not a JSON file")
+        if size > LIMITS.max_json_bytes:
+            raise ResourceLimitError(
+                f"{what}: {size} bytes, above the limit max_json_bytes = {LIMITS.max_json_bytes} "
+                "(--limit max_json_bytes=N raises it)"
+            )
+        with p.open("rb") as f:
+            data = f.read(LIMITS.max_json_bytes + 1)
+    except (OSError, ValueError) as err:  # ValueError: a NUL byte in the name
+        raise InputError(f"cannot read {what}: {getattr(err, 'strerror', None) or err}") from None
+    return loads_json(data, what)
+
+
+__all__ = ["child", "loads_json", "pointer", "read_json"]
