@@ -159,7 +159,7 @@ def from_dict(d: Any, where: str = "") -> Any:
         for i, x in enumerate(deg):
             if not (_is_int(x) and x >= 0):
                 raise InputError(f"{child(where, 'degree', i)}: a degree is a whole number, got {x!r:.40}")
-    elif deg is not None and not (_is_int(deg) and deg >= 0):
+    elif ("degree" in d or deg is not None) and not (_is_int(deg) and deg >= 0):
         raise InputError(f"{child(where, 'degree')}: the degree of a curve must be a whole number")
     if t == "bezier-curve":
         obj = BezierCurve(net, rational=rational)

@@ -241,14 +241,8 @@ def coaxial_message(cone: Cone) -> str:
     k = cone.kind_name
     return (
         f"the {k}'s axis is perpendicular to the plane (coaxial case): the blend is a torus, not yet built by blend "
-        f"plane-cone (the spine is a circle, its foci coincide: c = 0 in (2.8)-(2.9))"
+        "plane-cone (the spine is a circle, its foci coincide: c = 0 in (2.8)-(2.9))"
     )
-
-
-def is_coaxial(plane: OrientedPlane, cone: Cone) -> bool:
-    """Is the axis of the cone (or cylinder) parallel to the plane's normal? (exact)"""
-    d = cone.axis_direction()
-    return all(shrink(x) == 0 for x in _cross(d, list(plane.normal)))
 
 
 def canonical_frame(plane: OrientedPlane, cone: Cone, R: Any) -> dict:

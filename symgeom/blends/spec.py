@@ -15,7 +15,7 @@ from __future__ import annotations
 from typing import Any
 
 from symgeom.blends.patch import BlendPatch, check_spine_poles, parameter_interval
-from symgeom.errors import DegenerateConfigurationError, InputError, NotRationalError
+from symgeom.errors import DegenerateConfigurationError, FieldError, InputError, NotRationalError
 from symgeom.exact.field import FieldElement, exact, shrink
 from symgeom.laguerre.surfaces import Cone, OrientedPlane, quadric_from_json
 
@@ -30,8 +30,8 @@ def _check_curve_poles(f: Any, t0: Any, t1: Any) -> None:
     from symgeom.laguerre.regularity import describe_root
 
     mono = f.to_monomial()[0]  # the weight, in the curve's own parameter
-    if any(isinstance(c, FieldElement) for c in mono):
-        return  # irrational or symbolic weights: the exact patch verification still applies
+    if any(isinstance(c, FieldElement) for c in (*mono, t0, t1)):
+        return  # irrational or symbolic data: the exact patch verification still applies
     from symgeom.bezier.zeros import isolate_roots
 
     roots = isolate_roots(fmpq_poly(list(mono)), min(t0, t1), max(t0, t1))
@@ -57,7 +57,11 @@ def _parallel_planes(P0: OrientedPlane, P1: OrientedPlane, R: Any) -> Exception:
             f"parallel planes with the same orientation ({abs(gap)} apart): no ball touches both with matching "
             "normals, so there is no rolling-ball blend; reverse the orientation of one plane"
         )
-    if gap.sign() < 0 if isinstance(gap, FieldElement) else gap < 0:
+    try:
+        apart = gap.sign() < 0 if isinstance(gap, FieldElement) else gap < 0
+    except FieldError:  # symbolic offsets: no sign to decide
+        return NotRationalError("parallel planes: their offsets do not meet in a curve, so no fixed-radius spine")
+    if apart:
         return NotRationalError(
             f"parallel planes {-gap} apart whose normals point away from each other: no ball touches both, so there "
             "is no rolling-ball blend; reverse the orientations"

@@ -269,9 +269,9 @@ def canal_patch(
 
 
 def _check_finite(f: BezierCurve) -> None:
-    """The curve of spheres must be a curve and finite on [0, 1]: a constant f (a single sphere, e.g. from a
-    zero-width parameter interval) has no envelope, and a zero of the weight in [0, 1] is a pole (the spheres run
-    off to infinity inside the patch). Decided exactly."""
+    """The curve of spheres must be a curve, of balls, finite inside (0, 1): a constant f (a single sphere, e.g.
+    from a zero-width parameter interval) and radius 0 (points) sweep no surface, and a zero of the weight inside
+    (0, 1) is a pole (the spheres run off to infinity inside the patch). Decided exactly."""
     from symgeom.bezier.zeros import isolate_roots
     from symgeom.laguerre.regularity import describe_root
 
@@ -293,11 +293,13 @@ def _check_finite(f: BezierCurve) -> None:
         wp = w.to_fmpq_poly()
     except Exception:
         return  # weights with radicals: the exact patch verification still applies
-    roots = isolate_roots(wp, fmpq(0), fmpq(1))
+    # a zero at an end (a point at infinity at the boundary, e.g. a hyperbolic spine on [0, 1]) is left to the
+    # callers that bound the patch; an interior zero splits the patch at infinity
+    roots = [r for r in isolate_roots(wp, fmpq(0), fmpq(1)) if not (r.is_exact and r.lo in (0, 1))]
     if roots:
         raise DegenerateConfigurationError(
-            f"the curve of spheres has a pole at {describe_root(roots[0])} of [0, 1] (its weight vanishes there): "
-            "the blend would pass through infinity; use a curve with nonzero weights on the interval"
+            f"the curve of spheres has a pole at {describe_root(roots[0])} inside [0, 1] (its weight vanishes "
+            "there): the blend would pass through infinity; use a curve with nonzero weights on the interval"
         )
 
 

@@ -17,7 +17,7 @@ from typing import Any
 
 from flint import fmpq
 
-from symgeom.cli._common import positive_rational_option
+from symgeom.cli._common import bounded_int, positive_rational_option
 from symgeom.errors import InputError
 
 COMMAND = "analyze"
@@ -29,7 +29,7 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--input", "-i", required=True, help="geometry JSON of a Bezier or B-spline surface in 3-space")
     p.add_argument("--json", action="store_true", help="print JSON instead of a table")
     p.add_argument("--tolerance", default="1/64", help="side of the uncertified boundary cells (default 1/64)")
-    p.add_argument("--orientation", type=int, default=1, choices=[1, -1], help="-1 flips the normal")
+    p.add_argument("--orientation", type=bounded_int(-1, 1), default=1, choices=[1, -1], help="-1 flips the normal")
     p.add_argument("--no-bounds", action="store_true", help="skip the certified curvature bounds")
     p.add_argument("--no-curves", action="store_true", help="skip tracing the trimming curves")
     p.add_argument("--levels", help="comma-separated xi levels for regions of bounded curvature (e.g. 1,4)")

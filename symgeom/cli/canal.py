@@ -22,7 +22,7 @@ import argparse
 import json
 from typing import Any
 
-from symgeom.cli._common import exact_option, rational_option, read_json_option
+from symgeom.cli._common import bounded_int, exact_option, rational_option, read_json_option
 from symgeom.errors import InputError
 
 COMMAND = "canal"
@@ -38,7 +38,7 @@ def add_parser(sub: Any) -> None:
     c.add_argument("--radius", help='radius function r(t) (exact), e.g. "1/5 + t/10"')
     c.add_argument("--t", dest="t", help="parameter value (exact)")
     c.add_argument("--theta", help="angle on the characteristic circle from n towards b (radians, exact)")
-    c.add_argument("--digits", type=int, default=30, help="digits for non-exact values (default 30)")
+    c.add_argument("--digits", type=bounded_int(1, 1000), default=30, help="digits for non-exact values (default 30)")
     c.add_argument("--spec", help="blend spec JSON (as for symgeom blend --spec): kappa1 of the patch in (t, u)")
     c.add_argument("--json", action="store_true", help="print JSON")
     c.add_argument("--check", action="store_true", help="also compute the curvatures directly from the envelope")

@@ -21,6 +21,7 @@ import json
 import re
 from typing import Any
 
+from symgeom.cli._common import bounded_int
 from symgeom.errors import InputError
 
 COMMAND = "isotropic"
@@ -45,7 +46,7 @@ def add_parser(sub: Any) -> None:
     )
     d.add_argument(
         "--orientation",
-        type=int,
+        type=bounded_int(-1, 1),
         choices=[1, -1],
         default=1,
         help="with --inverse: the sign of the square root of |normal|^2 (the orientation of the normal)",

@@ -18,7 +18,8 @@ from typing import Any
 
 from flint import fmpq, fmpz
 
-from symgeom.errors import ExactnessError, InputError
+from symgeom.errors import ExactnessError, InputError, ResourceLimitError
+from symgeom.exact.guards import LIMITS
 
 _HOW = (
     "pass an exact value instead: an int, a string such as '7/20' or '0.35', fractions.Fraction(7, 20), "
@@ -26,6 +27,9 @@ _HOW = (
     "symgeom.exact.from_float(x)"
 )
 
+_NUMBER = r"(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][+-]?[0-9]+)?"
+_DECIMAL = re.compile(r"([0-9]*)(?:\.([0-9]*))?([eE][+-]?[0-9]+)?", re.ASCII)
+_SIGNED_DECIMAL = re.compile(rf"[ \t]*([+-]?)[ \t]*({_NUMBER})[ \t]*(?:/[ \t]*({_NUMBER})[ \t]*)?", re.ASCII)
 _RATIONAL_STRING = re.compile(r"[ \t]*([+-]?[0-9]{1,300})[ \t]*(?:/[ \t]*([0-9]{1,300}))?[ \t]*", re.ASCII)
 
 
@@ -97,9 +101,41 @@ def to_rational(x: Any, what: str = "value") -> fmpq:
     raise InputError(f"{what} {x!r} of type {type(x).__name__} is not an exact rational number; {_HOW}")
 
 
+def decimal_literal(text: str) -> fmpq:
+    """The exact value of an unsigned decimal literal (``"0.35"``, ``"1e-3"``, ``"12"``), its digits and decimal
+    exponent bounded by :data:`~symgeom.exact.guards.LIMITS` before the value is built.
+
+    >>> decimal_literal("1.5e-3")
+    3/2000
+    """
+    m = _DECIMAL.fullmatch(text)
+    if m is None:
+        raise InputError(f"{text!r:.60} is not a decimal number")
+    whole, frac, exp = m.group(1), m.group(2) or "", m.group(3)
+    digits = (whole + frac).lstrip("0")
+    if len(digits) > LIMITS.max_literal_digits:
+        raise ResourceLimitError(
+            f"the number has {len(digits)} digits, above the limit max_literal_digits = "
+            f"{LIMITS.max_literal_digits} (--limit max_literal_digits=N raises it)"
+        )
+    e = 0
+    if exp:
+        exp = exp[1:]
+        ed = exp.lstrip("+-").lstrip("0") or "0"
+        if len(ed) > 9 or int(ed) > LIMITS.max_decimal_exponent:
+            raise ResourceLimitError(
+                f"the decimal exponent {exp} is beyond the limit max_decimal_exponent = "
+                f"{LIMITS.max_decimal_exponent} (--limit max_decimal_exponent=N raises it)"
+            )
+        e = -int(ed) if exp.startswith("-") else int(ed)
+    n = int(whole + frac) if whole + frac else 0
+    e -= len(frac)
+    return fmpq(n * 10**e) if e >= 0 else fmpq(n, 10**-e)
+
+
 def _rational_from_string(s: str, what: str) -> fmpq:
-    """A rational number written as text: ``p/q`` directly, anything else (``0.35``, ``1e-3``, ``(1 + 2)/3``)
-    through the input grammar (:mod:`symgeom.exact.grammar`, bounded and never executed)."""
+    """A rational number written as text: ``p/q``, a decimal ``0.35`` / ``-1e-3``, or a decimal over an integer
+    ``1.5/7``; bounded, never executed (expressions such as ``(1 + 2)/3`` go through :func:`symgeom.exact.exact`)."""
     m = _RATIONAL_STRING.fullmatch(s)
     if m:
         p = int(m.group(1))
@@ -107,12 +143,19 @@ def _rational_from_string(s: str, what: str) -> fmpq:
         if q == 0:
             raise InputError(f"{what} {s!r} has a zero denominator")
         return fmpq(p, q)
-    from symgeom.exact.grammar import parse_expression
-
-    e = parse_expression(s, variables=(), constants=(), functions=(), what=str(what))
-    if not e.is_Rational:
-        raise InputError(f"{what} {s!r} is not an exact rational number (expected forms like '7/20', '-3', '0.35')")
-    return fmpq(int(e.p), int(e.q))
+    m = _SIGNED_DECIMAL.fullmatch(s)
+    if m is None:
+        raise InputError(
+            f"{what} {s!r:.80} is not an exact rational number (expected forms like '7/20', '-3', '0.35', '1e-3')"
+        )
+    try:
+        v = decimal_literal(m.group(2))
+        den = decimal_literal(m.group(3)) if m.group(3) is not None else fmpq(1)
+    except InputError as err:
+        raise type(err)(f"{what}: {err}") from None
+    if den == 0:
+        raise InputError(f"{what} {s!r} has a zero denominator")
+    return -v / den if m.group(1) == "-" else v / den
 
 
 def from_float(x: float) -> fmpq:
@@ -133,4 +176,4 @@ def rationalize(x: float, max_denominator: int = 10**6) -> fmpq:
     return fmpq(f.numerator, f.denominator)
 
 
-__all__ = ["from_float", "is_float_like", "rationalize", "refuse_float", "to_rational"]
+__all__ = ["decimal_literal", "from_float", "is_float_like", "rationalize", "refuse_float", "to_rational"]

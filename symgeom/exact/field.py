@@ -772,7 +772,14 @@ class _ImaginaryUnitGuard:
 
 
 def _rebuild_element(field: Field, s: str):
-    return field(s)
+    """Unpickling: the text is symgeom's own output, so the input limits are lifted (the exact object existed)."""
+    from symgeom.exact.guards import MAX_LIMIT, limits
+
+    big = dict.fromkeys(
+        ("max_text_length", "max_literal_digits", "max_input_power", "max_input_degree", "max_input_terms"), MAX_LIMIT
+    )
+    with limits(**big, max_input_bits=MAX_LIMIT, max_radicand_bits=MAX_LIMIT, max_nesting=10_000):
+        return field(s)
 
 
 def _arb_to_mpmath(x: Scalar, bits: int, dps: int):

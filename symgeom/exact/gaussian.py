@@ -59,8 +59,8 @@ class GaussianPolynomial:
     """A polynomial ``re(t) + i * im(t)`` with rational ``re, im`` (univariate, over Q(i)).
 
     >>> p = GaussianPolynomial.from_sympy("t**2 + 1")
-    >>> p.factor()[1]
-    [(t - I, 1), (t + I, 1)]
+    >>> sorted(str(f) for f, _ in p.factor()[1])
+    ['t + I', 't - I']
     """
 
     __slots__ = ("im", "re", "var")

@@ -48,6 +48,7 @@ from collections.abc import Iterable
 from typing import Any, NamedTuple
 
 from symgeom.errors import InputError, NotRationalError, ResourceLimitError, SymgeomError
+from symgeom.exact.coerce import decimal_literal, refuse_float
 from symgeom.exact.guards import LIMITS
 
 FUNCTIONS_ALGEBRAIC = ("sqrt",)
@@ -234,32 +235,11 @@ class _Parser:
     def number(self, t: _Tok) -> _Node:
         import sympy
 
-        s = t.text
-        mant, _, exp = s.replace("E", "e").partition("e")
-        whole, _, frac = mant.partition(".")
-        digits = (whole + frac).lstrip("0")
-        if len(digits) > LIMITS.max_literal_digits:
-            raise self.fail(
-                f"the number has {len(digits)} digits, above the limit max_literal_digits = "
-                f"{LIMITS.max_literal_digits} (--limit max_literal_digits=N raises it)",
-                t.pos,
-                ResourceLimitError,
-            )
-        e = 0
-        if exp:
-            sign = -1 if exp.startswith("-") else 1
-            ed = exp.lstrip("+-").lstrip("0") or "0"
-            if len(ed) > 9 or int(ed) > LIMITS.max_decimal_exponent:
-                raise self.fail(
-                    f"the decimal exponent {exp} is beyond the limit max_decimal_exponent = "
-                    f"{LIMITS.max_decimal_exponent} (--limit max_decimal_exponent=N raises it)",
-                    t.pos,
-                    ResourceLimitError,
-                )
-            e = sign * int(ed)
-        m = int(whole + frac) if (whole + frac) else 0
-        e -= len(frac)
-        value = sympy.Integer(m * 10**e) if e >= 0 else sympy.Rational(m, 10**-e)
+        try:
+            q = decimal_literal(t.text)
+        except ResourceLimitError as err:
+            raise self.fail(str(err), t.pos, ResourceLimitError) from None
+        value = sympy.Rational(int(q.p), int(q.q))
         return _Node(value, 0, _bits(value))
 
     def name(self, t: _Tok) -> _Node:
@@ -502,8 +482,6 @@ def as_sympy(x: Any, what: str = "value") -> Any:
 
     import sympy
     from flint import fmpq, fmpz
-
-    from symgeom.exact.coerce import refuse_float
 
     if isinstance(x, str):
         return parse_expression(x, what=what)

@@ -40,13 +40,10 @@ def check_marchable(surface: BezierSurface | BSplineSurface, label: str) -> None
     reports them)."""
     from symgeom.analysis.properties import SurfaceAnalysis
 
-    if surface.field.params or surface.field.has_imaginary_unit:
-        return  # not a real numeric surface: the evaluator refuses it
-    if isinstance(surface, BezierSurface):
-        patches = [(None, surface)]
-    else:
-        patches = surface.bezier_patches()
+    patches = [(None, surface)] if isinstance(surface, BezierSurface) else surface.bezier_patches()
     for dom, S in patches:
+        if S.field.params or S.field.has_imaginary_unit:
+            return  # not a real numeric surface: the evaluator refuses it
         where = (
             label
             if dom is None or len(patches) == 1
