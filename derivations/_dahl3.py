@@ -284,6 +284,7 @@ def printed_forms_symbolic(printed_lambda2: bool = False) -> tuple:
     return tuple(shrink(x) for x in _printed_forms(d, printed_lambda2=False))
 
 
+@cache
 def symbolic_shape():
     """(3.26) applied to the exact forms (normal +N), and (3.27) as printed, in the Frenet-jet symbols."""
     E, F, G, e, f, g = symbolic_forms()

@@ -31,7 +31,7 @@ from symgeom.isotropic.quadric import characteristic_polynomial
 from symgeom.isotropic.space import IsotropicIsometry, isotropic_distance_squared
 from symgeom.isotropic.spheres import IMSphere
 from symgeom.laguerre import Cone, OrientedSphere, minkowski_product
-from symgeom.verify import Erratum, Proved, RationalSource, check, result
+from symgeom.verify import Erratum, Proved, RationalSource, check, result, sampled_note
 
 S1 = f"{DAHL}, sec. 1.2"
 
@@ -55,6 +55,7 @@ def random_isometry(rs: RationalSource) -> IsotropicIsometry:
 
 @result(
     "dahl2014.sec1.2.1.isometries",
+    method="sampled",
     title="The isometries of isotropic space",
     source=f"{S1}, eq. (1.7)-(1.8) and sec. 1.2.1",
     printed="<v, v'> = v_x v'_x + v_y v'_y (1.7); |p - p'|^2 = (p_x - p'_x)^2 + (p_y - p'_y)^2 (1.8). The linear "
@@ -114,13 +115,14 @@ def isometries():
         "its (3,3) entry m02^2 + m12^2 = 0 gives m02 = m12 = 0, then the 2x2 block is orthogonal; each of the 6 "
         "generators and 5 random compositions preserves (1.8) exactly at random rational points; 5 random "
         "isometries (with reflections) were rebuilt exactly from translation, shear, scaling, reflections and "
-        "a rotation",
+        "a rotation; " + sampled_note(44, "random pairs of rational points (4 for each of 11 maps)"),
         kind="thesis",
     )
 
 
 @result(
     "dahl2014.eq1.10",
+    method="sampled",
     title="The dual surface (1.10) is the envelope of the planes of F and is PN",
     source=f"{S1}, eq. (1.9)-(1.10)",
     printed=r"TF_ijk = (d_s F_ijk x d_t F_ijk) . F_ijk; F~ = (TF_023, -TF_013, 0)/TF_012 + 2F_0/(F_0^2+F_1^2+F_2^2) "
@@ -150,12 +152,16 @@ def eq1_10():
         "identity), so F~ is their envelope; the tangent plane of F~ is c(F) and |pi_123|^2 is the square of "
         "(pi . c_123)/(F0^2+F1^2+F2^2) (PN); the inverse map (-n1, -n2, h)/(1 + n3) with the dual's orientation "
         "gives back F (the 1-1 correspondence; also from the PN surface alone, with its square-root normal, for "
-        "the first two). Dual bidegrees: " + ", ".join(rows)
+        "the first two). Dual bidegrees: "
+        + ", ".join(rows)
+        + "; "
+        + sampled_note(len(rows), "random surfaces F (exact identities in s, t for each)")
     )
 
 
 @result(
     "dahl2014.eq1.10.convention",
+    method="sampled",
     title="The point-to-plane convention forced by (1.10)",
     source=f"{S1}, eq. (1.10); dahl_isotropic.md sec. 1.4",
     printed="(1.10) parametrizes the dual surface: each point of F corresponds to an oriented tangent plane of F~",
@@ -185,12 +191,14 @@ def convention():
         "h = 2z/(1 + x^2 + y^2): at random parameters of a random F the dual point lies on that plane and the dual's "
         "unit normal is n exactly; the inverse (-n1, -n2, h)/(1 + n3) round-trips 20 random points; the origin is "
         "X3 = 0 with normal +e3, points of z = 0 are planes through the origin, and the plane with normal -e3 "
-        "through the origin (omega) is the point at infinity"
+        "through the origin (omega) is the point at infinity; "
+        + sampled_note(29, "random rational points and parameters (20 round trips, 5 on z = 0, 4 on the dual)")
     )
 
 
 @result(
     "dahl2014.sec1.2.bidegree",
+    method="sampled",
     title="Bidegree of the dual surface",
     source=f"{S1}, text after (1.10)",
     printed="a significant increase in the bi-degree of the parametrization from (m, n) for the surface in R^3_{++0} "
@@ -225,13 +233,15 @@ def bidegree():
         "s^{3m-1} coefficient is det[a_m, m a_m, a_m'] = 0, a_m the s^m coefficient of F), so the numerators "
         "N TF of (1.10), N = F0^2 + F1^2 + F2^2, have bidegree at most (5m - 2, 5n - 2)",
         evidence="random rational F: " + "; ".join(rows) + " (no cancellation; exactly the sharp bound); every "
-        "TF_ijk within (3m-2, 3n-2); a symbolic check of the cancelling top coefficient",
+        "TF_ijk within (3m-2, 3n-2); a symbolic check of the cancelling top coefficient; "
+        + sampled_note(len(rows), "random surfaces F (exact degrees for each)"),
         kind="thesis",
     )
 
 
 @result(
     "dahl2014.rem1.9",
+    method="identity",
     title="Degree of the curves dual to i-M circles (Remark 1.9)",
     source=f"{S1}, Rem. 1.9",
     printed="When the parametrization of the dual surface is calculated from a surface of bi-degree (m, n) in the "
@@ -294,6 +304,7 @@ def rem1_9():
 
 @result(
     "dahl2014.rem1.8",
+    method="identity",
     title="Minkowski space in the signature notation",
     source=f"{S1}, Rem. 1.8",
     printed="In this notation Minkowski space R^{3,1} is written R^4_{++++}",
@@ -311,6 +322,7 @@ def rem1_8():
 
 @result(
     "dahl2014.sec1.2.spheres",
+    method="identity",
     title="Oriented spheres are dual to i-M spheres",
     source=f"{S1} (the isotropic model of Laguerre geometry [47, 50])",
     printed="oriented planes in R^3 are dual to points in R^3_{++0}, and oriented spheres are dual to i-M spheres",
@@ -318,8 +330,8 @@ def rem1_8():
 def spheres():
     rs = RationalSource(1213)
     x, y = exact("x"), exact("y")
-    for _ in range(8):
-        S = OrientedSphere(rs.vector(3), rs.rational())
+    symbolic = OrientedSphere([exact("c1"), exact("c2"), exact("c3")], exact("R"))
+    for S in [symbolic] + [OrientedSphere(rs.vector(3), rs.rational()) for _ in range(8)]:
         I = IMSphere.from_oriented_sphere(S)
         check(I.oriented_sphere() == S, "round trip")
         z = I.k * (x * x + y * y) + I.alpha * x + I.beta * y + I.gamma0
@@ -334,15 +346,17 @@ def spheres():
     pl = IMSphere.plane(rs.rational(), rs.rational(), rs.rational()).oriented_sphere()
     check(pl.radius == -pl.center[2], "planes of R^3_{++0} are spheres touching omega: R = -C_3")
     return Proved(
-        "for 8 random oriented spheres (C; R) the i-M sphere z = k(x^2+y^2) + alpha x + beta y + gamma0 with "
-        "C = (-alpha, -beta, gamma0 - k), R = -(k + gamma0): the plane of its generic point (x, y, z(x, y)) is in "
-        "oriented contact with the sphere, n . C - h = R, as an identity of rational functions in x, y; point "
+        "for the symbolic oriented sphere (c1, c2, c3; R) (and 8 random rational ones) the i-M sphere "
+        "z = k(x^2+y^2) + alpha x + beta y + gamma0 with C = (-alpha, -beta, gamma0 - k), R = -(k + gamma0): the "
+        "plane of its generic point (x, y, z(x, y)) is in oriented contact with the sphere, n . C - h = R, as an "
+        "identity of rational functions in x, y, c1, c2, c3, R; point "
         "spheres have k = -gamma0; non-isotropic planes are the spheres touching omega (R = -C_3)"
     )
 
 
 @result(
     "dahl2014.sec1.2.cones",
+    method="sampled",
     title="Oriented circular cones are dual to i-M circles",
     source=f"{S1}",
     printed="an oriented circular cone is dual to an i-M circle in R^3_{++0}, thus a surface in R^3_{++0} containing "
@@ -391,12 +405,13 @@ def cones():
         "i-M spheres) is an i-M circle (kinds " + ", ".join(sorted(kinds)) + "), and the tangent cone rebuilt from "
         "the pencil of i-M spheres through it is the same line of R^{3,1}; its implicit equation has a quadratic "
         "part with a double eigenvalue (a right circular cone). Tangency of duals along the members of families: "
-        "dahl2014.sec5.4.tangent-cones"
+        "dahl2014.sec5.4.tangent-cones; " + sampled_note(6, "random oriented cones")
     )
 
 
 @result(
     "dahl2014.sec1.2.offsets",
+    method="sampled",
     title="Duals are PN surfaces with rational offsets",
     source=f"{S1}",
     printed="non-developable rational offset surfaces (Pythagorean normal (PN) surfaces) in Euclidean space",
@@ -420,12 +435,14 @@ def offsets():
     return Proved(
         "for a random bilinear F the offset F~ + d n (d symbolic) is a rational surface whose distance to F~ is "
         "d exactly (|O - F~|^2 = d^2 as rational functions), and it equals the dual of F + (d/2)(1 + x^2 + y^2) e_3: "
-        "offsetting the dual is adding the i-M sphere z = (d/2)(1 + x^2 + y^2) in isotropic space"
+        "offsetting the dual is adding the i-M sphere z = (d/2)(1 + x^2 + y^2) in isotropic space; "
+        + sampled_note(1, "random bilinear surface F (identities in s, t and d)")
     )
 
 
 @result(
     "dahl2014.sec1.2.laguerre",
+    method="sampled",
     title="Isotropic isometries act on duals as Laguerre transformations",
     source=f"{S1}; dahl_isotropic.md sec. 1.7",
     printed="The dual correspondence gives us an isotropic model of Laguerre geometry",
@@ -458,7 +475,8 @@ def laguerre():
         "at a random point of the dual of a random F: the vertical shear z -> z + a x + b y acts as the translation "
         "by (-a, -b, 0), z -> c z as the scaling X -> c X, z -> z + e as the offset by e followed by the translation "
         "(0, 0, e), a rotation about z as the same rotation (exact); the inversion acts as the reflection in "
-        "X3 = 0 (dahl2014.sec1.2.2.laguerre)"
+        "X3 = 0 (dahl2014.sec1.2.2.laguerre); "
+        + sampled_note(1, "random rational point of the dual of a random F (with random a, b, c, e)")
     )
 
 

@@ -19,7 +19,7 @@ from symgeom.isotropic.moebius import IMTransformation
 from symgeom.isotropic.polymap import PolyVector
 from symgeom.isotropic.space import IsotropicIsometry
 from symgeom.isotropic.table import form_report
-from symgeom.verify import Erratum, Proved, RationalSource, check, result
+from symgeom.verify import Erratum, Proved, RationalSource, check, result, sampled_note
 
 S121 = f"{DAHL}, sec. 1.2.1 (summary of ch. 5)"
 
@@ -45,6 +45,7 @@ def _iso(rs: RationalSource) -> IsotropicIsometry:
 
 @result(
     "dahl2014.sec1.2.1.count",
+    method="identity",
     title="The number of canonical forms of quadrics in isotropic space",
     source=f"{S121}, l. 398 and 436 of the seed",
     printed="The number of canonical forms of the quadrics then increases from the nine in Euclidean R^3 to 23 "
@@ -93,6 +94,7 @@ def count():
 
 @result(
     "dahl2014.sec5.3.families",
+    method="identity",
     title="Families of i-M circles on the canonical forms, isoparametric in their parametrizations",
     source=f"{S121}; TOC sec. 5.3",
     printed="For each of the 23 canonical forms we determine its families of i-M circles of each type and provide "
@@ -126,6 +128,7 @@ def _q(key: str, values: dict):
 
 @result(
     "dahl2014.sec1.2.1.invariance",
+    method="sampled",
     title="The number of families of i-M circles is an isometry invariant",
     source=f"{S121}",
     printed="The total number of families of i-M circles on a surface in R^3_{++0} is constant under isometries",
@@ -148,12 +151,14 @@ def invariance():
     return Proved(
         f"for all {done} canonical forms, the families recomputed directly on an image in general position (a "
         "rational rotation, a vertical shear, a translation; no knowledge of the canonical frame) have the same "
-        "counts of lines, vertical parabolas and ellipses, each verified as in dahl2014.sec5.3.families"
+        "counts of lines, vertical parabolas and ellipses, each verified as in dahl2014.sec5.3.families; "
+        + sampled_note(done, "random isometric images (one per form)")
     )
 
 
 @result(
     "dahl2014.sec5.names",
+    method="identity",
     title="Names of the hyperbolic cylinders and the classes P_{+0}, H~_{+0}",
     source=f"{S121} (claims about semi-vertical and horizontal two-sheeted hyperboloids)",
     printed="In the case of semi-vertical and horizontal two-sheeted hyperboloids, the dual surfaces resemble the "
@@ -188,6 +193,7 @@ def names():
 
 @result(
     "dahl2014.sec5.4.dupin",
+    method="identity",
     title="Upright parabolic cylinders and vertical paraboloids: cubic Dupin cyclides, L-equivalent",
     source=f"{S121}",
     printed="three of these canonical forms are L-equivalent: upright parabolic cylinders, vertical elliptic "
@@ -228,6 +234,7 @@ def dupin():
 
 @result(
     "dahl2014.sec5.4.cones",
+    method="identity",
     title="Cones are dual to quadratic canal surfaces of signature (++)",
     source=f"{S121}",
     printed="Cones in R^3_{++0} are dual to classical quadratic canal surfaces, i.e., their canonical forms "
@@ -266,6 +273,7 @@ def cones():
 
 @result(
     "dahl2014.sec5.4.cylinders",
+    method="identity",
     title="Non-vertical cylinders are dual to canal surfaces of signature (+0): six classes",
     source=f"{S121}",
     printed="Non-vertical cylinders are dual to quadratic canal surfaces of signature (+0). The six canonical "
@@ -303,6 +311,7 @@ def cylinders():
 
 @result(
     "dahl2014.sec5.4.rotational",
+    method="identity",
     title="Rotational hyperboloids and spheres: canal of signature (+-); one family fewer",
     source=f"{S121}",
     printed="We also find some canal surfaces of signature (+-): the duals of vertical rotational (a = 1) one- and "
@@ -336,6 +345,7 @@ def rotational():
 
 @result(
     "dahl2014.sec5.4.noncanal",
+    method="identity",
     title="The other hyperboloids and paraboloids: new (non-canal) PN blending surfaces",
     source=f"{S121}",
     printed="For the remaining (non-vertical) canonical positions of hyperboloids and paraboloids, the duals are "
@@ -376,6 +386,7 @@ def noncanal():
 
 @result(
     "dahl2014.sec5.4.tangent-cones",
+    method="identity",
     title="Families of i-M circles are dual to families of tangent cones",
     source=f"{S121}",
     printed="A family of i-M circles is dual to a family of tangent cones, which we define by its implicit equation in "
@@ -406,6 +417,7 @@ def tangent_cones():
 
 @result(
     "dahl2014.sec5.4.degrees",
+    method="identity",
     title="Implicit degrees of the duals of the canonical forms",
     source=f"{S121} (Dupin cyclides of degree 3 or 4, sec. 1.2); dahl_isotropic.md sec. 2.4",
     printed="some canal surfaces are of low implicit degree, such as Dupin cyclides of degree 3 or 4",
@@ -485,6 +497,7 @@ def three_cylinders(second_radius_factor: str = "1"):
 
 @result(
     "dahl2014.sec5.6.torus",
+    method="identity",
     title="Blending three cylinders: the torus patch from two tangent cylinders of equal radius",
     source=f"{DAHL}, sec. 1.2.1 (summary of sec. 5.6), Fig. 1.13 left, Fig. 5.17",
     printed="a quadratic rolling ball blend of a cone or cylinder with a plane is uniquely determined by ... two "
@@ -520,6 +533,7 @@ def torus():
 
 @result(
     "dahl2014.sec5.6.blend",
+    method="identity",
     title="Blending three cylinders: the PN patch from halving one tangent cylinder",
     source=f"{DAHL}, sec. 1.2.1 (summary of sec. 5.6), Fig. 1.13 right, Fig. 5.18",
     printed="allowing any two tangent cones (with a total of four degrees of freedom), we can construct a bi-degree "
@@ -557,6 +571,7 @@ def pn_blend():
 
 @result(
     "dahl2014.sec5.6.cone-cone",
+    method="identity",
     title="PN blends between two cones as duals of surfaces through their i-M circles",
     source=f"{DAHL}, sec. 1.2",
     printed="We use this to construct a new class of PN blending surfaces between two cones, and between cones and "

@@ -4,6 +4,8 @@ the summary of sec. 1.2.2 (the chapter itself is missing from seed 002), eq. (1.
 from __future__ import annotations
 
 from derivations import DAHL
+from symgeom.exact import exact
+from symgeom.exact.field import shrink
 from symgeom.isotropic.blaschke import INFINITY, VERTEX, blaschke_form, pi, sigma
 from symgeom.isotropic.circles import classify_curve, ellipse, line, parabola
 from symgeom.isotropic.duality import dual_surface
@@ -20,19 +22,25 @@ from symgeom.isotropic.moebius import (
     predicted_inversion_type,
 )
 from symgeom.isotropic.polymap import PolyVector
-from symgeom.verify import Erratum, Proved, RationalSource, check, result
+from symgeom.verify import Erratum, Proved, RationalSource, check, result, sampled_note
 
 S122 = f"{DAHL}, sec. 1.2.2 (summary of ch. 6)"
 
 
 @result(
     "dahl2014.eq1.11-1.13",
+    method="identity",
     title="The Blaschke cylinder and the stereographic projection of isotropic space",
     source=f"{S122}, eq. (1.11)-(1.13)",
     printed="B: x_1^2 + x_2^2 - 2 x_0 x_inf = 0; pi: (x_0, x_1, x_2, x_3, x_inf) -> (x_0, x_1, x_2, x_3); sigma = "
     "pi^{-1}: (x_0, x_1, x_2, x_3) -> (x_0^2, x_0 x_1, x_0 x_2, x_0 x_3, (x_1^2 + x_2^2)/2)",
 )
 def blaschke():
+    # at a symbolic point (x_0 : x_1 : x_2 : x_3): exact identities in Q(x_0, ..., x_3)
+    xs = [exact(f"x{i}") for i in range(4)]
+    ys = sigma(xs)
+    check(blaschke_form(ys) == 0, "sigma(x) is not on B identically")
+    check(all(shrink(a - xs[0] * b) == 0 for a, b in zip(pi(ys), xs)), "pi o sigma is not x_0 id identically")
     rs = RationalSource(6101)
     for _ in range(20):
         x = [rs.rational() for _ in range(4)]
@@ -44,14 +52,15 @@ def blaschke():
     check(blaschke_form(VERTEX) == 0 and blaschke_form(INFINITY) == 0, "vertex and infinity lie on B")
     check(sigma((0, 1, 2, 3))[:4] == (0, 0, 0, 0), "points at infinity go to INFINITY")
     return Proved(
-        "at 20 random rational points sigma(x) satisfies (1.11) and pi(sigma(x)) = x_0 x (so pi o sigma = id "
-        "projectively); B is a cone with vertex (0:0:0:1:0) (x_3 does not occur); points at infinity off the "
-        "absolute go to (0:0:0:0:1)"
+        "at a symbolic point x = (x_0 : x_1 : x_2 : x_3), identically: sigma(x) satisfies (1.11) and "
+        "pi(sigma(x)) = x_0 x (so pi o sigma = id projectively); also at 20 random rational points; B is a cone "
+        "with vertex (0:0:0:1:0) (x_3 does not occur); points at infinity off the absolute go to (0:0:0:0:1)"
     )
 
 
 @result(
     "dahl2014.eq1.14",
+    method="identity",
     title="The i-M transformation diagram commutes for the four generators",
     source=f"{S122}, eq. (1.14) and [35, Lem. 1]",
     printed="All i-M transformations can be expressed in terms of the following four generating transformations: "
@@ -91,6 +100,7 @@ def diagram():
 
 @result(
     "dahl2014.sec1.2.2.im-degree",
+    method="identity",
     title="i-M type and i-M degree 2(d - c)",
     source=f"{S122}",
     printed="If W in P^3 is a surface, then its i-M type (d, c) consists of its degree d and the multiplicity c of "
@@ -135,6 +145,7 @@ def im_degree():
 
 @result(
     "dahl2014.sec1.2.2.inversion",
+    method="identity",
     title="The i-M type of an inverted surface",
     source=f"{S122}",
     printed="If p is of multiplicity m with respect to W, then the i-M type of inv_p(W) is (2(d - c) - m, (d - c) - m)",
@@ -171,6 +182,7 @@ def inversion():
 
 @result(
     "dahl2014.eq1.15",
+    method="sampled",
     title="Isotropic cyclides and their i-M types",
     source=f"{S122}, eq. (1.15)",
     printed="An isotropic cyclide is a(x_1^2 + x_2^2)^2 + L(x)(x_1^2 + x_2^2) + Q(x) = 0 where L and Q are linear and "
@@ -194,13 +206,15 @@ def cyclides():
         corrected="when a = 0 and the linear part of L is nonzero; if L is a nonzero constant, (1.15) is just a "
         "quadric (L (x^2 + y^2) + Q), of type (2, 0) in general and (2, 1) when it is an i-M sphere",
         evidence="random cyclides (1.15) with a != 0 have type (4, 2) and with a = 0 and a non-constant L type "
-        "(3, 1); a = 0, L = 5: 5(x^2 + y^2) + x^2 + z^2 - 1 has type (2, 0) and 5(x^2 + y^2) + x - z type (2, 1)",
+        "(3, 1); a = 0, L = 5: 5(x^2 + y^2) + x^2 + z^2 - 1 has type (2, 0) and 5(x^2 + y^2) + x - z type (2, 1); "
+        + sampled_note(8, "random cyclides (4 with a != 0, 4 with a = 0)"),
         kind="thesis",
     )
 
 
 @result(
     "dahl2014.sec1.2.2.cyclides",
+    method="identity",
     title="Families of i-M circles on singular isotropic cyclides",
     source=f"{S122}; figures 1.14, 6.1-6.3",
     printed="if you invert the isotropic cyclide through a singularity of multiplicity 2, then the resulting surface "
@@ -233,6 +247,7 @@ def singular():
 
 @result(
     "dahl2014.sec1.2.2.laguerre",
+    method="sampled",
     title="The isotropic inversion is the reflection in X3 = 0 on the dual side",
     source=f"{S122}; dahl_isotropic.md sec. 1.7",
     printed="the isotropic counterpart of Moebius geometry: i-M transformations (the isotropic model of Laguerre "
@@ -254,7 +269,8 @@ def laguerre():
     return Proved(
         "for a random bilinear F, the dual of inv(F) = (F1^2 + F2^2, F0 F1, F0 F2, F0 F3) is the reflection of the "
         "dual of F in the plane X3 = 0 at random parameters (exact); translations, scalings and reflections act as "
-        "in dahl2014.sec1.2.laguerre: i-M transformations are Laguerre transformations of the duals"
+        "in dahl2014.sec1.2.laguerre: i-M transformations are Laguerre transformations of the duals; "
+        + sampled_note(3, "random rational parameters of a random bilinear F")
     )
 
 

@@ -7,7 +7,7 @@ from flint import fmpq
 from derivations import DAHL
 from symgeom.errors import InputError
 from symgeom.laguerre import Cone, OrientedPlane, OrientedSphere, minkowski_norm_squared, minkowski_product
-from symgeom.verify import Proved, RationalSource, check, result
+from symgeom.verify import Proved, RationalSource, check, result, sampled_note
 
 
 def rational_unit_vector(rs: RationalSource) -> list:
@@ -23,6 +23,7 @@ def _cross(a, b):
 
 @result(
     "dahl2014.eq2.2",
+    method="identity",
     title="Tangential distance of oriented spheres",
     source=f"{DAHL}, sec. 2.2.1, eq. (2.1)-(2.2)",
     printed=r"<v, v'> = v_1v'_1 + v_2v'_2 + v_3v'_3 - v_4v'_4; d(p_0,p_1) = ||p_1 - p_0||; as long as "
@@ -30,12 +31,26 @@ def _cross(a, b):
     r"oriented tangent plane",
 )
 def eq2_2():
+    from symgeom.exact import exact
+    from symgeom.exact.field import shrink
+
+    # symbolic data: n = P^-1(x, y) (every rational unit vector), centre c, radius r, dr and the tangential part
+    # k x n with k = (k0, k1, k2) symbolic; then the random rational cases
+    x, y = exact("x"), exact("y")
+    den = 1 + x * x + y * y
+    symbolic = (
+        [2 * x / den, 2 * y / den, (x * x + y * y - 1) / den],
+        [exact(f"c{i}") for i in range(3)],
+        exact("r"),
+        exact("dr"),
+        [exact(f"k{i}") for i in range(3)],
+    )
     rs = RationalSource(2201)
-    for _ in range(25):
-        n = rational_unit_vector(rs)
-        c0 = rs.vector(3)
-        r0, dr = rs.rational(), rs.rational()
-        w = _cross(rs.vector(3), n)
+    cases = [symbolic] + [
+        (rational_unit_vector(rs), rs.vector(3), rs.rational(), rs.rational(), rs.vector(3)) for _ in range(25)
+    ]
+    for n, c0, r0, dr, k in cases:
+        w = _cross(k, n)
         dc = [dr * x + y for x, y in zip(n, w)]  # n . dc = dr: n is a common oriented tangent plane normal
         p0 = OrientedSphere(c0, r0)
         p1 = OrientedSphere([a + b for a, b in zip(c0, dc)], r0 + dr)
@@ -44,16 +59,18 @@ def eq2_2():
         check(plane.in_contact(p0) and plane.in_contact(p1), "construction: the plane should touch both spheres")
         T0, T1 = plane.touching_point(p0), plane.touching_point(p1)
         dist2 = sum((a - b) ** 2 for a, b in zip(T1, T0))
-        check(dist2 == p0.tangential_distance_squared(p1), "touching-point distance differs from (2.2)")
-    # symbolic identity: |T1 - T0|^2 = ||p1 - p0||^2 whenever n . dc = dr, n . n = 1
+        check(shrink(dist2 - p0.tangential_distance_squared(p1)) == 0, "touching-point distance differs from (2.2)")
     return Proved(
-        "for 25 random pairs of oriented spheres with a common oriented tangent plane (rational unit normals), "
-        "the squared distance of the two touching points equals <p1 - p0, p1 - p0> exactly"
+        "identically in symbolic data -- the rational unit normal n = (2x, 2y, x^2 + y^2 - 1)/(1 + x^2 + y^2), "
+        "centre c, radii r and r + dr, offset of the second centre dr n + k x n (k symbolic), so that the plane "
+        "n . X = n . c - r touches both spheres -- the squared distance of the two touching points equals "
+        "<p1 - p0, p1 - p0> (exact rational functions); also for 25 random rational pairs"
     )
 
 
 @result(
     "dahl2014.rem2.3",
+    method="sampled",
     title="A line of R^{3,1} describes a cone iff it is space-like",
     source=f"{DAHL}, sec. 2.2.1, Rem. 2.3",
     printed=r"the necessary and sufficient condition for a line through two points p_0 and p_1 to define a cone is "
@@ -87,12 +104,14 @@ def rem2_3():
     return Proved(
         "a light-like line is a parabolic pencil (all spheres pairwise in oriented contact, envelope a plane) and a "
         "time-like line nests its spheres; symgeom refuses both as cones with a clear error, and accepts "
-        "space-like lines"
+        "space-like lines; "
+        + sampled_note(1, "random parabolic pencil (3 members; the time-like and space-like lines are fixed examples)")
     )
 
 
 @result(
     "dahl2014.lemma2.4",
+    method="sampled",
     title="Tangent sphere and touching point of a sphere in contact with a cone",
     source=f"{DAHL}, sec. 2.2.1, Lemma 2.4, eq. (2.4)-(2.6)",
     printed=r"p(u_0) = p_0 + \frac{<q - p_0, p_1 - p_0>}{||p_1 - p_0||^2}(p_1 - p_0); T = "
@@ -137,12 +156,14 @@ def lemma2_4():
     return Proved(
         "30 random cones (space-like lines) and spheres q = p(u) + s (e; 1) with (e; 1) light-like and orthogonal "
         "to the line: (2.4) has a double root, (2.5) returns p(u), (2.6) returns the radius-0 member of the "
-        "parabolic pencil, which lies on the cone and on q; all exact"
+        "parabolic pencil, which lies on the cone and on q; all exact; "
+        + sampled_note(count, "random configurations (cone, u, s)")
     )
 
 
 @result(
     "dahl2014.cor2.5",
+    method="identity",
     title="The isotropic quadric of a cone",
     source=f"{DAHL}, sec. 2.2.1, Cor. 2.5, eq. (2.7)",
     printed=r"A sphere x is in oriented contact with the cone C if and only if "

@@ -84,6 +84,7 @@ def _check_patch(spine: str, aa, bb, RR, vv) -> str:
 
 @result(
     "dahl2014.eq2.12",
+    method="identity",
     title="Touching curve on the cone, elliptic spine",
     source=f"{DAHL}, sec. 2.3.1, eq. (2.8)-(2.12)",
     printed=r"T_v^+(t) = ((a(v^2+b^2)(1+t^2) + 2c(v^2-b^2)t)(1+t^2), 2((a^2(v^2+b^2) - 2vb^2R)(1+t^2) + "
@@ -96,6 +97,7 @@ def eq2_12():
 
 @result(
     "dahl2014.thm2.6",
+    method="identity",
     title="Elliptic plane/cone rolling ball blend",
     source=f"{DAHL}, sec. 2.3.1, Thm 2.6, eq. (2.13)",
     printed=r"B_E(t, v) = [T_v^+(t)], t \in R, v \in [0, v_0], where -v_0 is the radius of the focal sphere of the "
@@ -114,6 +116,7 @@ def thm2_6():
 
 @result(
     "dahl2014.eq2.15",
+    method="identity",
     title="Weight points of the inner quarter of the elliptic pipe",
     source=f"{DAHL}, sec. 2.3.1, eq. (2.14)-(2.15)",
     printed=r"Q = ((a+c)(e_0 - ae_1 - Re_3), bRe_1, (a-c)(e_0 - ae_1 + Re_3); 1/2 b(a+c)e_2, -1/2 aRe_2, "
@@ -171,6 +174,7 @@ def eq2_15():
 
 @result(
     "dahl2014.thm2.8",
+    method="identity",
     title="Hyperbolic plane/cone rolling ball blend",
     source=f"{DAHL}, sec. 2.3.2, Thm 2.8, eq. (2.16)-(2.18)",
     printed=r"B_H(t, v) = [(2(c(v^2+b^2)(1+t^2) + 2a(v^2-b^2)t)t, (ac(v^2+b^2)(1+t^2) + 2(a^2(v^2-b^2) + "
@@ -190,6 +194,7 @@ def thm2_8():
 
 @result(
     "dahl2014.thm2.9",
+    method="identity",
     title="Parabolic plane/cone rolling ball blend",
     source=f"{DAHL}, sec. 2.3.2, Thm 2.9, eq. (2.19)-(2.21)",
     printed=r"B_P(t, v) = [((v^2+a^2+t^2)a, (v^2+a^2+t^2)t^2 + 2vRa^2, 2a(v^2+a^2+t^2-vR)t, Ra(v^2-a^2-t^2))], "

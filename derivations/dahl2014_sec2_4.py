@@ -22,7 +22,7 @@ from symgeom.canal.stereographic import I, lift, stereographic_projection
 from symgeom.exact import exact
 from symgeom.exact.upoly import UPoly
 from symgeom.laguerre import OrientedPlane
-from symgeom.verify import Erratum, Proved, check, result
+from symgeom.verify import Erratum, Proved, check, result, sampled_note
 
 
 def _rand_gauss(rng: random.Random) -> object:
@@ -44,6 +44,7 @@ def _line(lam: UPoly, X, Y, u):
 
 @result(
     "dahl2014.eq2.23-2.24",
+    method="sampled",
     title="Generalized stereographic projection and the lifting",
     source=f"{DAHL}, sec. 2.4, eq. (2.23)-(2.24); sec. 3.2.1, eq. (3.3)-(3.4), Rem. 3.2-3.3",
     printed=r"P_S(U_0, U_1) = (U_0\bar U_0 + U_1\bar U_1, 2Re(U_0\bar U_1), 2Im(U_0\bar U_1), "
@@ -85,12 +86,14 @@ def eq2_23():
     return Proved(
         f"for {n} random quadratic lifts over Q(i): P_S lands on the unit sphere, P_S(lambda U) = |lambda|^2 P_S(U), "
         "and the lifting of P_S(U) is polynomial (exact divisions) with P_S(L(x)) proportional to x; the constant "
-        "curve (1, 0, 0, -1) has no lifting (rotate first, as symgeom does)"
+        "curve (1, 0, 0, -1) has no lifting (rotate first, as symgeom does); "
+        + sampled_note(n, "random quadratic lifts over Q(i) (and random linear lambda)")
     )
 
 
 @result(
     "dahl2014.lemma2.12",
+    method="sampled",
     title="Lifting coefficient for great-circle arcs (pipe surfaces)",
     source=f"{DAHL}, sec. 2.4, Lemma 2.12, eq. (2.25)-(2.26)",
     printed=r"\lambda = ((\beta^0_1 + i\beta^0_2)(\beta^1_1 - i\beta^1_2) + (\beta^0_0 + \beta^0_3)(\beta^1_0 + "
@@ -130,12 +133,14 @@ def lemma2_12():
         f"{checked} random configurations over Q(i): (2.25) divides exactly and equals "
         "symgeom's closed form 4 conj(<X, Y>) exactly (what Alg. 2.13 uses); the arc lies on the great circle; "
         "the antipodal "
-        "form (2.26) divides exactly and gives an arc in the plane B"
+        "form (2.26) divides exactly and gives an arc in the plane B; "
+        + sampled_note(checked, "random configurations over Q(i) (10 general, 6 antipodal)")
     )
 
 
 @result(
     "dahl2014.eq2.34",
+    method="sampled",
     title="The linear system in the proof of Lemma 2.12",
     source=f"{DAHL}, sec. 2.4, proof of Lemma 2.12, eq. (2.32)-(2.37)",
     printed=r"(\beta^1_2\alpha_0 - \beta^0_2\alpha_1)X + (\beta^1_1\alpha_0 + \beta^0_1\alpha_1)Y "
@@ -143,6 +148,7 @@ def lemma2_12():
 )
 def eq2_34():
     rng = random.Random(234)
+    used = 0
     for _ in range(8):
         X = (UPoly([_rand_gauss(rng)]), UPoly([_rand_gauss(rng)]))
         Y = (UPoly([_rand_gauss(rng)]), UPoly([_rand_gauss(rng)]))
@@ -161,18 +167,21 @@ def eq2_34():
         lhs = (b1[2] * a0 - b0[2] * a1) * Xr + (b1[1] * a0 + b0[1] * a1) * Yr
         check(lhs == -a0 * a1 * B1, "(2.34) with the extra alpha_1 does not hold")
         check(a1 == 1 or lhs != -a0 * B1, "(2.34) as printed holds unexpectedly")
+        used += 1
+    check(used > 0, "no usable configuration")
     return Erratum(
         wrong=r"the right-hand side of (2.34) is -\alpha_0 B_1",
         corrected=r"-\alpha_0\alpha_1 B_1 (as in (2.33), which has \alpha_0\alpha_1 B_2)",
-        evidence="at 8 random pairs of points of the sphere (lifts over Q(i)), with B from (2.35)-(2.36), the "
+        evidence=f"at {used} random pairs of points of the sphere (lifts over Q(i)), with B from (2.35)-(2.36), the "
         "identity holds exactly with the factor alpha_0 alpha_1 and fails without alpha_1; the lemma's statement "
-        "(2.25) is unaffected",
+        "(2.25) is unaffected; " + sampled_note(used, "random pairs of points of the sphere"),
         kind="thesis",
     )
 
 
 @result(
     "dahl2014.lemma3.6",
+    method="sampled",
     title="Lifting coefficient for circles on the sphere (canal surfaces)",
     source=f"{DAHL}, sec. 3.2.1, Lemma 3.6, eq. (3.5)-(3.7), Rem. 3.7",
     printed=r"\lambda = ((\alpha_0 + \alpha_3)(\beta_0 + \beta_3)(B_0 + B_3) - (\alpha_1 + i\alpha_2)(\beta_1 - "
@@ -213,7 +222,8 @@ def lemma3_6():
         f"{checked} random configurations over Q(i): (3.5) and (3.6) divide exactly and give arcs in the plane "
         "B . x = 0 through both points; (3.5) equals symgeom's closed form "
         "4(conj(X0) Y0 (B0 + B3) - conj(X1) Y1 (B0 - B3)). Both are linear in B, whose sign is arbitrary: the "
-        "formula fixes the circle, not the arc, so symgeom chooses the sign by an exact minor-arc test"
+        "formula fixes the circle, not the arc, so symgeom chooses the sign by an exact minor-arc test; "
+        + sampled_note(checked, "random configurations over Q(i) (10 general, 5 antipodal)")
     )
 
 
@@ -241,6 +251,7 @@ def _plane_through(a, b, e):
 
 @result(
     "dahl2014.alg2.13",
+    method="identity",
     title="Algorithm 2.13: fixed-radius rolling ball blends on pipe surfaces",
     source=f"{DAHL}, sec. 2.4, Alg. 2.13, eq. (2.43)-(2.46)",
     printed="1. beta^i(t) with [beta^i(t)] = (T^i(t) - s(t))/R, i = 1..2; 2. X = L(beta^0), Y = L(beta^1); 3. lambda "
@@ -277,6 +288,7 @@ def alg2_13():
 
 @result(
     "dahl2014.alg3.8",
+    method="identity",
     title="Algorithm 3.8: variable-radius blends on canal surfaces (with Alg. 3.5)",
     source=f"{DAHL}, sec. 3.2, Alg. 3.5 and Alg. 3.8, eq. (3.10)-(3.11)",
     printed="Alg. 3.5: 1. lift the end points alpha(t), beta(t) to X(t), Y(t), i = 1, 2; 2. determine lambda and "

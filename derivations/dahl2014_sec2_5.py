@@ -75,6 +75,7 @@ def lam_of(pair):
 
 @result(
     "dahl2014.thm2.15",
+    method="identity",
     title="Classification of rationally stable pairs of cones",
     source=f"{DAHL}, sec. 2.5, Thm 2.15, eq. (2.47)-(2.49)",
     printed="P and Q are in oriented contact iff the discriminant of (2.48) is 0; then with p(u0), q(v0) the "
@@ -119,6 +120,7 @@ def thm2_15():
 
 @result(
     "dahl2014.thm2.16",
+    method="identity",
     title="Elliptic cone/cone blend",
     source=f"{DAHL}, sec. 2.6.1, Thm 2.16, eq. (2.50)-(2.60)",
     printed=r"B_E(t,u) = E(t) + R[P_S((1-u)\lambda_0 X + u\lambda_1 Y)], X = (v_0(t+\alpha), -ib(t-\alpha)), "
@@ -151,6 +153,7 @@ def thm2_16():
 
 @result(
     "dahl2014.eq2.58",
+    method="identity",
     title="The lifting of the elliptic cone/cone blend as printed",
     source=f"{DAHL}, sec. 2.6.1, eq. (2.56)-(2.58)",
     printed=r"((v_0(1-u) + bu)(1-t^2), i(b(1-u)(t^2 - 2ct/a + 1) + v_1u(t^2 + 2ct/a + 1)))",
@@ -190,6 +193,7 @@ def eq2_58():
 
 @result(
     "dahl2014.thm2.17",
+    method="identity",
     title="Hyperbolic cone/cone blend",
     source=f"{DAHL}, sec. 2.6.1, Thm 2.17, eq. (2.61)-(2.64)",
     printed=r"X = (v_0(\bar\alpha t + 1), -ib(t - \bar\alpha)), Y = (b(\bar\alpha t - 1), -iv_1(t + \bar\alpha)), "
@@ -216,6 +220,7 @@ def thm2_17():
 
 @result(
     "dahl2014.thm2.18",
+    method="identity",
     title="Parabolic cone/cone blend",
     source=f"{DAHL}, sec. 2.6.1, Thm 2.18, eq. (2.65)-(2.68)",
     printed=r"X = (v_0, a + it), Y = (a - it, v_1), \lambda = (a - it, a + it); minimal bi-degree (6, 2)",
@@ -246,6 +251,7 @@ def thm2_18():
 
 @result(
     "dahl2014.thm2.19",
+    method="identity",
     title="Quartic cylinder/cylinder blend",
     source=f"{DAHL}, sec. 2.6.2, Thm 2.19, eq. (2.69)-(2.73)",
     printed=r"X = (-i(1-t^2), 2\alpha_1(a-ib)t), Y = (i(1-t^2), \alpha_0(1+t^2)), \lambda = (1 + t^2 - (\alpha - "
@@ -305,6 +311,7 @@ def thm2_19():
 
 @result(
     "dahl2014.thm2.21",
+    method="identity",
     title="Quartic cone/cone blend",
     source=f"{DAHL}, sec. 2.6.3, Thm 2.21, eq. (2.74)-(2.79)",
     printed=r"X = (Ab\sqrt r v_0(1-t^2), i(2\alpha_0|v_0|t + r^{3/2}\bar v_0\bar v_1(1-t^2))), Y = (Abr(1-t^2), "
@@ -352,6 +359,7 @@ def thm2_21():
 
 @result(
     "dahl2014.thm2.22",
+    method="identity",
     title="Sphere/cylinder (Viviani) blend",
     source=f"{DAHL}, sec. 2.6.4, Thm 2.22, eq. (2.80)-(2.83)",
     printed=r"X = (1-t^2, -2it), Y = (\sqrt r(1-t^2), \sqrt{1-r}(1+t^2) - 2i\sqrt r t), \lambda = (\sqrt r t + "

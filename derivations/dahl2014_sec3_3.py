@@ -16,7 +16,7 @@ from symgeom.exact.field import shrink
 from symgeom.laguerre.curves import SphereCurve
 from symgeom.laguerre.minkowski import minkowski_product
 from symgeom.laguerre.regularity import curvature_squared
-from symgeom.verify import Erratum, Proved, check, result
+from symgeom.verify import Erratum, Proved, check, result, sampled_note
 
 SEC = f"{DAHL}, sec. 3.3"
 
@@ -27,6 +27,7 @@ def _dot(a, b):
 
 @result(
     "dahl2014.eq3.12",
+    method="identity",
     title="Frenet parametrization of the characteristic circle",
     source=f"{SEC}, eq. (3.12)",
     printed="N_t(theta) = (r'/nu) t + sqrt(1 - (r'/nu)^2) (cos(theta) n + sin(theta) b)",
@@ -51,6 +52,9 @@ def eq3_12():
     Jw, _ = frenet_jet(+1)
     nFt = shrink(sum(a * b for a, b in zip(Jw["N"], Jw["Ft"])))
     check(nFt != 0, "with the printed sign N is not normal to F_t")
+    Jc, _ = frenet_jet(-1)
+    check(shrink(sum(a * b for a, b in zip(Jc["N"], Jc["Ft"]))) == 0, "with the corrected sign N . F_t != 0")
+    check(shrink(sum(a * b for a, b in zip(Jc["N"], Jc["Fth"]))) == 0, "with the corrected sign N . F_theta != 0")
     wrong = [i for i, (a, b) in enumerate(zip(symbolic_forms(+1), printed_forms_symbolic())) if shrink(a - b) != 0]
     check(wrong == [0, 1, 3, 4], "printed sign: E, F, e, f should fail")
     with mpmath.workdps(60):
@@ -69,12 +73,14 @@ def eq3_12():
         f"(3/10, 7/10): |(F - s).s' + r r'| = {mpmath.nstr(res_w, 5)} with the printed sign, "
         f"{mpmath.nstr(res_r, 3)} with the corrected one (numerical envelope at 60+ digits); in the Frenet-jet "
         f"symbols (every curve) the printed sign gives N . F_t = {nFt} != 0 and breaks (3.19), (3.20), (3.22), (3.23), "
-        "which hold exactly with the corrected sign (dahl2014.eq3.19)",
+        "while with the corrected sign N . F_t = N . F_theta = 0 exactly (N is the envelope's normal) and "
+        "(3.19)-(3.24) hold exactly (dahl2014.eq3.19)",
     )
 
 
 @result(
     "dahl2014.eq3.13-3.16",
+    method="identity",
     title="Euclidean Frenet quantities t, n, kappa of the spine",
     source=f"{SEC}, eq. (3.13), (3.15), (3.16)",
     printed="t = s'/|s'|; n = (|s'|^2 s'' - (s', s'') s') / (kappa |s'|^4); kappa = || |s'|^2 s'' - (s', s'') s' || / "
@@ -108,6 +114,7 @@ def eq3_13_16():
 
 @result(
     "dahl2014.eq3.14",
+    method="sampled",
     title="Minkowski unit tangent t_m = f'/||f'|| (Rem. 3.12)",
     source=f"{SEC}, eq. (3.14), Rem. 3.12",
     printed="t_m = f'/||f'||; normalizing needs ||f'|| > 0, which the non-degeneracy condition guarantees",
@@ -131,12 +138,14 @@ def eq3_14():
         pass
     return Proved(
         "<t_m, t_m> = 1 exactly (t_m in Q(sqrt)) at " + ", ".join(rows[:5]) + ", ...; a light-like tangent "
-        "(f = (t, 0, 0; t), ||f'||^2 = 0) is refused with DegenerateConfigurationError, as Rem. 3.12 requires"
+        "(f = (t, 0, 0; t), ||f'||^2 = 0) is refused with DegenerateConfigurationError, as Rem. 3.12 requires; "
+        + sampled_note(len(rows), "fixed rational points (not random) of 3 curves")
     )
 
 
 @result(
     "dahl2014.eq3.17",
+    method="sampled",
     title="Minkowski principal normal n_m",
     source=f"{SEC}, eq. (3.17)",
     printed="n_m = (||f'||^2 f'' - <f', f''> f') / (kappa_m ||f'||^4)",
@@ -159,12 +168,16 @@ def eq3_17():
     check({"real", "imaginary"} <= kinds, "both causal characters of n_m should occur in the examples")
     return Proved(
         "<n_m, t_m> = 0 exactly; <n_m, n_m> = +1 for space-like and -1 for time-like n_m (then kappa_m = i |kappa_m| "
-        "is imaginary, which the thesis does not say): " + "; ".join(rows)
+        "is imaginary, which the thesis does not say): "
+        + "; ".join(rows)
+        + "; "
+        + sampled_note(len(rows), "fixed rational points (not random) of 4 curves")
     )
 
 
 @result(
     "dahl2014.eq3.18",
+    method="identity",
     title="Minkowski curvature kappa_m",
     source=f"{SEC}, eq. (3.18)",
     printed="kappa_m = |||f'|^2 f'' - <f', f''> f'|| / ||f'||^4 (norm bars garbled in the extraction)",
@@ -195,6 +208,7 @@ def eq3_18():
 
 @result(
     "dahl2014.rem3.13",
+    method="sampled",
     title="Point curves (s; 0): t_m = (t; 0), n_m = (n; 0), kappa_m = kappa",
     source=f"{SEC}, Rem. 3.13",
     printed="for the curve (s(t); 0), t_m = (t; 0), n_m = (n; 0) and kappa = kappa_m",
@@ -213,11 +227,14 @@ def rem3_13():
     return Proved(
         "kappa_m^2 = kappa^2 identically in t, and t_m = (t; 0), n_m = (n; 0) exactly at t = 3/10, for the spines of "
         + ", ".join(rows)
+        + "; "
+        + sampled_note(len(rows), "curves at the fixed point t = 3/10 (not random) for t_m and n_m")
     )
 
 
 @result(
     "dahl2014.thm3.11",
+    method="identity",
     title="G1 joins of curves in R^{3,1} give G1 canal surfaces",
     source=f"{SEC}.1, Thm 3.11",
     printed="If two curves f(t) and g(t) in R^{3,1} are joined with G1 continuity, so are the corresponding canal "

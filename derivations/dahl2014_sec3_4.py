@@ -119,6 +119,7 @@ _FORMS = {
 def _make_form(i: int, key: str):
     @result(
         f"dahl2014.{key}",
+        method="identity",
         title=("first" if i < 3 else "second") + f" fundamental form, coefficient {'EFGefg'[i]}",
         source=f"{SEC}.1, eq. ({key[2:]})",
         printed=_FORMS[key] + "; X = r cos(theta), Y = sin(theta)",
@@ -135,6 +136,7 @@ for _i, _k in enumerate(_FORMS):
 
 @result(
     "dahl2014.eq3.25",
+    method="identity",
     title="Lambda_1 and Lambda_2",
     source=f"{SEC}.1, eq. (3.25)",
     printed="Lambda_1 = (1/kappa) sqrt(1 - (r'/v)^2), Lambda_2 = (r' r' - r'' v) / ((1 - (r'/v)^2) v^3)",
@@ -175,11 +177,28 @@ def eq3_25():
 
 @result(
     "dahl2014.eq3.26",
+    method="identity",
     title="Shape operator from the fundamental forms",
     source=f"{SEC}.1, eq. (3.26)",
     printed="S = 1/(EG - F^2) [[eG - fF, fG - gF], [fE - eF, gE - fF]]",
 )
 def eq3_26():
+    import sympy as sp
+
+    # (3.26) as printed is I^{-1} II, for symbolic E, F, G, e, f, g (sympy)
+    E, F, G, e, f, g = sp.symbols("E F G e f g")
+    D = E * G - F**2
+    printed = sp.Matrix([[e * G - f * F, f * G - g * F], [f * E - e * F, g * E - f * F]]) / D
+    exact = sp.Matrix([[E, F], [F, G]]).inv() * sp.Matrix([[e, f], [f, g]])
+    check(all(sp.cancel(x) == 0 for x in printed - exact), "(3.26) is not I^{-1} II")
+    check(all(sp.cancel(x) == 0 for x in sp.Matrix(shape_from_forms(E, F, G, e, f, g)) - exact), "shape_from_forms")
+    # the envelope's shape operator in the Frenet-jet symbols (normal +N): eigenvalues -kappa_1, -1/r (every curve)
+    Sj, _P, dj = symbolic_shape()
+    k1j = shrink(
+        (dj["r"] * dj["L1"] * dj["L2"] - dj["X"]) / (dj["r"] * (dj["L1"] * (1 + dj["L2"] * dj["r"]) - dj["X"]))
+    )
+    trj, detj = shrink(Sj[0][0] + Sj[1][1]), shrink(Sj[0][0] * Sj[1][1] - Sj[0][1] * Sj[1][0])
+    check(shrink(trj + k1j + 1 / dj["r"]) == 0 and shrink(detj - k1j / dj["r"]) == 0, "eigenvalues in jet symbols")
     worst = mpmath.mpf(0)
     with mpmath.workdps(70):
         for _n, _t, _th, _d, g in _samples():
@@ -189,15 +208,17 @@ def eq3_26():
             worst = max(worst, abs(tr + k1 + k2), abs(det - k1 * k2))
     check(worst < mpmath.mpf(10) ** -35, "(3.26) eigenvalues")
     return Proved(
-        "(3.26) is I^{-1} II; with the envelope's forms (normal +N) its eigenvalues are -kappa_1, -kappa_2 of "
-        "the normal "
-        f"-N (trace and determinant agree to {mpmath.nstr(worst, 3)}, 9 points); exact form: "
-        "symgeom.canal_geometry.shape.Jet.shape_operator"
+        "(3.26) as printed equals I^{-1} II identically in symbolic E, F, G, e, f, g (sympy.cancel); with the "
+        "envelope's forms (normal +N) in the Frenet-jet symbols its trace and determinant are those of -kappa_1, "
+        "-1/r exactly (every curve), i.e. its eigenvalues are -kappa_1, -kappa_2 of the normal -N; cross-check "
+        f"against the numerically differentiated envelope at 9 points (trace and determinant agree to "
+        f"{mpmath.nstr(worst, 3)}); exact form: symgeom.canal_geometry.shape.Jet.shape_operator"
     )
 
 
 @result(
     "dahl2014.eq3.27",
+    method="identity",
     title="Shape operator of a canal surface",
     source=f"{SEC}.1, eq. (3.27)",
     printed="S = [[(r L1 L2 - X)/(r(L1(1 + r L2) - X)), (v tau L1 + r' Y)/(r(L1(1 + r L2) - X))], [0, 1/r]]",
@@ -229,6 +250,7 @@ def eq3_27():
 
 @result(
     "dahl2014.eq3.28",
+    method="identity",
     title="Principal curvatures of a canal surface",
     source=f"{SEC}.1, eq. (3.28) = (1.6)",
     printed="kappa_1 = (r Lambda_1 Lambda_2 - X) / (r (Lambda_1 (1 + Lambda_2 r) - X)), kappa_2 = 1/r",
@@ -268,6 +290,7 @@ def eq3_28():
 
 @result(
     "dahl2014.lemma3.14",
+    method="identity",
     title="Equal Lambda_1, Lambda_2 give G2 joins ((3.29)-(3.30))",
     source=f"{SEC}.2, Lemma 3.14, eq. (3.29)-(3.30)",
     printed="two canal surfaces are joined G2 if they have the same Lambda_1 and Lambda_2; expanding (3.29): "
@@ -300,6 +323,7 @@ def lemma3_14():
 
 @result(
     "dahl2014.thm3.15",
+    method="identity",
     title="G2 joins of curves in R^{3,1} give G2 canal surfaces ((3.31)-(3.33))",
     source=f"{SEC}.2, Thm 3.15, eq. (3.31)-(3.33), Rem. 3.16",
     printed="If two curves in R^{3,1} are joined with G2 continuity, so are the canal surfaces; kappa Lambda_1 = "
@@ -340,6 +364,7 @@ def thm3_15():
 
 @result(
     "dahl2014.thm3.17",
+    method="identity",
     title="G2 with the end sphere ((3.34)-(3.35))",
     source=f"{SEC}.3, Thm 3.17, eq. (3.34)-(3.35)",
     printed="a canal segment is joined G2 to its end sphere if ||f'|| = 0 or |s'| = 0; kappa_1 = 1/r reduces to "
@@ -378,6 +403,7 @@ def thm3_17():
 
 @result(
     "dahl2014.rem3.18",
+    method="identity",
     title="Closing and G2 end conditions of Bezier curves of spheres",
     source=f"{SEC}.3, Rem. 3.18",
     printed="for a Bezier curve with control spheres p_0..p_n the canal surface closes at t = 0 if ||p_0 - "
@@ -402,6 +428,7 @@ def rem3_18():
 
 @result(
     "dahl2014.cor3.19",
+    method="identity",
     title="G2 joins of Bezier curves of spheres with a double control point",
     source=f"{SEC}.3, Cor. 3.19",
     printed="Bezier f with p_-m..p_0 and g with p_0..p_n give G2 canal surfaces if (1) p_-1, p_0, p_1 are "
@@ -449,6 +476,7 @@ def cor3_19():
 
 @result(
     "dahl2014.thm3.20",
+    method="identity",
     title="Osculating PE circle (with Cor. 3.23)",
     source=f"{SEC}.4, Thm 3.20, Cor. 3.23",
     printed="if t_m and n_m are defined at f_t there is a unique PE circle in span(t_m, n_m), tangent to f at "
@@ -500,6 +528,7 @@ def _cyclides():
 
 @result(
     "dahl2014.thm3.21",
+    method="identity",
     title="A canal surface is G2 with its osculating cyclide along a characteristic circle",
     source=f"{SEC}.4, Thm 3.21",
     printed="along a characteristic circle, a canal surface is G2 continuous with its osculating cyclide",
@@ -522,6 +551,7 @@ def thm3_21():
 
 @result(
     "dahl2014.thm3.22",
+    method="numeric",
     title="The osculating spheres envelope a Dupin cyclide ((3.36)-(3.38), (3.40)-(3.42))",
     source=f"{SEC}.4, Thm 3.22, eq. (3.36)-(3.38), (3.40)-(3.42)",
     printed="c_hat_t(u) = (F_t(u) - N_t(u)/kappa_1; 1/kappa_1) (3.37); its envelope is a Dupin cyclide: the "
@@ -586,6 +616,7 @@ def _val(x, v):
 
 @result(
     "dahl2014.cor3.23",
+    method="identity",
     title="The osculating PE circle spans the Dupin collar",
     source=f"{SEC}.4, Cor. 3.23, Rem. 3.24",
     printed="c_t(u) is the osculating PE circle of f and its envelope (the Dupin collar) the osculating cyclide",
@@ -611,6 +642,7 @@ def cor3_23():
 
 @result(
     "dahl2014.eq3.39",
+    method="identity",
     title="Radius difference of the osculating spheres",
     source=f"{SEC}.4, eq. (3.39)",
     printed="r - 1/kappa_1 = -r Lambda_1 / (r Lambda_1 Lambda_2 - cos(theta))",
@@ -638,6 +670,7 @@ def eq3_39():
 
 @result(
     "dahl2014.eq3.43",
+    method="identity",
     title="Gaussian curvature of a canal surface",
     source=f"{SEC}.5, eq. (3.43)",
     printed="K = kappa_1 kappa_2 = (Lambda_1 Lambda_2 - cos) / (r (Lambda_1 (1 + Lambda_2 r) - r cos))",
@@ -648,6 +681,7 @@ def eq3_43():
 
 @result(
     "dahl2014.eq3.44",
+    method="identity",
     title="Mean curvature of a canal surface",
     source=f"{SEC}.5, eq. (3.44)",
     printed="H = (kappa_1 + kappa_2)/2 = (Lambda_1 (1/2 + r Lambda_2) - r cos) / (r (Lambda_1 (1 + Lambda_2 "
@@ -657,7 +691,22 @@ def eq3_44():
     return _k_h_record(mean_curvature_formula, "H", lambda g: (g.kappa[0] + g.kappa[1]) / 2)
 
 
+def _printed_k_h(name, L1, L2, r, c):
+    """(3.43) resp. (3.44) as printed."""
+    den = r * (L1 * (1 + L2 * r) - r * c)
+    if name == "K":
+        return shrink((L1 * L2 - c) / den)
+    return shrink((L1 * (fmpq(1, 2) + r * L2) - r * c) / den)
+
+
 def _k_h_record(formula, name, env):
+    # exactly, for every curve: in the Frenet-jet symbols the envelope's shape operator S (normal +N) has
+    # det S = K and -tr S / 2 = H for the normal -N; compare with the printed formula and symgeom's
+    S, _P, dj = symbolic_shape()
+    jet_value = shrink(S[0][0] * S[1][1] - S[0][1] * S[1][0]) if name == "K" else shrink(-(S[0][0] + S[1][1]) / 2)
+    printed = _printed_k_h(name, dj["L1"], dj["L2"], dj["r"], dj["c"])
+    check(shrink(jet_value - printed) == 0, f"({name}) as printed differs from the envelope's in the jet symbols")
+    check(shrink(formula(dj["L1"], dj["L2"], dj["r"], dj["c"]) - printed) == 0, f"symgeom's {name} formula")
     worst = mpmath.mpf(0)
     with mpmath.workdps(70):
         for _n, _t, _th, d, g in _samples():
@@ -669,14 +718,18 @@ def _k_h_record(formula, name, env):
     exact_v = pc.gaussian if name == "K" else pc.mean
     check(shrink(exact_v - (pc.kappa1 * pc.kappa2 if name == "K" else (pc.kappa1 + pc.kappa2) / 2)) == 0, "exact")
     return Proved(
-        f"{name} from (3.{43 if name == 'K' else 44}) (corrected Lambda_2, normal -N) equals the envelope's value at 9 "
-        f"points of 3 curves (worst {mpmath.nstr(worst, 3)}, 70 digits); on the patches of dahl2014.eq3.28, K = det S "
-        f"= kappa_1/r identically; exact at theta = pi/2: {name} = {exact_v}"
+        f"{name} of (3.{43 if name == 'K' else 44}) as printed (corrected Lambda_2, normal -N) equals "
+        f"{'det S' if name == 'K' else '-tr S / 2'} of the envelope's shape operator S (normal +N) exactly in the "
+        "Frenet-jet symbols nu, nu', kappa, kappa', tau, r, r', r'', cos(theta) (every curve; S from the "
+        "differentiated F = s + r N, dahl2014.eq3.28), and symgeom's formula is the printed one; cross-check: the "
+        f"numerically differentiated envelope at 9 points of 3 curves (worst {mpmath.nstr(worst, 3)}, 70 digits); "
+        f"exact at theta = pi/2: {name} = {exact_v}"
     )
 
 
 @result(
     "dahl2014.thm3.25",
+    method="identity",
     title="The only developable regular canal surfaces are cones and cylinders",
     source=f"{SEC}.5, Thm 3.25",
     printed="the numerator of K is linear in cos(theta), giving ||f'||^2 nu^2 kappa = 0 and ||f'|| (nu' r' - "
@@ -713,6 +766,7 @@ def thm3_25():
 
 @result(
     "dahl2014.eq3.45",
+    method="interval",
     title="Local self-intersections of canal surfaces",
     source=f"{SEC}.5, eq. (3.45)",
     printed="|r| < |Lambda_1 / (cos(theta) - Lambda_1 Lambda_2)| for all t, theta",
@@ -751,6 +805,7 @@ def eq3_45():
 
 @result(
     "dahl2014.thm3.26",
+    method="interval",
     title="Pipe surfaces thinner than the minimal radius of curvature have no local self-intersections ((3.46)-(3.47))",
     source=f"{SEC}.5, Thm 3.26, eq. (3.46)-(3.47)",
     printed="for pipes |r| < 1/|kappa cos(theta)| (3.46), i.e. |r| < 1/|kappa| for all t (3.47)",

@@ -27,7 +27,7 @@ from symgeom.exact.field import shrink
 from symgeom.laguerre.curves import _value
 from symgeom.laguerre.minkowski import OrientedSphere
 from symgeom.laguerre.regularity import curvature_squared
-from symgeom.verify import Erratum, Proved, check, result
+from symgeom.verify import Erratum, Proved, check, result, sampled_note
 
 SEC = f"{DAHL}, sec. 3.5"
 
@@ -39,6 +39,7 @@ def _spherical():
 
 @result(
     "dahl2014.sec3.5.1",
+    method="identity",
     title="Sequential corner blends with equal and with two equal radii",
     source=f"{SEC}.1",
     printed="if the three cylinder radii are equal, the lines in R^{3,1} meet in a point and a patch on that sphere "
@@ -78,6 +79,7 @@ def sec3_5_1():
 
 @result(
     "dahl2014.eq3.48",
+    method="sampled",
     title="Endpoint curvature of a rational Bezier curve",
     source=f"{SEC}.2, eq. (3.48)",
     printed="kappa = (w0 w2 / w1^2) ((n - 1)/n) h / a^2, a = |p1 - p0|, h = height of p2 above the line p0 p1",
@@ -100,12 +102,14 @@ def eq3_48():
             rows += 1
     return Proved(
         f"kappa(0)^2 and kappa(1)^2 of {rows} random rational Bezier space curves of degrees 2-5 (random weights) from "
-        "|s' x s''|^2/|s'|^6 equal the square of (3.48) exactly"
+        "|s' x s''|^2/|s'|^6 equal the square of (3.48) exactly; "
+        + sampled_note(rows, "random rational Bezier curves (both ends each)")
     )
 
 
 @result(
     "dahl2014.thm3.27",
+    method="identity",
     title="Spherical corner blend with internal G2 continuity",
     source=f"{SEC}.2, Thm 3.27",
     printed="a spherical corner blend is internally G2 if (1) p_1 is on the tangent line at the end of the edge spine, "
@@ -147,6 +151,7 @@ def thm3_27():
 
 @result(
     "dahl2014.thm3.27.overlap",
+    method="identity",
     title="Overlap condition of the spherical corner blend",
     source=f"{SEC}.2, after Thm 3.27",
     printed="the penultimate control point p_{n-1} has to be outside the triangle defined by p_n, the origin "

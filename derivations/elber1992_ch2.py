@@ -17,7 +17,7 @@ from derivations import ELBER
 from symgeom.bezier import BezierCurve, BezierSurface
 from symgeom.bspline import BSplineCurve, BSplineSurface, KnotVector, product_knots
 from symgeom.errors import VerificationError
-from symgeom.verify import Erratum, Proved, RationalSource, check, result
+from symgeom.verify import Erratum, Proved, RationalSource, check, result, sampled_note
 
 t, u, v = sp.symbols("t u v")
 
@@ -44,6 +44,7 @@ def unit_curve(i: int, n: int) -> BezierCurve:
 
 @result(
     "elber1992.eq2.1",
+    method="identity",
     title="Derivative of a Bernstein basis function",
     source=f"{ELBER}, sec. 2.1.1, eq. (2.1)",
     printed=r"B_i^{n(1)}(t) = \binom{i}{n} i t^{i-1}(1-t)^{n-i} - \binom{i}{n}(n-i) t^i(1-t)^{n-i-1} = ... "
@@ -85,11 +86,18 @@ def eq2_1():
 
 @result(
     "elber1992.eq2.2",
+    method="identity",
     title="Derivative of a Bezier curve",
     source=f"{ELBER}, sec. 2.1.1, eq. (2.2)",
     printed=r"dC(t)/dt = n \sum_{i=0}^{n-1} (P_{i+1} - P_i) B_i^{n-1}",
 )
 def eq2_2():
+    # the identity itself, with symbolic control points, by exact expansion (independent of symgeom)
+    for n in range(1, 11):
+        P = sp.symbols(f"p0:{n + 1}")
+        C = sum(P[i] * B(i, n) for i in range(n + 1))
+        D = n * sum((P[i + 1] - P[i]) * B(i, n - 1) for i in range(n))
+        check(is_zero_poly(sp.diff(C, t) - D), f"(2.2) is not an identity at degree {n}")
     rs = RationalSource(21)
     count = 0
     for n in range(1, 11):
@@ -104,18 +112,27 @@ def eq2_2():
         check(BezierCurve.from_monomial(dmono, n - 1).equals(D) if n > 1 else True, "power-basis derivative differs")
         count += 1
     return Proved(
-        f"for random rational space curves of degrees 1..10 ({count} curves) symgeom's hodograph equals "
-        "n(P_(i+1) - P_i) coefficient by coefficient and equals the derivative taken in the power basis"
+        "exact sympy expansion with symbolic control points P_0..P_n for every degree n = 1..10: dC/dt - "
+        "n sum (P_(i+1) - P_i) B_i^(n-1) = 0; through the API, for random rational space curves of degrees 1..10 "
+        f"({count} curves) symgeom's hodograph equals n(P_(i+1) - P_i) coefficient by coefficient and equals the "
+        "derivative taken in the power basis"
     )
 
 
 @result(
     "elber1992.eq2.3",
+    method="identity",
     title="Partial derivative of a tensor-product Bezier surface",
     source=f"{ELBER}, sec. 2.1.1, eq. (2.3)",
     printed=r"\partial S/\partial u = m \sum_{i=0}^{m-1}\sum_{j=0}^n (P_{(i+1)j} - P_{ij}) B_i^{m-1}(u) B_j^n(v)",
 )
 def eq2_3():
+    # (2.3) with a symbolic control net, by exact expansion (independent of symgeom)
+    for m, n in [(1, 1), (2, 3), (3, 2), (4, 4), (5, 1)]:
+        Ps = [[sp.Symbol(f"p{i}_{j}") for j in range(n + 1)] for i in range(m + 1)]
+        Ssym = sum(Ps[i][j] * B(i, m, u) * B(j, n, v) for i in range(m + 1) for j in range(n + 1))
+        Dus = m * sum((Ps[i + 1][j] - Ps[i][j]) * B(i, m - 1, u) * B(j, n, v) for i in range(m) for j in range(n + 1))
+        check(is_zero_poly(sp.diff(Ssym, u) - Dus), f"(2.3) is not an identity at bidegree {(m, n)}")
     rs = RationalSource(23)
     for m, n in [(1, 1), (2, 3), (3, 2), (4, 4), (5, 1)]:
         net = rs.net(m, n, 3)
@@ -135,8 +152,10 @@ def eq2_3():
             got = Du(uu, vv)
             check(all(sp.Rational(int(g.p), int(g.q)) == e for g, e in zip(got, exp_u)), "value mismatch")
     return Proved(
-        "for random rational surfaces of bidegrees (1,1), (2,3), (3,2), (4,4), (5,1) both partial derivatives equal "
-        "(2.3) coefficient by coefficient and agree with sympy differentiation at random rational points"
+        "exact sympy expansion with a symbolic control net for bidegrees (1,1), (2,3), (3,2), (4,4), (5,1): (2.3) "
+        "is an identity; through the API, for random rational surfaces of the same bidegrees "
+        "both partial derivatives equal (2.3) coefficient by coefficient and agree with sympy differentiation at "
+        "random rational points"
     )
 
 
@@ -155,6 +174,7 @@ def _literal_bspline_derivative(C: BSplineCurve):
 
 @result(
     "elber1992.eq2.4",
+    method="sampled",
     title="Derivative of a B-spline (NURBS) curve",
     source=f"{ELBER}, sec. 2.1.1, eq. (2.4)",
     printed=r"dC/dt = k \sum_{i=0}^{n-2} \frac{P_{i+1} - P_i}{t_{i+k} - t_i} B_{i,\tau}^{k-1}(t)   (k is the degree)",
@@ -198,12 +218,14 @@ def eq2_4():
         r"\tau' = (t_1, ..., t_{last-1}); terms with t_{i+k+1} = t_{i+1} are absent",
         evidence=f"literal form divides by zero on [0^4, 1^4]; on [0^4, 1/3, 1/2, 1^4] it gives {differs} wrong "
         f"coefficients; the corrected form equals the derivative of every Bezier piece for {tested} random splines "
-        "with simple, double, triple and full-multiplicity (C^-1) interior knots",
+        "with simple, double, triple and full-multiplicity (C^-1) interior knots; "
+        + sampled_note(tested, "random control polygons (one per knot vector)", "1 (linear in the control points)"),
     )
 
 
 @result(
     "elber1992.eq2.5",
+    method="sampled",
     title="Partial derivative of a B-spline surface",
     source=f"{ELBER}, sec. 2.1.1, eq. (2.5)",
     printed=r"\partial S/\partial u = k \sum_{i=0}^{m-1}\sum_{j=0}^n \frac{P_{(i+1)j} - P_{ij}}{t^u_{i+k} - t^u_i} "
@@ -226,7 +248,8 @@ def eq2_5():
         wrong=r"denominator t^u_{i+k} - t^u_i (same index slip as (2.4))",
         corrected=r"t^u_{i+k+1} - t^u_{i+1}, basis B^{k-1} on the u-knots with the first and last dropped",
         evidence="both partial derivatives of a random bicubic-by-quadratic B-spline surface with non-uniform knots "
-        "agree with the derivatives of all its Bezier patches (6 cells)",
+        "agree with the derivatives of all its Bezier patches (6 cells); "
+        + sampled_note(1, "random control net", "1 (linear in the control points)"),
     )
 
 
@@ -237,6 +260,7 @@ def eq2_5():
 
 @result(
     "elber1992.eq2.6",
+    method="sampled",
     title="Sum and difference of curves on a common degree and knot vector",
     source=f"{ELBER}, sec. 2.1.2, eq. (2.6)",
     printed=r"C_1 \pm C_2 = \sum_{i=0}^m P_i B^m_{i,\tau}(t) \pm \sum_{i=0}^m Q_i B^m_{i,\tau}(t) "
@@ -271,13 +295,15 @@ def eq2_6():
         corrected=r"\sum_{i=0}^m (P_i \pm Q_i) B^m_{i,\tau}(t)",
         evidence=f"{checked} sums/differences of random B-spline curves of different degrees and knots (domain map, "
         "degree raising, common refinement) agree with the pointwise sums at random points and at the knots; the "
-        "Bezier sum is the coefficient sum after elevation",
+        "Bezier sum is the coefficient sum after elevation; "
+        + sampled_note(6 * checked, "exact evaluations of random curves (4 random parameters and 2 knots per sum)"),
         kind="notation",
     )
 
 
 @result(
     "elber1992.eq2.7",
+    method="sampled",
     title="Sum and difference of surfaces",
     source=f"{ELBER}, sec. 2.1.2, eq. (2.7)",
     printed=r"S_1 \pm S_2 = \sum_{i=0}^k\sum_{j=0}^l (P_{ij} \pm Q_{kl}) B^m_{i,\tau^u}(u) B^n_{j,\tau^v}(v)",
@@ -309,13 +335,15 @@ def eq2_7():
         wrong=r"the second summand is written Q_{kl} (k, l are the index bounds)",
         corrected=r"(P_{ij} \pm Q_{ij})",
         evidence="the Bezier surface sum is the sum of P_ij and Q_ij; the literal Q_kl gives a different surface; a "
-        "sum of B-spline surfaces of different degrees and knots agrees pointwise at random rational points",
+        "sum of B-spline surfaces of different degrees and knots agrees pointwise at random rational points; "
+        + sampled_note(5, "random rational points of the B-spline sum (the Bezier sum: one random pair of nets)"),
         kind="thesis",
     )
 
 
 @result(
     "elber1992.eq2.8",
+    method="identity",
     title="Degree raising of a Bernstein basis function",
     source=f"{ELBER}, sec. 2.1.2, eq. (2.8)",
     printed=r"B_i^n(t) = (1-t)B_i^{n+1}(t) + tB_{i+1}^{n+1}(t) = \frac{n-i+1}{n+1}B_i^{n+1}(t) + "
@@ -361,12 +389,20 @@ def eq2_8():
 
 @result(
     "elber1992.eq2.9",
+    method="identity",
     title="Degree raising of a Bezier curve",
     source=f"{ELBER}, sec. 2.1.2, eq. (2.9)",
     printed=r"C(t) = P_0B_0^{n+1}(t) + \sum_{i=1}^n(\frac{n+1-i}{n+1}P_i + \frac{i}{n+1}P_{i-1})B_i^{n+1}(t) + "
     r"P_nB_{n+1}^{n+1}(t)",
 )
 def eq2_9():
+    # (2.9) with symbolic control points, by exact expansion (independent of symgeom)
+    for n in range(0, 11):
+        P = sp.symbols(f"p0:{n + 1}")
+        inner = [sp.Rational(n + 1 - i, n + 1) * P[i] + sp.Rational(i, n + 1) * P[i - 1] for i in range(1, n + 1)]
+        E = [P[0], *inner, P[n]]
+        lhs = sum(P[i] * B(i, n) for i in range(n + 1))
+        check(is_zero_poly(lhs - sum(E[i] * B(i, n + 1) for i in range(n + 2))), f"(2.9) fails at degree {n}")
     rs = RationalSource(29)
     for n in range(0, 11):
         P = rs.points(n + 1, 3)
@@ -389,7 +425,9 @@ def eq2_9():
     R = BezierCurve(rs.weight_points(4, 2), rational=True)
     check(R.elevate(2).equals(R), "rational elevation changed the curve")
     return Proved(
-        "for random rational space curves of degrees 0..10 the elevated control points are (2.9) exactly, "
+        "exact sympy expansion with symbolic control points for every degree n = 0..10: (2.9) is an identity; "
+        "through the API, for random rational space curves of degrees 0..10 the elevated control points are (2.9) "
+        "exactly, "
         "their weights (n+1-i)/(n+1) + i/(n+1) = 1 are convex, and the curve is unchanged (exactly, and at random "
         "points); also for a rational curve (weight points)"
     )
@@ -397,6 +435,7 @@ def eq2_9():
 
 @result(
     "elber1992.eq2.10",
+    method="identity",
     title="Constant curves and adding a constant",
     source=f"{ELBER}, sec. 2.1.2, eq. (2.10)",
     printed=r"K = K\sum_{i=0}^m B_i^m(t) = \sum_{i=0}^m K B_i^m(t); constant addition adds K to all coefficients",
@@ -423,12 +462,14 @@ def eq2_10():
 
 @result(
     "elber1992.eq2.11",
+    method="sampled",
     title="Sum of rational curves",
     source=f"{ELBER}, sec. 2.1.2, eq. (2.11)",
     printed=r"C_1 \pm C_2 = \frac{(c_1^x, c_1^y, c_1^z) w_2 \pm (c_2^x, c_2^y, c_2^z) w_1}{w_1 w_2}",
 )
 def eq2_11():
     rs = RationalSource(211)
+    points = 0
     for n1, n2 in [(2, 2), (2, 3), (3, 1)]:
         R1 = BezierCurve(rs.weight_points(n1 + 1, 3), rational=True)
         R2 = BezierCurve(rs.weight_points(n2 + 1, 3), rational=True)
@@ -437,6 +478,7 @@ def eq2_11():
         for _ in range(4):
             x = rs.unit()
             check(S(x) == tuple(a + b for a, b in zip(R1(x), R2(x))), "rational sum differs pointwise")
+            points += 1
     # same weights: the numerators add, the degree stays
     W = [rs.positive() for _ in range(3)]
     A = BezierCurve([[w, *rs.vector(2)] for w in W], rational=True)
@@ -445,7 +487,7 @@ def eq2_11():
     return Proved(
         "sums of random rational space curves of degrees (2,2), (2,3), (3,1) equal the pointwise sums exactly at "
         "random rational parameters, with weight w1*w2 (degree n1 + n2); with equal weights the numerators add and "
-        "the degree is kept"
+        "the degree is kept; " + sampled_note(points, "random rational parameters of random rational curves")
     )
 
 
@@ -456,6 +498,7 @@ def eq2_11():
 
 @result(
     "elber1992.eq2.12",
+    method="identity",
     title="Product of two Bernstein basis functions",
     source=f"{ELBER}, sec. 2.1.3, eq. (2.12)",
     printed=r"B_i^m(t)B_j^n(t) = \frac{\binom{m}{i}\binom{n}{j}}{\binom{m+n}{i+j}} B_{i+j}^{m+n}(t)",
@@ -480,12 +523,26 @@ def eq2_12():
 
 @result(
     "elber1992.eq2.13",
+    method="identity",
     title="Product of two Bezier curves",
     source=f"{ELBER}, sec. 2.1.3, eq. (2.13)",
     printed=r"C_1C_2 = \sum_{k=0}^{m+n} R_k B_k^{m+n}(t), R_k = \sum_{i=\max(0,k-n)}^{\min(k,m)} P_iQ_{k-i}"
     r"\frac{\binom{m}{i}\binom{n}{k-i}}{\binom{m+n}{k}}",
 )
 def eq2_13():
+    # (2.13) with symbolic control points, by exact expansion (independent of symgeom)
+    for m, n in [(1, 1), (2, 5), (6, 3), (10, 10)]:
+        P, Q = sp.symbols(f"p0:{m + 1}"), sp.symbols(f"q0:{n + 1}")
+        C1 = sum(P[i] * B(i, m) for i in range(m + 1))
+        C2 = sum(Q[j] * B(j, n) for j in range(n + 1))
+        R = [
+            sum(
+                P[i] * Q[k - i] * sp.Rational(comb(m, i) * comb(n, k - i), comb(m + n, k))
+                for i in range(max(0, k - n), min(k, m) + 1)
+            )
+            for k in range(m + n + 1)
+        ]
+        check(is_zero_poly(C1 * C2 - sum(R[k] * B(k, m + n) for k in range(m + n + 1))), f"(2.13) fails at {(m, n)}")
     rs = RationalSource(213)
     for m, n in [(1, 1), (2, 5), (6, 3), (10, 10)]:
         P = [rs.rational() for _ in range(m + 1)]
@@ -509,13 +566,26 @@ def eq2_13():
     check(A.dot(Bq)(x) == sum(p * q for p, q in zip(a, b)), "dot product")
     check(A.cross(Bq)(x) == (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]), "cross")
     return Proved(
-        "for degrees (1,1), (2,5), (6,3), (10,10) symgeom's product coefficients equal R_k of (2.13) literally and the "
-        "product equals the pointwise product; dot and cross products of space curves agree pointwise"
+        "exact sympy expansion with symbolic control points P_i, Q_j for degrees (1,1), (2,5), (6,3), (10,10): "
+        "C1 C2 - sum R_k B_k^(m+n) = 0; through the API, for the same degrees and random rational control points, "
+        "symgeom's product coefficients equal R_k of (2.13) literally and the product equals the pointwise "
+        "product; dot and cross products of space curves agree pointwise"
     )
+
+
+def _surface_product_coefficient(P, Q, m, n, p, q, r, s_, one):
+    """R_rs of (2.14) as printed, for nets P (bidegree (m, n)) and Q (bidegree (p, q)); ``one`` a unit scalar."""
+    acc = 0 * one
+    for i in range(max(0, r - p), min(r, m) + 1):
+        for j in range(max(0, s_ - q), min(s_, n) + 1):
+            c = comb(m, i) * comb(p, r - i) * comb(n, j) * comb(q, s_ - j)
+            acc += P[i][j] * Q[r - i][s_ - j] * one * c / (comb(m + p, r) * comb(n + q, s_))
+    return acc
 
 
 @result(
     "elber1992.eq2.14",
+    method="identity",
     title="Product of two tensor-product Bezier surfaces",
     source=f"{ELBER}, sec. 2.1.3, eq. (2.14)",
     printed=r"S_1S_2 = \sum_{r=0}^{m+p}\sum_{s=0}^{n+q} R_{rs} B_{i+k}^{m+p}(u) B_{j+l}^{n+q}(v), "
@@ -523,8 +593,19 @@ def eq2_13():
     r"{\binom{m+p}{r}\binom{n+q}{s}}",
 )
 def eq2_14():
-    rs = RationalSource(214)
     m, n, p, q = 2, 3, 3, 1
+    # the corrected form with symbolic nets P, Q, by exact expansion (independent of symgeom)
+    Ps = [[sp.Symbol(f"p{i}_{j}") for j in range(n + 1)] for i in range(m + 1)]
+    Qs = [[sp.Symbol(f"q{i}_{j}") for j in range(q + 1)] for i in range(p + 1)]
+    S1s = sum(Ps[i][j] * B(i, m, u) * B(j, n, v) for i in range(m + 1) for j in range(n + 1))
+    S2s = sum(Qs[i][j] * B(i, p, u) * B(j, q, v) for i in range(p + 1) for j in range(q + 1))
+    prod = sum(
+        _surface_product_coefficient(Ps, Qs, m, n, p, q, r, s_, sp.Integer(1)) * B(r, m + p, u) * B(s_, n + q, v)
+        for r in range(m + p + 1)
+        for s_ in range(n + q + 1)
+    )
+    check(is_zero_poly(S1s * S2s - prod), "sum R_rs B_r^(m+p)(u) B_s^(n+q)(v) is not S1 S2")
+    rs = RationalSource(214)
     P = [[rs.rational() for _ in range(n + 1)] for _ in range(m + 1)]
     Q = [[rs.rational() for _ in range(q + 1)] for _ in range(p + 1)]
     S = BezierSurface([[[x] for x in r] for r in P]) * BezierSurface([[[x] for x in r] for r in Q])
@@ -550,14 +631,17 @@ def eq2_14():
         wrong=r"the last line writes the basis as B^{m+p}_{i+k}(u) B^{n+q}_{j+l}(v), with summation indices that "
         r"are no longer bound",
         corrected=r"\sum_r\sum_s R_{rs} B^{m+p}_r(u) B^{n+q}_s(v), R_{rs} as printed",
-        evidence="for bidegrees (2,3) x (3,1) every R_rs of symgeom's product equals the printed formula and the "
-        "product equals the pointwise product at random rational points",
+        evidence="exact sympy expansion with symbolic nets of bidegrees (2,3) and (3,1): S1 S2 = sum_r sum_s R_rs "
+        "B_r^(m+p)(u) B_s^(n+q)(v) with R_rs as printed; through the API, for random rational nets every R_rs of "
+        "symgeom's product equals the printed formula and the product equals the pointwise product at random "
+        "rational points",
         kind="thesis",
     )
 
 
 @result(
     "elber1992.sec2.1.3.knot-rule",
+    method="identity",
     title="Knot vector of a B-spline product (Elber's knot rule)",
     source=f"{ELBER}, sec. 2.1.3 (text after (2.14))",
     printed=r"O = O^1 + O^2 - 1; \mathcal{C}^i_j = O^i - \mu^i(\lambda_j) - 1; \mathcal{C}_m = "
@@ -600,6 +684,7 @@ def knot_rule():
 
 @result(
     "elber1992.sec2.1.3.interpolation",
+    method="identity",
     title="B-spline product coefficients by interpolation at the node values",
     source=f"{ELBER}, sec. 2.1.3 (text after (2.14))",
     printed=r"One can find the unique B-spline curve defined over \tau that interpolates C^1(\xi_i)C^2(\xi_i) for all "
@@ -640,6 +725,7 @@ def interpolation():
 
 @result(
     "elber1992.eq2.15",
+    method="identity",
     title="Contouring plane as a scalar surface numerator",
     source=f"{ELBER}, sec. 2.2.1, eq. (2.15) and Alg. 2.1",
     printed=r"S(u,v) = A x/w + B y/w + C z/w + D = \frac{Ax + By + Cz + Dw}{w}; the zero set is that of the "
@@ -702,6 +788,7 @@ def _alg22_literal(coeffs, tol, a=None, b=None, out=None):
 
 @result(
     "elber1992.alg2.2",
+    method="interval",
     title="Zero set of a scalar curve by subdivision",
     source=f"{ELBER}, sec. 2.2.1, Alg. 2.2",
     printed="zeroSet(C): if length of P < tau return {middle point of P}; else if P control points are all positive "
@@ -747,11 +834,18 @@ def alg2_2():
 
 @result(
     "elber1992.eq2.16",
+    method="identity",
     title="Solving C(u) = K by a coefficient shift",
     source=f"{ELBER}, sec. 2.2.2, eq. (2.16)",
     printed=r"\hat C(u) = C(u) - K = \sum_{i=0}^m (P_i - K) B_i^k(u)",
 )
 def eq2_16():
+    # the corrected form with symbolic P_i and K, by exact expansion (partition of unity, (2.10))
+    K_ = sp.Symbol("K")
+    for m in range(0, 11):
+        P = sp.symbols(f"p0:{m + 1}")
+        C = sum(P[i] * B(i, m) for i in range(m + 1))
+        check(is_zero_poly(sum((P[i] - K_) * B(i, m) for i in range(m + 1)) - (C - K_)), f"shift fails at m={m}")
     rs = RationalSource(216)
     C = BezierCurve(rs.points(6, 1))
     K = C("3/7")
@@ -762,7 +856,8 @@ def eq2_16():
     return Erratum(
         wrong=r"the sums run to m with basis B_i^k (k and m both used for the degree)",
         corrected=r"\sum_{i=0}^m (P_i - K) B_i^m(u)",
-        evidence="subtracting K = C(3/7) from a random quintic subtracts it from every coefficient, and exact root "
-        "isolation of C - K finds 3/7 exactly",
+        evidence="exact sympy expansion with symbolic P_i and K for m = 0..10: sum (P_i - K) B_i^m = C - K; "
+        "through the API, subtracting K = C(3/7) from a random quintic subtracts it from every coefficient, and "
+        "exact root isolation of C - K finds 3/7 exactly",
         kind="notation",
     )

@@ -53,6 +53,7 @@ def _table31_run(step_rule: str = "thesis"):
 
 @result(
     "elber1992.table3.1",
+    method="identity",
     title="Convergence of the perturbed offset of Fig. 3.5 (three 120-degree arcs and three lines)",
     source=f"{ELBER}, sec. 3.2, Table 3.1, Fig. 3.5",
     printed="steps 1-12: 0.49, 0.387, 0.291, 0.211, 0.149, 0.104, 0.071, 0.048, 0.033, 0.022, 0.015, < 0.01 "
@@ -87,6 +88,7 @@ def table3_1():
 
 @result(
     "elber1992.sec3.2.step",
+    method="identity",
     title="The perturbation step of Alg. 3.2",
     source=f"{ELBER}, sec. 3.2 (text before Alg. 3.2)",
     printed='move each control point along the normal "by the error amount at the node parameter value '
@@ -109,6 +111,7 @@ def sec3_2_step():
 
 @result(
     "elber1992.alg3.2",
+    method="identity",
     title="Alg. 3.2: perturbation of the offset approximation",
     source=f"{ELBER}, sec. 3.2, Alg. 3.2",
     printed="C_0^a(t) <- C_d^a(t); ... C_{i+1}(t) <- C_i(t) perturbed according to epsilon(t) at node values; "
@@ -140,6 +143,7 @@ def alg3_2():
 
 @result(
     "elber1992.eq3.6",
+    method="identity",
     title="The offset error function vanishes for exact offsets",
     source=f"{ELBER}, sec. 3.1, eq. (3.5)-(3.6)",
     printed=r"\psi(t) = ||\delta(t)||^2, \epsilon(t) = \psi(t) - d^2; for exact offsets \psi \equiv d^2",
@@ -171,6 +175,7 @@ def eq3_6():
 
 @result(
     "elber1992.eq3.7",
+    method="identity",
     title="Squared and Euclidean offset error",
     source=f"{ELBER}, sec. 3.1, eq. (3.7)",
     printed=r"\epsilon = ||\delta||^2 - d^2 = (\varepsilon + d)^2 - d^2 = \varepsilon^2 + 2 d \varepsilon "
@@ -199,6 +204,7 @@ def eq3_7():
 
 @result(
     "elber1992.alg3.1",
+    method="interval",
     title="Alg. 3.1: offset refinement until the global bound meets the tolerance",
     source=f"{ELBER}, sec. 3.1, Alg. 3.1, Fig. 3.1",
     printed="C_{i+1}(t) <= C_i(t) refined at eps(t) highest error region(s) ... While (eps(t) highest error > tau); "
@@ -230,6 +236,7 @@ def alg3_1():
 
 @result(
     "elber1992.eq3.8",
+    method="identity",
     title="Variable-distance offsets",
     source=f"{ELBER}, sec. 3.3, eq. (3.8)",
     printed=r"\epsilon(t) = \psi(t) - d^2(t); the extrema of d(t) are used to bound the error",
@@ -254,6 +261,7 @@ def eq3_8():
 
 @result(
     "elber1992.sec3.4.tau",
+    method="interval",
     title="Local loops are the negative regions of tau; cusps pair automatically",
     source=f"{ELBER}, sec. 3.4, Fig. 3.10, 3.12",
     printed=r"\tau(t) = <\mathcal{T}(t), T(t)>; regions where tau < 0 are the local loops, the boundaries of each "
@@ -291,6 +299,7 @@ def sec3_4_tau():
 
 @result(
     "elber1992.appendix.eq7.8",
+    method="identity",
     title="Cusp existence: <T_d', T> = ||C'||^2 (1 - kappa d)",
     source=f"{ELBER}, Appendix, eq. (7.1)-(7.8)",
     printed=r"<\hat T(t), \hat T(t)> = (x'^2 + y'^2) - \Psi d / ||\hat T|| ... \hat T(t) = 0 because \hat T(t) is "
@@ -325,6 +334,7 @@ def appendix_7_8():
 
 @result(
     "elber1992.eq3.9",
+    method="interval",
     title="Surface self-intersection indicator nu = <N, N_d>",
     source=f"{ELBER}, sec. 3.4, eq. (3.9), Fig. 3.14",
     printed=r"\nu(u, v) = <N(u, v), \mathcal N(u, v)>; nu < 0 implies a self-intersection; at a point of equal "

@@ -17,7 +17,7 @@ from symgeom.analysis.teapot import group_of, oriented_teapot
 from symgeom.analysis.trichotomy import trichotomy
 from symgeom.bezier import BezierSurface
 from symgeom.bspline import BSplineSurface, KnotVector
-from symgeom.verify import Erratum, Proved, RationalSource, check, result
+from symgeom.verify import Erratum, Proved, RationalSource, check, result, sampled_note
 
 
 def _direct(S, u, v):
@@ -43,6 +43,7 @@ def _random_surfaces(rs, rational: bool):
 
 @result(
     "elber1992.eq4.1-4.5",
+    method="sampled",
     title="Normal, fundamental forms and Lagrange's identity, polynomial and rational",
     source=f"{ELBER}, sec. 4.1, eq. (4.1)-(4.5); elber.md sec. 3.6 (rational formulas)",
     printed=r"\hat n = F_u x F_v; G = (<F_i, F_j>); L = (<n, F_ij>), l^_ij = <n^, F_ij>; ||n^||^2 = |G|",
@@ -69,12 +70,14 @@ def eq4_1_5():
         "(3,3), symgeom's n^, g_ij, l^_ij, |G| equal the definitions (quotient-rule derivatives); ||n^||^2 = "
         "g11 g22 - g12^2 holds as an exact polynomial identity; for rational F = f/w: n^ = N/w^3 with N = "
         "w (f_u x f_v) + w_u (f_v x f) + w_v (f x f_u), l^_ij = det[H, H_u, H_v, H_ij] / w^4 with the weight "
-        "first in H (the dossier's -det has the weight last), g_ij = <w f_i - w_i f, w f_j - w_j f> / w^4"
+        "first in H (the dossier's -det has the weight last), g_ij = <w f_i - w_i f, w f_j - w_j f> / w^4; "
+        + sampled_note(points, "random rational points of 6 random surfaces")
     )
 
 
 @result(
     "elber1992.eq4.7",
+    method="identity",
     title="The quadratic of the principal curvatures",
     source=f"{ELBER}, sec. 4.1, eq. (4.7)",
     printed=r"|G| \kappa_n^2 + (g_{11} l_{22} + l_{11} g_{22} - 2 g_{12} l_{12}) \kappa_n + |L| = 0",
@@ -99,6 +102,7 @@ def eq4_7():
 
 @result(
     "elber1992.eq4.9",
+    method="identity",
     title="Mean curvature",
     source=f"{ELBER}, sec. 4.1, eq. (4.9)",
     printed=r"H = (\kappa^1 + \kappa^2) / 2 = -(g_{11} l_{22} + l_{11} g_{22} - 2 g_{12} l_{12}) / (2 |G|)",
@@ -116,6 +120,12 @@ def eq4_9():
     printed = -b / (2 * Gd)
     corrected = b / (2 * Gd)
     check(corrected == 2 and printed == -2, "H at the origin should be +2")
+    # in general: the principal curvatures are the roots of the corrected (4.7), |G| k^2 - b k + |L| = 0, whose
+    # half sum is +b / (2 |G|) (Vieta), for symbolic g_ij, l_ij
+    g11, g12, g22, l11, l12, l22, kk = sp.symbols("g11 g12 g22 l11 l12 l22 kappa")
+    Gs, bs = g11 * g22 - g12**2, g11 * l22 + l11 * g22 - 2 * g12 * l12
+    k1, k2 = sp.solve(Gs * kk**2 - bs * kk + (l11 * l22 - l12**2), kk)
+    check(sp.cancel((k1 + k2) / 2 - bs / (2 * Gs)) == 0, "H is not +b / (2 |G|)")
     # with the corrected sign, sign(H) = sign(l^11) = sign(b^) on elliptic points (random checks)
     rs = RationalSource(49)
     for S in _random_surfaces(rs, False):
@@ -133,14 +143,16 @@ def eq4_9():
         corrected="H = +(g11 l22 + l11 g22 - 2 g12 l12) / (2 |G|) (= b^ / (2 |G|^(3/2)) with l^_ij); the sign "
         "follows the corrected (4.7)",
         evidence="z = u^2 + v^2 at the origin: both principal curvatures are +2 (l11 = l22 = 2, G = I), the "
-        "printed formula gives H = -2; with the corrected sign sign(H) = sign(b^) = sign(l^11) at random elliptic "
-        "points, so classifying convex/concave by the printed H would swap them",
+        "printed formula gives H = -2; for symbolic g_ij, l_ij the half sum of the roots of the corrected (4.7) "
+        "(sympy.solve, then cancel) is +b/(2|G|) exactly; with the corrected sign sign(H) = sign(b^) = sign(l^11) "
+        "at random elliptic points, so classifying convex/concave by the printed H would swap them",
         kind="thesis",
     )
 
 
 @result(
     "elber1992.sec4.1.intrinsic",
+    method="identity",
     title="'The normal curvature is an intrinsic property'",
     source=f"{ELBER}, sec. 4.1 (after (4.6))",
     printed="the normal curvature is an intrinsic property [48, 63]",
@@ -166,12 +178,14 @@ def sec4_1_intrinsic():
 
 @result(
     "elber1992.eq4.8-4.10",
+    method="sampled",
     title="Gaussian curvature as an exact rational surface; the trichotomy sign polynomial",
     source=f"{ELBER}, sec. 4.1-4.2.1, eq. (4.8), (4.10)",
     printed=r"K = \kappa^1 \kappa^2 = |L| / |G|; |L| = (l^11 l^22 - l^21 l^12) / ||n^||^2",
 )
 def eq4_8_10():
     rs = RationalSource(48)
+    points = 0
     for rational in (False, True):
         for S in _random_surfaces(rs, rational):
             A = SurfaceAnalysis(S)
@@ -180,6 +194,7 @@ def eq4_8_10():
                 g, l, _n = _direct(S, u, v)
                 Gd, Ld = g[0] * g[2] - g[1] ** 2, l[0] * l[2] - l[1] ** 2
                 check(A.gaussian_curvature(u, v) == Ld / Gd**2, "K differs from |L^| / |G|^2")
+                points += 1
     for rho in (1, 3, fmpq(1, 2)):
         A = SurfaceAnalysis(stereographic_sphere(rho))
         K = A.gaussian_curvature
@@ -188,17 +203,20 @@ def eq4_8_10():
             check(K(u, v) == 1 / fmpq(rho) ** 2, f"K of the sphere of radius {rho} is not 1/rho^2")
             check(A.psi(u, v) == 4 / fmpq(rho) ** 2 and A.phi(u, v) == 0, "psi, phi of the sphere")
             check(A.xi(u, v) == 2 / fmpq(rho) ** 2, "xi of the sphere")
+            points += 1
     degs = SurfaceAnalysis(stereographic_sphere()).gaussian_numerator.degrees
     return Proved(
         "K = |L^| / |G|^2 (|L| of (4.10) divided by |G|) equals the definition at random points of polynomial and "
         "rational surfaces; for rational F, K = w^4 (D11 D22 - D12^2) / ||N||^4. The stereographic sphere of "
         f"radius rho = 1, 3, 1/2 has K = 1/rho^2, psi = 4/rho^2, phi = 0, xi = 2/rho^2 (its sign polynomial "
-        f"D11 D22 - D12^2 has bidegree {degs}, i.e. 8p - 8 for p = 2)"
+        f"D11 D22 - D12^2 has bidegree {degs}, i.e. 8p - 8 for p = 2); "
+        + sampled_note(points, "random rational points (of 6 random surfaces and 3 spheres)")
     )
 
 
 @result(
     "elber1992.sec4.2.1.trichotomy",
+    method="interval",
     title="Trichotomy: sign of |L^| (saddle or not), sign of l^11 (convex or concave)",
     source=f"{ELBER}, sec. 4.2.1, Definition 4.1, Figs. 4.3-4.7",
     printed="|L| > 0: convex or concave; |L| < 0: saddle; the sign of l11 separates convex from concave; the "
@@ -248,6 +266,7 @@ def trichotomy_record():
 
 @result(
     "elber1992.sec4.2.1.developable",
+    method="identity",
     title="Developability test: all coefficients of |L^| vanish",
     source=f"{ELBER}, sec. 4.2.1, Fig. 4.9",
     printed="a sufficient condition for a surface to be developable is that its Gaussian curvature is always zero; "
@@ -298,6 +317,7 @@ def _principal_curvatures(A, u, v, prec=200):
 
 @result(
     "elber1992.eq4.11-4.14",
+    method="sampled",
     title="Curvature bound surfaces psi, phi, xi",
     source=f"{ELBER}, sec. 4.2.2, eq. (4.11)-(4.14)",
     printed=r"\psi = (\kappa^1 + \kappa^2)^2 = b^2 / a^2 ...; \phi = (\kappa^1 - \kappa^2)^2 = (b^2 - 4ac)/a^2; "
@@ -334,13 +354,15 @@ def eq4_11_14():
         "sqrt(psi) <= 2 max |kappa| on elliptic and sqrt(phi) in the same range on saddle points",
         evidence=f"at {pts} random rational points of polynomial and rational surfaces: psi - phi = 4K and xi = "
         "(psi + phi)/2 exactly; psi = (k1 + k2)^2, phi = (k1 - k2)^2 and the bounds against the principal "
-        "curvatures from the corrected (4.7), certified in 200-bit ball arithmetic",
+        "curvatures from the corrected (4.7), certified in 200-bit ball arithmetic; "
+        + sampled_note(pts, "random rational points of 4 random surfaces", "not applicable to the inequalities"),
         kind="thesis",
     )
 
 
 @result(
     "elber1992.sec4.3.degrees",
+    method="identity",
     title="Degrees of the property surfaces of a bicubic",
     source=f"{ELBER}, sec. 4.3",
     printed="a second fundamental form determinant property surface for a bicubic B-spline surface has degree 14; "
@@ -378,6 +400,7 @@ def degrees():
 
 @result(
     "elber1992.fig4.3",
+    method="identity",
     title="Lower-order surfaces have discontinuous curvature across knot lines",
     source=f"{ELBER}, sec. 4.2.1, Figs. 4.3, 4.5",
     printed="the biquadratic (Fig. 4.3) is not C^2 across the interior knots, so the trichotomy boundaries are "
@@ -404,6 +427,7 @@ def fig4_3():
 
 @result(
     "elber1992.fig4.8",
+    method="interval",
     title="The Utah teapot has no concave regions (dichotomy)",
     source=f"{ELBER}, sec. 4.2.1, Fig. 4.8",
     printed="the trichotomy of the Utah teapot degenerates into a dichotomy: the teapot has no concave regions",

@@ -4,11 +4,12 @@ from __future__ import annotations
 
 import math
 
+import sympy as sp
 from flint import fmpq
 
 from derivations import ELBER
 from symgeom.bezier import BezierCurve, BezierSurface
-from symgeom.verify import Proved, RationalSource, check, result
+from symgeom.verify import Proved, RationalSource, check, result, sampled_note
 
 TABLE_6_1 = [  # (surface orders, curve order, composed curve order) as printed
     ((3, 3), 2, 5),
@@ -25,6 +26,7 @@ TABLE_6_1 = [  # (surface orders, curve order, composed curve order) as printed
 
 @result(
     "elber1992.table6.1",
+    method="sampled",
     title="Orders of curve-on-surface compositions",
     source=f"{ELBER}, sec. 6.2, Table 6.1",
     printed="surface orders 3x3 / 4x4 / 3x4, curve orders 2, 3, 4 -> composed orders 5, 9, 13 / 7, 13, 19 / "
@@ -57,12 +59,14 @@ def table6_1():
         "all nine rows reproduced by composing random rational surfaces with random curves ("
         + ", ".join(rows)
         + "); the same orders for rational surfaces, rational curves and both, each composition "
-        "equal to the pointwise composition at a random rational parameter"
+        "equal to the pointwise composition at a random rational parameter; "
+        + sampled_note(4 * len(rows), "compositions of random surfaces and curves, each at one random parameter")
     )
 
 
 @result(
     "elber1992.eq6.1-6.3",
+    method="sampled",
     title="Curve on surface composition, polynomial and rational",
     source=f"{ELBER}, sec. 6.2, eq. (6.1)-(6.3)",
     printed=r"S(u(t),v(t)) = \sum_i (\sum_j P_{ij} B_j^m(v(t))) B_i^n(u(t)); B_i^n(c(t)) = \binom{n}{i}(1.0-c(t))^{n-i}"
@@ -90,12 +94,14 @@ def eq6_1_3():
     return Proved(
         "a quadratic-by-cubic surface composed with a rational quadratic curve is rational and equal to the "
         "pointwise composition; B_i^n(c(t)) = binom(n,i)(1 - c)^(n-i) c^i (6.2, with the exact 1) for n <= 5 "
-        "through symgeom's composition, products and powers"
+        "through symgeom's composition, products and powers (exact equality for one random cubic c); "
+        + sampled_note(5, "random instances (4 parameters of one random composition, one random inner curve c)")
     )
 
 
 @result(
     "elber1992.eq6.4",
+    method="identity",
     title="Reparametrization by composition (Fig. 6.5)",
     source=f"{ELBER}, sec. 6.2, eq. (6.4), Fig. 6.5",
     printed=r"C(c(t)) = \sum_i P_i B_i^n(c(t)); a rational arc reparametrized with c(t) = t^2 and c(t) = t^4",
@@ -106,6 +112,13 @@ def eq6_4():
     t4 = BezierCurve([[0], [0], [0], [0], [1]])
     A2, A4 = arc.compose(t2), arc.compose(t4)
     check(A2.degree == 4 and A4.degree == 8, "degrees should become 4 and 8")
+    # identities of rational functions (sympy, independent of symgeom's representation)
+    x = sp.Symbol("t")
+    C = arc.to_sympy(x)
+    for A, k in ((A2, 2), (A4, 4)):
+        got = A.to_sympy(x)
+        check(all(sp.cancel(g - c.subs(x, x**k)) == 0 for g, c in zip(got, C)), f"C(t^{k}) differs identically")
+        check(sp.cancel(got[0] ** 2 + got[1] ** 2 - 1) == 0, f"C(t^{k}) is not on the unit circle identically")
     rs = RationalSource(64)
     for _ in range(4):
         x = rs.unit()
@@ -113,6 +126,7 @@ def eq6_4():
         X, Y = A4(x)
         check(X * X + Y * Y == 1, "reparametrized arc left the circle")
     return Proved(
-        "the rational quarter circle (weights 1, 1, 2) composed with t^2 and t^4 has degree 4 and 8, stays exactly on "
-        "the unit circle and equals C(t^2), C(t^4) at random rational t"
+        "the rational quarter circle (weights 1, 1, 2) composed with t^2 and t^4 has degree 4 and 8; as rational "
+        "functions (sympy.cancel) the compositions equal C(t^2), C(t^4) and satisfy x^2 + y^2 = 1 identically; "
+        "also exactly at random rational t"
     )

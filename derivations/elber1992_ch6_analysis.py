@@ -25,7 +25,7 @@ from symgeom.analysis.properties import SurfaceAnalysis
 from symgeom.analysis.teapot import GROUPS, teapot_patches
 from symgeom.bezier import BezierCurve, BezierSurface
 from symgeom.bspline import BSplineSurface, KnotVector
-from symgeom.verify import Erratum, Proved, RationalSource, check, result
+from symgeom.verify import Erratum, Proved, RationalSource, check, result, sampled_note
 
 
 def _approx_checks(C, tau):
@@ -52,6 +52,7 @@ def _approx_checks(C, tau):
 
 @result(
     "elber1992.alg6.1",
+    method="interval",
     title="Alg. 6.1: piecewise cubic approximation with a global bound",
     source=f"{ELBER}, sec. 6.1, Alg. 6.1, Figs. 6.1-6.2",
     printed="(1) cubic approximation interpolating end points and end tangents with the original speeds; (2) raise "
@@ -77,6 +78,7 @@ def alg6_1():
 
 @result(
     "elber1992.sec6.1.delta",
+    method="interval",
     title="The distance function of Alg. 6.1",
     source=f"{ELBER}, sec. 6.1 (before Alg. 6.1)",
     printed="'(superscript denotes order, subscript a denotes approximation):' followed by no formula",
@@ -102,6 +104,7 @@ def sec6_1_delta():
 
 @result(
     "elber1992.sec6.2.bspline",
+    method="identity",
     title="Curves on B-spline surfaces by composition per knot cell",
     source=f"{ELBER}, sec. 6.2, eq. (6.1)-(6.3), Figs. 6.3-6.4",
     printed="S(u(t), v(t)) for a Bezier curve in the parameter space of a surface; for NURBS surfaces the curve "
@@ -116,18 +119,22 @@ def sec6_2_bspline():
     check(len(pieces) == 3, f"a line crossing both knot lines once gives 3 pieces, got {len(pieces)}")
     for a, b, P in pieces:
         check(P.degree == 6, "degree d (m + n) = 1 * (3 + 3)")
-        for k in range(5):
-            t = a + (b - a) * fmpq(k, 4)
-            check(P(fmpq(k, 4)) == S(*uv(t)), "composition differs from S(u(t), v(t))")
+        # on a piece S is one bicubic polynomial and uv is linear, so both sides are polynomials of degree <= 6:
+        # equality at 7 distinct parameters is equality as polynomials (interpolation)
+        for k in range(7):
+            t = a + (b - a) * fmpq(k, 6)
+            check(P(fmpq(k, 6)) == S(*uv(t)), "composition differs from S(u(t), v(t))")
     return Proved(
         "a line in the parameter space of a bicubic B-spline surface with knots at 1/2 crosses u = 1/2 and "
         "v = 1/2 at rational parameters; each of the 3 pieces has degree 6 = 1 (3 + 3) and equals S(u(t), v(t)) "
-        "exactly at 5 points (irrational crossings raise NotRationalError)"
+        "identically: both are polynomials of degree <= 6 in the piece parameter (one bicubic cell composed with "
+        "a line) and agree exactly at 7 distinct parameters (irrational crossings raise NotRationalError)"
     )
 
 
 @result(
     "elber1992.eq6.5-6.6",
+    method="sampled",
     title="Steepness n_z^2 and silhouettes as zero sets of n^_z",
     source=f"{ELBER}, sec. 6.3, eq. (6.5)-(6.6), Figs. 6.6-6.9",
     printed=r"tan(S) = sqrt(1 - n_z^2) / n_z; n^_z = x_u y_v - y_u x_v; n_z^2 is rational; silhouettes are the zero "
@@ -157,12 +164,14 @@ def eq6_5_6():
     return Proved(
         "for the stereographic unit sphere: n_z^2 = n^_z^2 / ||n^||^2 is exact and equals z^2; n^_z vanishes at the "
         "rational points of u^2 + v^2 = 1; the silhouette traced by Alg. 2.1 lies on that circle (max deviation "
-        f"{worst:.1e}); slopes above and below 45 degrees (grade 1) form certified regions"
+        f"{worst:.1e}); slopes above and below 45 degrees (grade 1) form certified regions; "
+        + sampled_note(8, "rational points (5 random, 3 on u^2 + v^2 = 1)")
     )
 
 
 @result(
     "elber1992.eq6.8-6.11",
+    method="identity",
     title="The speed bound S^ = g11 + g22",
     source=f"{ELBER}, sec. 6.4, eq. (6.7)-(6.11), Fig. 6.10-6.12",
     printed=r"||dS(u(t), v(t))/dt||^2 <= x_u^2 + x_v^2 + y_u^2 + y_v^2 + z_u^2 + z_v^2; equality if a S_u = S_v and "
@@ -173,6 +182,9 @@ def eq6_8_11():
     A = SurfaceAnalysis(S)
     g11, g12, g22 = A.first_form
     sp = speed(S)
+    # exactly, as rational surfaces: conformal (g12 = 0, g11 = g22) and S^ = g11 + g22
+    check(g12.is_zero() and g11.equals(g22), "the stereographic sphere is conformal: g11 = g22, g12 = 0 identically")
+    check(sp.equals(g11 + g22), "S^ != g11 + g22 identically")
     rs = RationalSource(68)
     for _ in range(5):
         u, v = rs.unit(), rs.unit()
@@ -183,6 +195,7 @@ def eq6_8_11():
     # at a degenerate point (collinear partials) the bound is attained: S = (u + v, (u + v)^2, 0) at any point
     D = BezierSurface.from_monomial([{(1, 0): 1, (0, 1): 1}, {(2, 0): 1, (1, 1): 2, (0, 2): 1}, {}], (2, 2))
     AD = SurfaceAnalysis(D)
+    check(AD.det_G.is_zero(), "|G| of (u + v, (u + v)^2, 0) should vanish identically")
     g = [x(fmpq(1, 3), fmpq(1, 5)) for x in AD.first_form]
     lam = (g[0] + g[2] + arb((g[0] - g[2]) ** 2 + 4 * g[1] ** 2).sqrt()) / 2
     check((lam - (g[0] + g[2])).contains(0), "at a singular point tr G = lambda_max")
@@ -191,15 +204,17 @@ def eq6_8_11():
         corrected="the least bound is lambda_max(G) = (tr G + sqrt(tr^2 G - 4 |G|)) / 2, and lambda_max <= "
         "tr G <= 2 lambda_max; tr G = lambda_max only where |G| = 0 (singular points); on a conformal "
         "parametrization tr G = 2 lambda_max",
-        evidence="the stereographic sphere has g11 = g22, g12 = 0 exactly (conformal): S^ = g11 + g22 is twice the "
-        "largest squared speed of a unit parameter direction; on (u + v, (u + v)^2, 0) (F_u = F_v, |G| = 0) "
-        "the bound equals lambda_max",
+        evidence="the stereographic sphere has g11 = g22, g12 = 0 identically (conformal; exact equality of "
+        "rational surfaces): S^ = g11 + g22 is twice the largest squared speed of a unit parameter direction; on "
+        "(u + v, (u + v)^2, 0) (F_u = F_v) |G| = 0 identically, so lambda_max = (tr G + sqrt(tr^2 G - 4|G|))/2 = "
+        "tr G: the bound is attained (also at (1/3, 1/5) in ball arithmetic); also at random rational points",
         kind="thesis",
     )
 
 
 @result(
     "elber1992.eq6.12-6.13",
+    method="sampled",
     title="Twist F_uv and its normal component l12",
     source=f"{ELBER}, sec. 6.5, eq. (6.12)-(6.13), Figs. 6.13-6.16",
     printed=r"T(u, v) = d^2 S / du dv; l_12 = l_21 = (n, d^2F / du dv) (see Chapter 2); a flat surface with "
@@ -226,13 +241,15 @@ def eq6_12_13():
         corrected="<n, F_uv>, the second fundamental form of Chapter 4, eq. (4.5); l12 itself is not rational: "
         "use l^12 = <n^, F_uv> (same sign and zero set) and l12^2 = l^12^2 / |G|",
         evidence="(u + uv, v, 0) has F_uv = (1, 0, 0) and l^12 = 0 identically; l12^2 and the tangential part "
-        "||F_uv||^2 - l12^2 equal their definitions at random points of a random bicubic",
+        "||F_uv||^2 - l12^2 equal their definitions at random points of a random bicubic; "
+        + sampled_note(4, "random rational points of a random bicubic"),
         kind="thesis",
     )
 
 
 @result(
     "elber1992.fig6.15",
+    method="identity",
     title="The teapot has virtually no twist in the normal direction",
     source=f"{ELBER}, sec. 6.5, Fig. 6.15",
     printed="the teapot has virtually no twist in the normal direction; all the twist comes from the "

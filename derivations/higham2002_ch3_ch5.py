@@ -31,6 +31,7 @@ def _g(n: int) -> fmpq:
 
 @result(
     "higham2002.lemma3.1",
+    method="identity",
     title="Products of (1 + delta_i)^(+-1) are 1 + theta_n with |theta_n| <= gamma_n",
     source=f"{HIGHAM}, Lemma 3.1",
     printed=r"|\delta_i| \le u, \rho_i = \pm 1, nu < 1 \Rightarrow \prod_{i=1}^n (1+\delta_i)^{\rho_i} = 1 + \theta_n, "
@@ -59,6 +60,7 @@ def lemma3_1():
 
 @result(
     "higham2002.lemma3.3",
+    method="identity",
     title="gamma_j + gamma_k + gamma_j gamma_k <= gamma_(j+k)",
     source=f"{HIGHAM}, Lemma 3.3",
     printed=r"\gamma_k + \gamma_j + \gamma_k\gamma_j \le \gamma_{k+j}",
@@ -84,6 +86,7 @@ def lemma3_3():
 
 @result(
     "symgeom.codegen.rules",
+    method="identity",
     title="Error propagation rules of the generated kernels (sum, product, dot, quotient)",
     source="symgeom.codegen.bounds (this work), in Higham's standard model with gradual underflow",
     printed="E_(a+-b) = (E_a + E_b)(1 + u) + u M; E_(ab) = (M_a E_b + M_b E_a + E_a E_b)(1 + u) + u M_a M_b + eta; "
@@ -130,6 +133,7 @@ def _leaf_depths(n: int):
 
 @result(
     "higham2002.sec3.1.dot",
+    method="identity",
     title="Dot product: |x.y - fl(x.y)| <= gamma_n |x|.|y|, for any order of summation",
     source=f"{HIGHAM}, sec. 3.1",
     printed=r"|x^T y - fl(x^T y)| \le \gamma_n \sum |x_i y_i|",
@@ -172,6 +176,7 @@ def dot_bound():
 
 @result(
     "higham2002.eq5.3",
+    method="identity",
     title="Horner's rule: |p(x) - fl(p(x))| <= gamma_2n sum |a_i| |x|^i",
     source=f"{HIGHAM}, sec. 5.1, eq. (5.3)",
     printed=r"|p(x) - \hat p(x)| \le \gamma_{2n} \sum_{i=0}^n |a_i||x|^i",
@@ -208,6 +213,7 @@ def horner():
 
 @result(
     "symgeom.codegen.de-casteljau",
+    method="identity",
     title="de Casteljau with s = fl(1 - t): |p(t) - fl(p(t))| <= gamma_3n sum |b_i| B_i^n(t) on [0, 1]",
     source="symgeom.codegen.strategies (this work); the condition number sum |b_i| B_i(t): Farouki & Rajan 1987",
     printed=r"|p(t) - \hat p(t)| \le \gamma_{3n} \sum_{i=0}^n |b_i| B_i^n(t), t \in [0, 1], b_i doubles; "

@@ -16,7 +16,7 @@ import sympy as sp
 from flint import fmpq
 
 from derivations import JAISWAL
-from symgeom.verify import Erratum, Proved, RationalSource, check, result
+from symgeom.verify import Erratum, Proved, RationalSource, check, result, sampled_note
 
 SRC = RationalSource(seed=2001)
 
@@ -84,6 +84,7 @@ def random_normal_pairs(count: int = 12):
 # -- eq. (3), (4) --------------------------------------------------------------------------------------------------
 @result(
     "jaiswal2001.eq3",
+    method="sampled",
     title="Direction of the march on the Voronoi surface",
     source=f"{JAISWAL}, sec. 'Theoretical background', eq. (3)",
     printed=r"\hat T = (\hat T_1 + \hat T_2)/|\hat T_1 + \hat T_2| = (\hat n_1 + \hat n_2)/|\hat n_1 + \hat n_2|",
@@ -104,12 +105,14 @@ def eq3():
     return Proved(
         f"exact rational arithmetic at {checked} random pairs of rational unit normals in random position: with "
         "T1 = (n2 - c n1)/sin(theta), T2 = (n1 - c n2)/sin(theta) (unit, in the plane of the normals, into the "
-        "wedge of the ball) T1 + T2 = (1 - c)/sin(theta) (n1 + n2), a positive multiple"
+        "wedge of the ball) T1 + T2 = (1 - c)/sin(theta) (n1 + n2), a positive multiple; "
+        + sampled_note(checked, "random configurations (rational unit normals, random rotation)")
     )
 
 
 @result(
     "jaiswal2001.eq4",
+    method="sampled",
     title="The step vector of Algorithm Spine",
     source=f"{JAISWAL}, sec. 'Obtaining initial point and plane of reference', eq. (4)",
     printed=r"dT = (\hat T_1 + \hat T_2)/\sqrt{1 - (\hat T_1 \cdot \hat T_2)^2}\, dr = (\hat n_1 + \hat n_2)/"
@@ -145,13 +148,15 @@ def eq4():
         f"exact at {checked} random rational configurations: T1 . T2 = -n1 . n2 (the angle psi between the "
         "tangents is pi minus the angle between the normals), both forms of eq. (4) are equal, |dT|^2 = 2 dr^2/"
         "(1 - cos psi) = dr^2/sin^2(psi/2), n1 . dT = n2 . dT = dr (both distances grow by dr to first order, "
-        "exactly for planes) and dT . (n1 - n2) = 0 (dT lies in the Voronoi tangent plane)"
+        "exactly for planes) and dT . (n1 - n2) = 0 (dT lies in the Voronoi tangent plane); "
+        + sampled_note(checked, "random configurations (rational unit normals, random rotation, random dr)")
     )
 
 
 # -- refinement and corrector --------------------------------------------------------------------------------------
 @result(
     "jaiswal2001.refinement",
+    method="sampled",
     title="Point refinement",
     source=f"{JAISWAL}, sec. 'Point refinement and blend termination', Fig. 5",
     printed=r"r_1 + d\cos\theta = r_2 + d, d = (r_1 - r_2)/(1 - \hat n_1\cdot\hat n_2), p' = p - d\hat n_1",
@@ -178,12 +183,14 @@ def refinement():
         f"exact at {checked} random pairs of rational planes and points: after p' = p - d n1 the distances are "
         "r1 - d and r2 - d cos(theta), equal for d = (r1 - r2)/(1 - n1 . n2) (exactly, since planes are linear; to "
         "first order in general). The printed balance r1 + d cos(theta) = r2 + d is the one of the other move "
-        "p + d n2 (which gives the common distance r2 + d instead of r1 - d); as an equation for d it is equivalent"
+        "p + d n2 (which gives the common distance r2 + d instead of r1 - d); as an equation for d it is "
+        "equivalent; " + sampled_note(checked, "random configurations (two rational planes and a rational point)")
     )
 
 
 @result(
     "jaiswal2001.corrector",
+    method="identity",
     title="Refinement plus the step of eq. (4) is Newton's method",
     source=f"{JAISWAL}, Algorithm Spine steps 2-5 with the point refinement",
     printed="iterating the refinement and the eq. (4) step with dr = R - r brings the point onto the spine",
@@ -221,6 +228,7 @@ def corrector():
 # -- the Voronoi surface -------------------------------------------------------------------------------------------
 @result(
     "jaiswal2001.theorem",
+    method="identity",
     title="The normal of the Voronoi surface",
     source=f"{JAISWAL}, sec. 'Theoretical background', Theorem (after Hermann 1995, Lukacs 1998), Fig. 3",
     printed="the Voronoi surface is a plane normal to vector (p2 - p1) in the neighborhood of p, and the Voronoi "
@@ -229,6 +237,17 @@ def corrector():
 def theorem():
     # plane z = 0 (normal up) and the sphere of centre (0, 0, 3), radius 1, normals outward: the Voronoi surface
     # z = |p - c| - 1 is the paraboloid z = (x^2 + y^2)/8 + 1
+    # identically in x, y (sympy): on z = (x^2 + y^2)/8 + 1 the distance to the sphere's centre is z + 1, the
+    # Voronoi surface is curved, and its gradient is parallel to p2 - p1
+    xs, ys = sp.symbols("x y")
+    zs = (xs**2 + ys**2) / 8 + 1
+    ps, cs = sp.Matrix([xs, ys, zs]), sp.Matrix([0, 0, 3])
+    check(sp.expand((ps - cs).dot(ps - cs) - (zs + 1) ** 2) == 0, "not equidistant (symbolic)")
+    p2s = cs + (ps - cs) / (zs + 1)
+    p1s = sp.Matrix([xs, ys, 0])
+    grads = sp.Matrix([-xs / 4, -ys / 4, 1])
+    check(all(sp.cancel(e) == 0 for e in grads.cross(p2s - p1s)), "the Voronoi normal is not along p2 - p1 (symbolic)")
+    check(sp.diff(zs, xs, 2) != 0, "the Voronoi surface should be curved")
     c = (fmpq(0), fmpq(0), fmpq(3))
     checked = 0
     for _ in range(10):
@@ -246,15 +265,17 @@ def theorem():
         wrong="the Voronoi surface 'is a plane normal to (p2 - p1) in the neighbourhood of p'",
         corrected="the tangent plane of the Voronoi surface at p is normal to p2 - p1 = r (n1 - n2) (the gradient "
         "of d1 - d2); the surface itself is curved unless both base surfaces are planes",
-        evidence=f"exact at {checked} rational points of the Voronoi surface of the plane z = 0 and the sphere "
-        "|p - (0, 0, 3)| = 1 (normals outward): it is the paraboloid z = (x^2 + y^2)/8 + 1, not a plane, and its "
-        "gradient (-x/4, -y/4, 1) is parallel to p2 - p1 at every point",
+        evidence="the Voronoi surface of the plane z = 0 and the sphere |p - (0, 0, 3)| = 1 (normals outward) is "
+        "the paraboloid z = (x^2 + y^2)/8 + 1 (|p - c|^2 = (z + 1)^2 identically), not a plane, and its gradient "
+        "(-x/4, -y/4, 1) is parallel to p2 - p1 identically in x, y (sympy); also exactly at "
+        f"{checked} random rational points",
         kind="thesis",
     )
 
 
 @result(
     "jaiswal2001.eq6",
+    method="identity",
     title="Tangent of a constant-radius spine: n1 x n2",
     source=f"{JAISWAL}, secs. 'Tracing of the spine curve', 'Constant radius blending', eq. (6)",
     printed=r"p_{k+1}^0 = p_k + \delta\lambda (n_1 \times n_2)/|n_1 \times n_2| (the normal of an offset surface is "
@@ -276,6 +297,16 @@ def eq6():
     c = (fmpq(0), fmpq(0), fmpq(7, 5))
     rad = fmpq(6, 5)
     check(rad * rad == (1 + R) ** 2 - (c[2] - R) ** 2, "rational spine radius")
+    # identically in the circle parameter w (sympy): the spine point is on the offset sphere, and its tangent is
+    # parallel to n1 x n2
+    w = sp.Symbol("w")
+    uw = sp.Matrix([(1 - w**2) / (1 + w**2), 2 * w / (1 + w**2), 0])
+    Rs, rads, cw = sp.Rational(1, 2), sp.Rational(6, 5), sp.Matrix([0, 0, sp.Rational(7, 5)])
+    pw = sp.Matrix([rads * uw[0], rads * uw[1], Rs])
+    check(sp.cancel((pw - cw).dot(pw - cw) - (1 + Rs) ** 2) == 0, "not on the offset sphere (symbolic)")
+    n2w = (pw - cw) / (1 + Rs)
+    tw = pw.diff(w)
+    check(all(sp.cancel(e) == 0 for e in tw.cross(sp.Matrix([0, 0, 1]).cross(n2w))), "tangent not along n1 x n2")
     checked = 0
     for _ in range(6):
         t = SRC.rational()
@@ -290,13 +321,15 @@ def eq6():
     return Proved(
         "symbolic: on the PN cylinder S = rho((1-s^2)/(1+s^2), 2s/(1+s^2), 0) + (0, 0, v) with n = -(cos, sin, 0) "
         "the offset S + r n has tangents normal to n (n . n_s = 0 from |n| = 1), so offsets keep the base normals; "
-        f"exact at {checked} rational points of the spine circle of the plane z = 0 and the sphere of centre "
-        "(0, 0, 7/5), radius 1, normals outward, R = 1/2: its tangent is parallel to n1 x n2"
+        "for the spine circle of the plane z = 0 and the sphere of centre (0, 0, 7/5), radius 1, normals outward, "
+        "R = 1/2 (rationally parametrized): its tangent is parallel to n1 x n2 identically (sympy.cancel), and "
+        f"exactly at {checked} random rational points"
     )
 
 
 @result(
     "jaiswal2001.concave-radius",
+    method="identity",
     title="The blend radius must stay below the smallest concave principal radius",
     source=f"{JAISWAL}, sec. 'Theoretical background' (after Lukacs 1998)",
     printed="the offset surface can be reparameterized identically if r is less than the smallest concave "
@@ -330,6 +363,7 @@ def concave_radius():
 # -- eq. (5) -------------------------------------------------------------------------------------------------------
 @result(
     "jaiswal2001.eq5",
+    method="sampled",
     title="The rational blend surface of Farouki and Sverrisson",
     source=f"{JAISWAL}, sec. 'Construction of blend surface', eq. (5)",
     printed=r"S(\lambda,\mu) = (\hat a(1-\mu)^2 + \hat s 2(1-\mu)\mu + \hat b\mu^2)/(w_a(1-\mu)^2 + w_s 2(1-\mu)\mu + "
@@ -377,13 +411,14 @@ def eq5():
         "meets both base surfaces tangentially; with d = r (the ball radius) every point of the section at mu = "
         "1/3, 1/2, 5/7 lies exactly on the ball's circle (shape invariant w_s^2/(w_a w_b) = cos^2(theta/2)), and "
         "with d = 2r it does not: the formula is the rolling-ball arc for d = r, which the paper leaves to the "
-        "reference to define"
+        "reference to define; " + sampled_note(checked, "random configurations (normals, centre, radius)")
     )
 
 
 # -- eq. (8) -------------------------------------------------------------------------------------------------------
 @result(
     "jaiswal2001.eq8",
+    method="sampled",
     title="Radius laws r = c/theta (constant arc length) and r = c/tan(theta/2) (constant range distance)",
     source=f"{JAISWAL}, sec. 'Variable radius blending', eq. (8) (after Chuang and Hwang 1997)",
     printed=r"r(\theta) = c/f(\theta), \theta the angle between the two normals; constant arc length r = 1/\theta; "
@@ -413,7 +448,7 @@ def eq8():
         "are centre - r n_i, so the cross-section arc subtends the angle theta between the normals and has length "
         "r theta (r = c/theta keeps it equal to c), and the contact points lie at distance r tan(theta/2) from the "
         "edge (tan^2(theta/2) = (1 - cos theta)/(1 + cos theta), exactly), so r = c/tan(theta/2) keeps that "
-        "'range distance' equal to c"
+        "'range distance' equal to c; " + sampled_note(checked, "random configurations (normals, radius)")
     )
 
 
@@ -427,6 +462,7 @@ def _plane_cone():
 
 @result(
     "jaiswal2001.alg-spine",
+    method="numeric",
     title="Algorithm Spine: fourth-order Runge-Kutta from the edge to the spine",
     source=f"{JAISWAL}, sec. 'Obtaining initial point and plane of reference', Algorithm Spine",
     printed="fourth order predictor-corrector method (Runge-Kutta) with dT = (A + 2B + 2C + D)/6; dr initially "
@@ -463,6 +499,7 @@ def alg_spine():
 
 @result(
     "jaiswal2001.variable-iteration",
+    method="numeric",
     title="The variable-radius iteration converges to the radius constraint",
     source=f"{JAISWAL}, sec. 'Variable radius blending'",
     printed="again calculate the step size dr as dr equal to the difference of radius of blend evaluated at this "
@@ -518,6 +555,7 @@ def _cylinders_ssi():
 
 @result(
     "jaiswal2001.fig13",
+    method="numeric",
     title="The intersection curve as the blend of radius 0",
     source=f"{JAISWAL}, sec. 'Results', Fig. 13",
     printed="two intersecting cylinders of radius 2.0 and 1.5 ... the maximum variation of r from zero is about "
@@ -542,6 +580,7 @@ def fig13():
 
 @result(
     "jaiswal2001.fig12",
+    method="numeric",
     title="Normal continuity along the trimlines",
     source=f"{JAISWAL}, sec. 'Results', Figs. 11, 12",
     printed="variable radius blending between two cylinders intersecting perpendicularly, r(theta) = "

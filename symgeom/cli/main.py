@@ -112,18 +112,18 @@ def _parser() -> argparse.ArgumentParser:
 
 
 def _cmd_verify(args: argparse.Namespace) -> int:
-    from symgeom.verify import run, select
+    from symgeom.verify import METHODS, run, select
 
     if args.list:
         for r in select(args.ids):
-            print(f"{r.id:42s} {r.source}")
+            print(f"{r.id:42s} {r.method:8s} {r.source}")
         return 0
     results = []
 
     def show(o):
         if args.json:
             return
-        line = f"{o.record.id:42s} {o.status:8s} {o.seconds:8.3f}s  {o.record.title}"
+        line = f"{o.record.id:42s} {o.status:8s} {o.method:8s} {o.seconds:8.3f}s  {o.record.title}"
         print(line, flush=True)
         if o.status == "failed":
             print(f"    FAILED: {o.error}", flush=True)
@@ -137,17 +137,19 @@ def _cmd_verify(args: argparse.Namespace) -> int:
 
     select(args.ids)  # validate the ids before printing anything
     if not args.json:
-        print(f"{'id':42s} {'status':8s} {'time':>9s}  title")
+        print(f"{'id':42s} {'status':8s} {'method':8s} {'time':>9s}  title")
     outs = run(args.ids, progress=show)
     results = [o.to_json() for o in outs]
     counts = {s: sum(1 for o in outs if o.status == s) for s in ("proved", "erratum", "failed")}
+    methods = {m: sum(1 for o in outs if o.method == m) for m in METHODS}
     if args.json:
         print(json.dumps(results, indent=2))
     else:
         total = sum(o.seconds for o in outs)
+        by_method = ", ".join(f"{n} {m}" for m, n in methods.items())
         print(
             f"\n{len(outs)} results: {counts['proved']} proved, {counts['erratum']} errata, "
-            f"{counts['failed']} failed ({total:.1f}s)"
+            f"{counts['failed']} failed; methods: {by_method} ({total:.1f}s)"
         )
     return 1 if counts["failed"] else 0
 

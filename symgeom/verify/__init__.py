@@ -1,10 +1,11 @@
 """Re-derivation of published results: records, verdicts, the registry and the runner of ``symgeom verify``."""
 
-from symgeom.verify.checks import RationalSource, agree_at, check, check_equal
-from symgeom.verify.record import Erratum, Outcome, Proved, Record
+from symgeom.verify.checks import RationalSource, agree_at, check, check_equal, sampled_note
+from symgeom.verify.record import METHODS, Erratum, Outcome, Proved, Record
 from symgeom.verify.registry import load_all, result, run, run_record, select
 
 __all__ = [
+    "METHODS",
     "Erratum",
     "Outcome",
     "Proved",
@@ -17,5 +18,6 @@ __all__ = [
     "result",
     "run",
     "run_record",
+    "sampled_note",
     "select",
 ]

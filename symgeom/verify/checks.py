@@ -63,4 +63,12 @@ def agree_at(f: Callable[..., Any], g: Callable[..., Any], params: Sequence[Sequ
     return len(params)
 
 
-__all__ = ["RationalSource", "agree_at", "check", "check_equal"]
+def sampled_note(count: int, what: str = "random rational points", degree: int | str | None = None) -> str:
+    """The phrase the evidence of a ``sampled`` verdict carries: how many points (or instances) were evaluated
+    exactly and the degree bound that makes that convincing (Schwartz-Zippel: a nonzero polynomial of degree <= D
+    vanishes at a random point of S^n with probability <= D/|S|), or that the bound is not computed."""
+    bound = f"degree bound {degree}" if degree is not None else "degree bound not computed"
+    return f"sampled: {count} {what}, {bound}"
+
+
+__all__ = ["RationalSource", "agree_at", "check", "check_equal", "sampled_note"]

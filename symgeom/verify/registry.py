@@ -1,7 +1,8 @@
 """The registry of published results and the runner behind ``symgeom verify``.
 
 Derivation modules live in the top-level package ``derivations`` (one module per paper section) and register
-records with the :func:`result` decorator; :func:`load_all` imports them all.
+records with the :func:`result` decorator, which requires the record's ``method`` (one of
+:data:`~symgeom.verify.record.METHODS`); :func:`load_all` imports them all.
 """
 
 from __future__ import annotations
@@ -13,18 +14,27 @@ import traceback
 from collections.abc import Callable, Iterable
 
 from symgeom.errors import InputError
-from symgeom.verify.record import Erratum, Outcome, Proved, Record, Verdict
+from symgeom.verify.record import Erratum, Outcome, Proved, Record, Verdict, check_method
 
 _REGISTRY: dict[str, Record] = {}
 
 
-def result(id: str, *, title: str, source: str, printed: str, tags: Iterable[str] = ()) -> Callable:
-    """Register the decorated function as the derivation of the published result ``id``."""
+def result(
+    id: str, *, title: str, source: str, printed: str, method: str | None = None, tags: Iterable[str] = ()
+) -> Callable:
+    """Register the decorated function as the derivation of the published result ``id``.
+
+    ``method`` is required: how the derivation establishes the verdict, one of
+    :data:`~symgeom.verify.record.METHODS` (``identity``, ``sampled``, ``interval``, ``numeric``); a missing or
+    unknown method raises :class:`~symgeom.errors.InputError` here, so no record is registered without one."""
+    check_method(method, f"record {id}")
 
     def deco(fn: Callable[[], Verdict]) -> Callable[[], Verdict]:
         if id in _REGISTRY and _REGISTRY[id].derive is not fn:
             raise InputError(f"duplicate result id {id}")
-        _REGISTRY[id] = Record(id=id, title=title, source=source, printed=printed, derive=fn, tags=tuple(tags))
+        _REGISTRY[id] = Record(
+            id=id, title=title, source=source, printed=printed, derive=fn, method=method, tags=tuple(tags)
+        )
         return fn
 
     return deco
