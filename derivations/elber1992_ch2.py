@@ -768,7 +768,7 @@ def eq2_15():
 
 def _alg22_literal(coeffs, tol, a=None, b=None, out=None):
     """Alg. 2.2 exactly as printed: length (parametric width) test first, then the sign test."""
-    from symgeom.bezier.zeros import _de_casteljau_half
+    from symgeom.exact.realroots import split_half
 
     a = fmpq(0) if a is None else a
     b = fmpq(1) if b is None else b
@@ -779,7 +779,7 @@ def _alg22_literal(coeffs, tol, a=None, b=None, out=None):
         return out
     if all(x > 0 for x in coeffs) or all(x < 0 for x in coeffs):
         return out
-    left, right = _de_casteljau_half(coeffs)
+    left, right = split_half(coeffs)
     m = (a + b) / 2
     _alg22_literal(left, tol, a, m, out)
     _alg22_literal(right, tol, m, b, out)

@@ -34,31 +34,10 @@ from typing import Any
 from symgeom.bezier import BezierCurve, BezierSurface
 from symgeom.bspline import BSplineCurve, BSplineSurface
 from symgeom.errors import ExactnessError, InputError
-from symgeom.exact.field import exact, to_sympy
-from symgeom.exact.jsondata import child, loads_json, read_json
+from symgeom.exact.grammar import number_to_string
+from symgeom.exact.jsondata import child, loads_json, number_from_json, read_json
 
 TYPES = ("bezier-curve", "bezier-surface", "bspline-curve", "bspline-surface")
-
-
-def number_to_string(x: Any) -> str:
-    """An exact scalar as a string that the input grammar reads back exactly."""
-    import sympy
-
-    return sympy.sstr(to_sympy(x))
-
-
-def number_from_json(v: Any, where: str = "number") -> Any:
-    """An exact number of a JSON document: an int or a string of the input grammar (``where``: its JSON
-    Pointer, for messages). JSON floats, booleans and other types are refused."""
-    if isinstance(v, bool):
-        raise InputError(f"{where}: {v!r} is not a number")
-    if isinstance(v, float):
-        raise ExactnessError(f'{where}: {v!r} is a JSON float; write exact numbers as strings such as "7/20"')
-    if isinstance(v, int):
-        return exact(v)
-    if isinstance(v, str):
-        return exact(v, what=where)
-    raise InputError(f"{where}: expected an exact number string, got {type(v).__name__}")
 
 
 def _points_to_json(net: Any) -> Any:

@@ -19,8 +19,8 @@ from symgeom.bezier import BezierCurve, BezierSurface
 from symgeom.blends.catalogue import build, quadratic_cone_cone
 from symgeom.blends.plane_cone import plane_cone_blend, plane_cone_blend_general
 from symgeom.blends.spec import blend_from_spec, blend_two_surfaces
-from symgeom.blends.verify import verify_blend_patch
 from symgeom.canal.algorithm import blend_from_curve
+from symgeom.canal.verify import verify_blend_patch
 from symgeom.canal_geometry.curvature import principal_curvatures_at
 from symgeom.canal_geometry.envelope import envelope_geometry
 from symgeom.cli.main import main

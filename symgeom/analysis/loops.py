@@ -91,7 +91,7 @@ def _numerator_poly(c: BernsteinForm) -> fmpq_poly:
     if not c.field.is_rational:
         raise FieldError("loop detection needs rational coefficients")
     net = c.control_net()
-    from symgeom.bezier.monomial import bernstein_to_power
+    from symgeom.exact.bernstein import bernstein_to_power
 
     col = 1 if c.rational else 0
     return fmpq_poly(bernstein_to_power([p[col] for p in net]))

@@ -88,10 +88,9 @@ def case(name: str) -> Callable:
 def cases() -> dict[str, Callable[[int], CaseResult]]:
     import importlib
     import pkgutil
+    from pathlib import Path
 
-    import symgeom.bench as pkg
-
-    for info in sorted(pkgutil.iter_modules(pkg.__path__), key=lambda m: m.name):
+    for info in sorted(pkgutil.iter_modules([str(Path(__file__).parent)]), key=lambda m: m.name):
         if info.name != "harness" and not info.name.startswith("_"):
             importlib.import_module(f"symgeom.bench.{info.name}")  # registers the module's @case functions
 

@@ -24,10 +24,10 @@ from typing import Any
 import numpy as np
 from flint import fmpq, fmpq_poly
 
-from symgeom.bezier.monomial import bernstein_to_power
-from symgeom.bezier.zeros import _de_casteljau_half, isolate_roots
 from symgeom.errors import FieldError, InputError
+from symgeom.exact.bernstein import bernstein_to_power
 from symgeom.exact.coerce import to_rational
+from symgeom.exact.realroots import isolate_roots, split_half
 
 
 @dataclass
@@ -78,7 +78,7 @@ def _split_u(g):
     left = [[None] * (n + 1) for _ in range(m + 1)]
     right = [[None] * (n + 1) for _ in range(m + 1)]
     for j in range(n + 1):
-        lc, rc = _de_casteljau_half([g[i][j] for i in range(m + 1)])
+        lc, rc = split_half([g[i][j] for i in range(m + 1)])
         for i in range(m + 1):
             left[i][j] = lc[i]
             right[i][j] = rc[i]
@@ -88,7 +88,7 @@ def _split_u(g):
 def _split_v(g):
     lefts, rights = [], []
     for row in g:
-        lc, rc = _de_casteljau_half(row)
+        lc, rc = split_half(row)
         lefts.append(lc)
         rights.append(rc)
     return lefts, rights

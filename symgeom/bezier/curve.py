@@ -16,8 +16,8 @@ from typing import Any
 import numpy as np
 
 from symgeom.bezier.form import BernsteinForm, _as_scalar, register_form_class
-from symgeom.bezier.monomial import bernstein_to_power, power_to_bernstein
 from symgeom.errors import InputError
+from symgeom.exact.bernstein import bernstein_to_power, power_to_bernstein
 from symgeom.exact.coerce import is_float_like, refuse_float
 from symgeom.exact.field import Field, Scalar, shrink
 

@@ -13,8 +13,8 @@ import numpy as np
 
 from symgeom.bezier.curve import BezierCurve, _Algebra
 from symgeom.bezier.form import BernsteinForm, register_form_class
-from symgeom.bezier.monomial import bernstein_to_power, power_to_bernstein
 from symgeom.errors import InputError
+from symgeom.exact.bernstein import bernstein_to_power, power_to_bernstein
 from symgeom.exact.field import Field, Scalar
 
 _DIRS = {0: 0, 1: 1, "u": 0, "v": 1}

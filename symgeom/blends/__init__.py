@@ -1,7 +1,7 @@
 """Closed-form rolling-ball blends between natural quadrics, and their exact verification (Dahl 2014, ch. 2)."""
 
-from symgeom.blends.patch import BlendPatch
 from symgeom.blends.plane_cone import plane_cone_blend, plane_cone_blend_general
-from symgeom.blends.verify import Certificate, verify_blend_patch
+from symgeom.canal.patch import BlendPatch
+from symgeom.canal.verify import Certificate, verify_blend_patch
 
 __all__ = ["BlendPatch", "Certificate", "plane_cone_blend", "plane_cone_blend_general", "verify_blend_patch"]

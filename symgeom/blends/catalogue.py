@@ -13,7 +13,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from symgeom.bezier.convert import curve_from_functions
-from symgeom.blends.patch import BlendPatch
+from symgeom.canal.patch import BlendPatch
 from symgeom.errors import DegenerateConfigurationError, InputError
 from symgeom.exact.field import exact, shrink, sqrt_of
 from symgeom.laguerre.surfaces import Cone, NaturalQuadric, SphereSurface
@@ -197,8 +197,8 @@ def viviani(r: Any, R: Any) -> Configuration:
 
 def build(conf: Configuration, t0: Any = -1, t1: Any = 1) -> BlendPatch:
     """Alg. 2.13 on the configuration's spine over t in [t0, t1]."""
-    from symgeom.blends.patch import check_spine_poles, parameter_interval
     from symgeom.canal.algorithm import ball_curve, blend_from_curve
+    from symgeom.canal.patch import check_spine_poles, parameter_interval
 
     t0, t1 = parameter_interval(t0, t1)
     check_spine_poles(conf.spine, t0, t1)

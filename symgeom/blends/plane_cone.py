@@ -32,7 +32,7 @@ from flint import fmpq
 
 from symgeom.bezier import BezierCurve, BezierSurface
 from symgeom.bezier.convert import curve_from_functions, surface_from_functions
-from symgeom.blends.patch import BlendPatch, parameter_interval
+from symgeom.canal.patch import BlendPatch, parameter_interval
 from symgeom.errors import DegenerateConfigurationError, FieldError, InputError
 from symgeom.exact.field import FieldElement, exact, shrink, sqrt_of
 from symgeom.laguerre.dandelin import focal_spheres, foci

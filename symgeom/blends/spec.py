@@ -14,7 +14,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from symgeom.blends.patch import BlendPatch, check_spine_poles, parameter_interval
+from symgeom.canal.patch import BlendPatch, check_spine_poles, parameter_interval
 from symgeom.errors import DegenerateConfigurationError, FieldError, InputError, NotRationalError
 from symgeom.exact.field import FieldElement, exact, shrink
 from symgeom.laguerre.surfaces import Cone, OrientedPlane, quadric_from_json
@@ -95,7 +95,7 @@ def _swap(patch: BlendPatch) -> BlendPatch:
 
 def blend_from_spec(spec: Any) -> BlendPatch:
     """Build the blend described by a spec dict (see the module docstring)."""
-    from symgeom.io import number_from_json
+    from symgeom.exact.jsondata import number_from_json
 
     if not isinstance(spec, dict):
         raise InputError("a blend spec is a JSON object")

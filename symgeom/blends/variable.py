@@ -11,7 +11,7 @@ from collections.abc import Sequence
 from typing import Any
 
 from symgeom.bezier import BezierCurve
-from symgeom.blends.patch import BlendPatch
+from symgeom.canal.patch import BlendPatch
 from symgeom.errors import DegenerateConfigurationError, InputError
 from symgeom.exact.field import exact, shrink
 from symgeom.laguerre.minkowski import OrientedSphere

@@ -14,7 +14,7 @@ a constant radius) and two natural quadrics in oriented contact with its spheres
 6. N(t, u) = [P_S((1 - u) lambda0 X + u lambda1 Y)] (Alg. 3.5), a rational unit normal;
 7. F(t, u) = s(t) + r(t) N(t, u) (3.11), common polynomial factors of the homogeneous coordinates cancelled.
 
-The result is verified by the caller with :func:`symgeom.blends.verify.verify_blend_patch`.
+The result is verified by the caller with :func:`symgeom.canal.verify.verify_blend_patch`.
 """
 
 from __future__ import annotations
@@ -26,7 +26,6 @@ from typing import Any
 from flint import fmpq
 
 from symgeom.bezier import BezierCurve, BezierSurface
-from symgeom.blends.patch import BlendPatch
 from symgeom.canal.balance import Split, split_coefficient
 from symgeom.canal.coefficient import (
     canal_coefficient,
@@ -35,6 +34,7 @@ from symgeom.canal.coefficient import (
     pipe_coefficient,
     remove_real_factors,
 )
+from symgeom.canal.patch import BlendPatch
 from symgeom.canal.stereographic import lift, liftable, stereographic_projection
 from symgeom.errors import DegenerateConfigurationError, InputError
 from symgeom.exact.field import FieldElement, exact, shrink

@@ -32,7 +32,7 @@ class Kappa1Agreement:
 def certify_kappa1(surface: Any, spine: Any, radius: Any) -> Kappa1Agreement:
     """Both routes of the module docstring; raises :class:`VerificationError` if they disagree (and
     :class:`~symgeom.errors.DegenerateConfigurationError` for a patch that is a point or a curve)."""
-    from symgeom.blends.verify import check_not_degenerate
+    from symgeom.canal.verify import check_not_degenerate
 
     check_not_degenerate(surface)
     cert = canal_curvature_certificate(surface, spine, radius)
@@ -49,7 +49,7 @@ def certify_kappa1(surface: Any, spine: Any, radius: Any) -> Kappa1Agreement:
 
 
 def certify_patch(patch: Any) -> Kappa1Agreement:
-    """:func:`certify_kappa1` of a :class:`~symgeom.blends.patch.BlendPatch`."""
+    """:func:`certify_kappa1` of a :class:`~symgeom.canal.patch.BlendPatch`."""
     radius = patch.radius_curve if patch.radius_curve is not None else patch.radius
     return certify_kappa1(patch.surface, patch.spine, radius)
 

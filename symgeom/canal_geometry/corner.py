@@ -27,7 +27,6 @@ from typing import Any
 from flint import fmpq
 
 from symgeom.bezier import BezierCurve, BezierSurface
-from symgeom.blends.patch import BlendPatch
 from symgeom.blends.variable import variable_radius_blend
 from symgeom.canal.algorithm import (
     ROTATIONS,
@@ -40,6 +39,7 @@ from symgeom.canal.algorithm import (
 )
 from symgeom.canal.balance import split_coefficient
 from symgeom.canal.coefficient import pipe_coefficient, remove_real_factors
+from symgeom.canal.patch import BlendPatch
 from symgeom.canal.stereographic import lift, liftable
 from symgeom.canal_geometry.continuity import SurfaceJoin, sphere_contact_along, surface_join
 from symgeom.errors import DegenerateConfigurationError, InputError

@@ -221,7 +221,7 @@ def canal_curvature_certificate(surface: Any, spine: Any, radius: Any) -> Curvat
 
 
 def patch_curvature_certificate(patch: Any) -> CurvatureCertificate:
-    """:func:`canal_curvature_certificate` of a :class:`~symgeom.blends.patch.BlendPatch` (fixed or variable
+    """:func:`canal_curvature_certificate` of a :class:`~symgeom.canal.patch.BlendPatch` (fixed or variable
     radius)."""
     radius = patch.radius_curve if patch.radius_curve is not None else patch.radius
     if radius is None:

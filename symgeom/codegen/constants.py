@@ -282,7 +282,7 @@ def _decimal_of_balls(f: Callable[[int], arb], digits: int) -> str:
 
 def exact_string(x: Any) -> str:
     """The exact value as a string (``p/q`` for rationals; a sympy expression for algebraic numbers)."""
-    from symgeom.io import number_to_string
+    from symgeom.exact.grammar import number_to_string
 
     return number_to_string(x)
 

@@ -338,7 +338,7 @@ def _lift(prog: Program, e: Any, env: dict) -> Frac:
 def expression_from_json(d: dict) -> Expression:
     """The :class:`Expression` of its JSON form (see the module docstring); messages name the place as a JSON
     Pointer (``/expressions/1``, ``/domain/0/1``)."""
-    from symgeom.io import number_from_json
+    from symgeom.exact.jsondata import number_from_json
 
     for key in ("variables", "domain", "expressions"):
         if key not in d:
@@ -348,7 +348,7 @@ def expression_from_json(d: dict) -> Expression:
         raise InputError("/expressions: must be a non-empty list of strings")
     for i, x in enumerate(exprs):
         if not isinstance(x, str):
-            raise InputError(f"/expressions/{i}: must be a string such as \"u**2 - v\"")
+            raise InputError(f'/expressions/{i}: must be a string such as "u**2 - v"')
     variables = d["variables"]
     if not isinstance(variables, list):
         raise InputError("/variables: must be a list of names")

@@ -25,9 +25,9 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import Any
 
-from symgeom.bezier.monomial import bernstein_to_power
 from symgeom.codegen.ir import Program
 from symgeom.errors import InputError
+from symgeom.exact.bernstein import bernstein_to_power
 
 BASIC_STRATEGIES = ("de-casteljau", "basis", "horner", "expanded")
 

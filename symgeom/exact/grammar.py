@@ -503,6 +503,18 @@ def as_sympy(x: Any, what: str = "value") -> Any:
     raise InputError(f"{what}: {type(x).__name__} {x!r:.40} is not an exact value")
 
 
+def number_to_string(x: Any) -> str:
+    """An exact scalar as text that :func:`parse_expression` reads back to the same value (sympy's printer:
+    ``16/9 - 2*sqrt(10)/9``, ``a/(a**2 + 1)``, ``I``).
+
+    >>> number_to_string(parse_expression("(5 + 2*sqrt(2))/3"))
+    '2*sqrt(2)/3 + 5/3'
+    """
+    import sympy
+
+    return sympy.sstr(as_sympy(x))
+
+
 def parse_angle(text: str, what: str = "angle") -> Any:
     """An angle in radians: rationals, ``pi``, and ``sqrt`` and the trigonometric functions and their inverses of
     such (``"pi/3"``, ``"7/10"``, ``"atan(3/4)"``).
@@ -518,6 +530,7 @@ __all__ = [
     "FUNCTIONS_ANGLE",
     "RESERVED",
     "as_sympy",
+    "number_to_string",
     "parse_angle",
     "parse_expression",
     "parse_vector",

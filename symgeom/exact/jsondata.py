@@ -48,6 +48,27 @@ def child(where: str, *parts: Any) -> str:
     return where + pointer(*parts)
 
 
+def number_from_json(v: Any, where: str = "number") -> Any:
+    """An exact number of a JSON document: an int or a string of the input grammar (``where``: its JSON
+    Pointer, for messages). JSON floats, booleans and other types are refused.
+
+    >>> number_from_json("7/20", "/radius")
+    7/20
+    """
+    from symgeom.errors import ExactnessError
+    from symgeom.exact.field import exact
+
+    if isinstance(v, bool):
+        raise InputError(f"{where}: {v!r} is not a number")
+    if isinstance(v, float):
+        raise ExactnessError(f'{where}: {v!r} is a JSON float; write exact numbers as strings such as "7/20"')
+    if isinstance(v, int):
+        return exact(v)
+    if isinstance(v, str):
+        return exact(v, what=where)
+    raise InputError(f"{where}: expected an exact number string, got {type(v).__name__}")
+
+
 def _int(text: str) -> int:
     digits = text.lstrip("-").lstrip("0")
     if len(digits) > LIMITS.max_literal_digits:
@@ -141,4 +162,4 @@ def read_json(path: str | Path, what: str | None = None) -> Any:
     return loads_json(data, what)
 
 
-__all__ = ["child", "loads_json", "pointer", "read_json"]
+__all__ = ["child", "loads_json", "number_from_json", "pointer", "read_json"]

@@ -1,5 +1,6 @@
-"""Exact real-root counting for univariate rational polynomials (Sturm sequences), on the whole real line
-or on an interval, and exact positivity tests built on it.
+"""Exact real roots of univariate rational polynomials: isolation (rational roots exactly, the others in
+intervals with rational ends, by the Bernstein form of Descartes' rule of signs on the square-free factors),
+counting (Sturm sequences) on the whole real line or on an interval, and exact positivity tests built on them.
 
 Used for the global conditions of Dahl 2014 that sampling cannot certify: R^2 kappa(t)^2 < 1 for all t
 (Thm 3.26, (3.47)) and ||f'(t)||^2 > 0 (Rem. 1.2).
@@ -7,15 +8,179 @@ Used for the global conditions of Dahl 2014 that sampling cannot certify: R^2 ka
 
 from __future__ import annotations
 
+from dataclasses import dataclass, field
 from typing import Any
 
 from flint import fmpq, fmpq_poly
 
 from symgeom.errors import InputError
+from symgeom.exact.bernstein import power_to_bernstein
+from symgeom.exact.coerce import to_rational
+from symgeom.exact.field import Scalar
+from symgeom.exact.vectors import sign
 
 
-def _sign(x: fmpq) -> int:
-    return (x > 0) - (x < 0)
+def sign_variations(coeffs: list[Scalar]) -> int:
+    """Number of sign changes in a coefficient sequence (zeros skipped)."""
+    signs = [s for s in (sign(c) for c in coeffs) if s]
+    return sum(1 for a, b in zip(signs, signs[1:]) if a != b)
+
+
+def split_half(c: list) -> tuple[list, list]:
+    """Split Bernstein coefficients at 1/2 (exact de Casteljau).
+
+    >>> split_half([0, 1])
+    ([0, 1/2], [1/2, 1])
+    """
+    left, right = [c[0]], [c[-1]]
+    level = list(c)
+    half = fmpq(1, 2)
+    while len(level) > 1:
+        level = [(x + y) * half for x, y in zip(level, level[1:])]
+        left.append(level[0])
+        right.append(level[-1])
+    right.reverse()
+    return left, right
+
+
+@dataclass
+class Root:
+    """A real root in [0, 1] of a scalar curve: exact (``lo == hi``, a rational) or isolated in ``(lo, hi)``
+    as the only root there of the square-free polynomial ``poly`` (in the curve parameter)."""
+
+    lo: fmpq
+    hi: fmpq
+    multiplicity: int
+    poly: fmpq_poly = field(repr=False)
+
+    @property
+    def is_exact(self) -> bool:
+        return self.lo == self.hi
+
+    @property
+    def value(self) -> fmpq:
+        if not self.is_exact:
+            raise InputError("the root is irrational: use .refine(width) / float(root) / .interval")
+        return self.lo
+
+    @property
+    def interval(self) -> tuple[fmpq, fmpq]:
+        return self.lo, self.hi
+
+    def refine(self, width: Any) -> Root:
+        """Shrink the isolating interval to width <= ``width`` by exact bisection (in place; returns self)."""
+        w = to_rational(width, "width")
+        if w <= 0:
+            raise InputError("width must be positive")
+        if self.is_exact:
+            return self
+        p = self.poly
+        slo = sign(p(self.lo))
+        while self.hi - self.lo > w:
+            mid = (self.lo + self.hi) / 2
+            sm = sign(p(mid))
+            if sm == 0:
+                self.lo = self.hi = mid
+                break
+            if sm == slo:
+                self.lo = mid
+            else:
+                self.hi = mid
+        return self
+
+    def __float__(self) -> float:
+        if self.is_exact:
+            return int(self.lo.p) / int(self.lo.q)
+        self.refine(fmpq(1, 2**60))
+        m = (self.lo + self.hi) / 2
+        return int(m.p) / int(m.q)
+
+    def to_mpmath(self, dps: int = 30):
+        import mpmath
+
+        if not self.is_exact:
+            self.refine(fmpq(1, 10 ** (dps + 5)))
+        m = (self.lo + self.hi) / 2
+        with mpmath.workdps(dps + 5):
+            return mpmath.mpf(int(m.p)) / int(m.q)
+
+
+def isolate_roots(p: fmpq_poly, lo: fmpq, hi: fmpq) -> list[Root]:
+    """Roots of ``p`` in the closed interval [lo, hi], exact or isolated."""
+    out: list[Root] = []
+    if p.degree() <= 0:
+        return out
+    # rational roots first, exactly
+    rest = p
+    for r, m in p.roots():
+        if lo <= r <= hi:
+            out.append(Root(r, r, int(m), fmpq_poly([-r, 1])))
+        rest = rest / fmpq_poly([-r, 1]) ** int(m)
+    if rest.degree() > 0:
+        _c, factors = rest.factor_squarefree()
+        for f, m in factors:
+            for a, b in _isolate_squarefree(f, lo, hi):
+                out.append(Root(a, b, int(m), f))
+    _separate(out)
+    out.sort(key=lambda r: (r.lo, r.hi))
+    return out
+
+
+def _overlaps(r: Root, s: Root) -> bool:
+    if r.is_exact and s.is_exact:
+        return r.lo == s.lo
+    if r.is_exact:
+        return s.lo <= r.lo <= s.hi
+    if s.is_exact:
+        return r.lo <= s.lo <= r.hi
+    return r.lo < s.hi and s.lo < r.hi
+
+
+def _separate(roots: list[Root]) -> None:
+    """Refine isolating intervals until all roots have pairwise disjoint intervals."""
+    changed = True
+    while changed:
+        changed = False
+        for i, r in enumerate(roots):
+            if r.is_exact:
+                continue
+            for j, s in enumerate(roots):
+                if i != j and _overlaps(r, s):
+                    r.refine((r.hi - r.lo) / 2)
+                    if not s.is_exact:
+                        s.refine((s.hi - s.lo) / 2)
+                    changed = True
+
+
+def _bernstein_on(p: fmpq_poly, lo: fmpq, hi: fmpq) -> list[fmpq]:
+    """Bernstein coefficients of p(lo + (hi - lo) s) on s in [0, 1]."""
+    n = p.degree()
+    q = p(fmpq_poly([lo, hi - lo]))
+    coeffs = [q[k] for k in range(n + 1)]
+    return power_to_bernstein(coeffs, n)
+
+
+def _isolate_squarefree(f: fmpq_poly, lo: fmpq, hi: fmpq) -> list[tuple[fmpq, fmpq]]:
+    """Isolating intervals in (lo, hi) for the roots of a square-free f without rational roots."""
+    out = []
+    stack = [(lo, hi, _bernstein_on(f, lo, hi))]
+    guard = 0
+    while stack:
+        a, b, c = stack.pop()
+        guard += 1
+        if guard > 100_000:  # pragma: no cover - Descartes bisection terminates for square-free input
+            raise InputError("root isolation did not terminate")
+        v = sign_variations(c)
+        if v == 0:
+            continue
+        if v == 1:
+            out.append((a, b))
+            continue
+        m = (a + b) / 2
+        left, right = split_half(c)
+        stack.append((m, b, right))
+        stack.append((a, m, left))
+    return out
 
 
 def sturm_sequence(p: fmpq_poly) -> list[fmpq_poly]:
@@ -34,12 +199,12 @@ def _variations_at(seq: list[fmpq_poly], x: Any) -> int:
         signs = []
         for q in seq:
             lc = q.leading_coefficient()
-            s = _sign(lc)
+            s = sign(lc)
             if x == "-inf" and q.degree() % 2 == 1:
                 s = -s
             signs.append(s)
     else:
-        signs = [_sign(q(x)) for q in seq]
+        signs = [sign(q(x)) for q in seq]
     signs = [s for s in signs if s]
     return sum(1 for a, b in zip(signs, signs[1:]) if a != b)
 
@@ -51,8 +216,6 @@ def _reverse(p: fmpq_poly) -> fmpq_poly:
 
 def _count_closed(p: fmpq_poly, lo: fmpq, hi: fmpq) -> list[fmpq | None]:
     """Roots of p in [lo, hi] (exact rational roots as values, irrational ones as None)."""
-    from symgeom.bezier.zeros import isolate_roots
-
     return [r.lo if r.is_exact else None for r in isolate_roots(p, lo, hi)]
 
 
@@ -132,4 +295,4 @@ def positive_on(p: fmpq_poly, lo: Any = None, hi: Any = None, open_ends: bool = 
     return p(x) > 0
 
 
-__all__ = ["positive_on", "real_root_count", "sturm_sequence"]
+__all__ = ["Root", "isolate_roots", "positive_on", "real_root_count", "sign_variations", "split_half", "sturm_sequence"]

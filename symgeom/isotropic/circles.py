@@ -102,7 +102,7 @@ class IMCircle:
         return s1.contains(x) and s2.contains(x)
 
     def describe(self) -> dict:
-        from symgeom.io import number_to_string as ns
+        from symgeom.exact.grammar import number_to_string as ns
 
         d: dict[str, Any] = {"kind": self.kind}
         if self.kind == "ellipse":

@@ -165,7 +165,7 @@ class Step:
         else:
             import sympy
 
-            from symgeom.io import number_to_string as ns
+            from symgeom.exact.grammar import number_to_string as ns
 
             d["rotation"] = {
                 "cos_2theta": ns(self.rotation.cos2),
@@ -197,7 +197,7 @@ class Classification:
     special: list[str] = field(default_factory=list)
 
     def to_json(self) -> dict:
-        from symgeom.io import number_to_string as ns
+        from symgeom.exact.grammar import number_to_string as ns
 
         return {
             "input": str(self.quadric),

@@ -58,7 +58,7 @@ class TangentCone:
         import sympy
 
         from symgeom.exact.field import to_sympy
-        from symgeom.io import number_to_string as ns
+        from symgeom.exact.grammar import number_to_string as ns
 
         ap = self.apex()
         return {

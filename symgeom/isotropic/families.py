@@ -383,7 +383,7 @@ def ellipse_families(Q: Quadric, sign: Sign = exact_sign) -> list[CircleFamily]:
         Y = cyt * w + rhot * 2 * s
         Z = p * X + q * Y + rt * w
         F = PolyVector.from_functions([w, X, Y, Z], ("s", "t"), homogeneous=True).primitive()
-        from symgeom.io import number_to_string as ns
+        from symgeom.exact.grammar import number_to_string as ns
 
         desc = f"sections by the planes z = {ns(p)}*x + {ns(q)}*y + r"
         fams.append(

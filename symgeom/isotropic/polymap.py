@@ -349,7 +349,7 @@ class PolyVector:
 
 def _curve_monomial(c) -> list[list[Scalar]]:
     """Power-basis coefficients of each homogeneous coordinate of a Bezier curve."""
-    from symgeom.bezier.monomial import bernstein_to_power
+    from symgeom.exact.bernstein import bernstein_to_power
 
     pts = c.points
     ncoords = len(pts[0])

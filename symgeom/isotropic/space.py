@@ -219,7 +219,7 @@ class IsotropicIsometry:
         )
 
     def to_json(self) -> dict:
-        from symgeom.io import number_to_string as s
+        from symgeom.exact.grammar import number_to_string as s
 
         return {
             "rotation": [[s(x) for x in row] for row in self.rotation],

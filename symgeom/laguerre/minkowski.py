@@ -122,7 +122,7 @@ class OrientedSphere:
         return tuple(shrink((r1 * a - r0 * b) / (r1 - r0)) for a, b in zip(self.center, other.center))
 
     def to_json(self) -> list[str]:
-        from symgeom.io import number_to_string
+        from symgeom.exact.grammar import number_to_string
 
         return [number_to_string(x) for x in self.vector]
 

@@ -145,7 +145,7 @@ class OrientedPlane(NaturalQuadric):
         return OrientedPlane([-x for x in self.normal], -self.offset_value)
 
     def to_json(self) -> dict:
-        from symgeom.io import number_to_string
+        from symgeom.exact.grammar import number_to_string
 
         return {
             "type": "plane",
@@ -335,8 +335,7 @@ def quadric_from_json(d: Any, where: str = "") -> NaturalQuadric:
     """Parse ``{"type": "plane", "normal": [...], "offset": h}``, ``{"type": "sphere", "sphere": [x, y, z, r]}``
     or ``{"type": "cone" | "cylinder", "spheres": [[x, y, z, r], [x, y, z, r]]}`` (exact numbers; ``where`` is
     the JSON Pointer of ``d``, for messages)."""
-    from symgeom.exact.jsondata import child
-    from symgeom.io import number_from_json
+    from symgeom.exact.jsondata import child, number_from_json
 
     def numbers(v: Any, n: int, at: str) -> list:
         if not isinstance(v, list) or len(v) != n:

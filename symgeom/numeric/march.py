@@ -28,7 +28,7 @@ from symgeom.numeric.parametric import ParametricFace
 from symgeom.numeric.quadrics import quadric_face
 from symgeom.numeric.radius import RadiusLaw, as_law
 from symgeom.numeric.spine import Pair, spine_from_edge
-from symgeom.numeric.trace import Branch, MarchOptions, trace_branch
+from symgeom.numeric.trace import Branch, MarchOptions, point_tolerance, trace_branch
 
 
 def face_from(obj: Any, orientation: int = 1, bounds: tuple | None = None, label: str | None = None) -> Face:
@@ -143,14 +143,6 @@ def march(
     out = MarchResult((f1, f2), law, ctx, opts, branches, len(edges), time.perf_counter() - t0)
     out.failures = failures
     return out
-
-
-def point_tolerance(opts: MarchOptions, ctx: Any, f1: Face, f2: Face):
-    """The corrector's target |r_i - R| for every spine point: 4 eps x scale (Newton runs to rounding)."""
-    L = max(f1.scale(), f2.scale())
-    if opts.point_tolerance is not None:
-        return ctx.num(opts.point_tolerance)
-    return 4 * ctx.eps * ctx.num(L)
 
 
 def polyline_distance(q: Any, pts: Any) -> float:

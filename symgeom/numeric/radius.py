@@ -45,7 +45,7 @@ class RadiusLaw:
         raise NotImplementedError
 
     def describe(self) -> str:
-        from symgeom.io import number_to_string
+        from symgeom.exact.grammar import number_to_string
 
         c = self.c if isinstance(self.c, float) else number_to_string(self.c)
         return f"{self.kind}:{c}"

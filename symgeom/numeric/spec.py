@@ -141,7 +141,7 @@ def law_from_spec(spec: dict, radius: Any = None, radius_law: Any = None) -> Rad
 def _exact_string(v: Any, what: str):
     """An exact number of the spec (strings such as "1/2" or "0.5"; JSON floats are refused, as everywhere in
     the geometry schema)."""
-    from symgeom.io import number_from_json
+    from symgeom.exact.jsondata import number_from_json
 
     return number_from_json(v, what)
 

@@ -30,6 +30,7 @@ from typing import Any
 
 from symgeom.errors import MarchingError
 from symgeom.numeric.context import add, angle, cross, dist, dot, norm, scale, sub, to_floats
+from symgeom.numeric.faces import Face
 from symgeom.numeric.radius import RadiusLaw
 from symgeom.numeric.spine import Assignment, Pair, check_concave_radius, correct_law
 
@@ -56,6 +57,14 @@ class MarchOptions:
     node_angle: float = 0.05
     radius_method: str = "secant"
     edge_grid: int = 24
+
+
+def point_tolerance(opts: MarchOptions, ctx: Any, f1: Face, f2: Face):
+    """The corrector's target |r_i - R| for every spine point: 4 eps x scale (Newton runs to rounding)."""
+    L = max(f1.scale(), f2.scale())
+    if opts.point_tolerance is not None:
+        return ctx.num(opts.point_tolerance)
+    return 4 * ctx.eps * ctx.num(L)
 
 
 @dataclass
@@ -112,8 +121,6 @@ class Tracer:
         self.hmax = opts.max_step if opts.max_step is not None else 0.1 * max(L, 1e-9)
         self.hmin = opts.min_step if opts.min_step is not None else 1e-9 * L
         self.max_length = opts.max_length if opts.max_length is not None else 200 * max(f.scale() for f in pair.faces)
-        from symgeom.numeric.march import point_tolerance
-
         self.ptol = point_tolerance(opts, ctx, *pair.faces)
 
     # -- one corrected step ----------------------------------------------------------------------------------

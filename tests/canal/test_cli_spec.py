@@ -11,7 +11,7 @@ from symgeom import io
 from symgeom.bezier import BezierCurve
 from symgeom.blends.catalogue import cylinder_cylinder, quadratic_cone_cone, viviani
 from symgeom.blends.variable import control_spheres
-from symgeom.blends.verify import verify_blend_patch
+from symgeom.canal.verify import verify_blend_patch
 from symgeom.exact import exact
 from symgeom.laguerre import OrientedPlane, quadric_from_json
 

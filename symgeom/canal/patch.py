@@ -72,8 +72,8 @@ class BlendPatch:
         return self.surface.degree
 
     def verify(self, **kwargs: Any):
-        """Run :func:`symgeom.blends.verify.verify_blend_patch` on this patch."""
-        from symgeom.blends.verify import verify_blend_patch
+        """Run :func:`symgeom.canal.verify.verify_blend_patch` on this patch."""
+        from symgeom.canal.verify import verify_blend_patch
 
         return verify_blend_patch(
             self.surface,

@@ -1,0 +1,290 @@
+"""Exact verification of a rolling-ball blend patch (used by the tests, ``symgeom verify`` and the CLI).
+
+For a patch F(t, u) claimed to be the rolling-ball blend of radius R (or radius function r(t)) with spine s(t)
+between surface0 (at u = 0) and surface1 (at u = 1), the checks are (dahl_blends.md sec. 4.2):
+
+1. bidegree: the patch has the claimed bidegree;
+2. pipe / canal: |F - s|^2 - r^2 = 0 identically (exact expansion);
+3. characteristic plane: (F - s) . s' + r r' = 0 identically, so each isoparametric curve t = const is an arc
+   of the characteristic circle of the ball (a circle of radius r centred on the spine for pipes);
+4. boundaries: F(t, 0) lies on surface0 and F(t, 1) on surface1 (implicit equations, identically); the balls
+   (s(t); r(t)) are in oriented contact with both surfaces (isotropic equations, identically); and the boundary
+   curves *are* the touching curves of the balls (Lemma 2.4 and its plane/sphere forms, identically);
+5. normals: the patch normal F_t x F_u is parallel to F - s along both boundaries (identically), and at sample
+   parameters the oriented normal of each surface equals the oriented normal (s - F)/r of the ball;
+6. arc: at sample parameters the patch is the minor arc between the touching points, the arc the rolling ball
+   sweeps (not its complement): with n0, n1, m the unit vectors from the centre of the circle to F(t, 0),
+   F(t, 1), F(t, 1/2), both (n0 x m) . (n0 x n1) and (m x n1) . (n0 x n1) are positive (exact signs);
+7. random rational points: 2. and 3. evaluated exactly at random parameters (cheap, and a second look).
+
+Identities are decided exactly on the Bernstein coefficients; signs exactly in the coefficient field.
+"""
+
+from __future__ import annotations
+
+import random
+from dataclasses import dataclass, field
+from typing import Any
+
+from flint import fmpq
+
+from symgeom.bezier import BezierCurve, BezierSurface
+from symgeom.errors import DegenerateConfigurationError, FieldError, InputError, VerificationError
+from symgeom.exact.field import FieldElement, exact, shrink
+from symgeom.laguerre.contact import contact_residual, point_residual, touching_curve
+from symgeom.laguerre.surfaces import NaturalQuadric
+
+
+@dataclass
+class Check:
+    name: str
+    passed: bool
+    method: str
+    detail: str = ""
+
+
+@dataclass
+class Certificate:
+    """The outcome of every check; ``passed`` is True only if all passed."""
+
+    checks: list[Check] = field(default_factory=list)
+
+    @property
+    def passed(self) -> bool:
+        return all(c.passed for c in self.checks)
+
+    def add(self, name: str, passed: bool, method: str, detail: str = "") -> None:
+        self.checks.append(Check(name, bool(passed), method, detail))
+
+    def failures(self) -> list[Check]:
+        return [c for c in self.checks if not c.passed]
+
+    def raise_if_failed(self) -> Certificate:
+        if not self.passed:
+            msg = "; ".join(f"{c.name} ({c.detail})" if c.detail else c.name for c in self.failures())
+            raise VerificationError(f"blend patch verification failed: {msg}")
+        return self
+
+    def to_json(self) -> dict:
+        return {
+            "passed": self.passed,
+            "checks": [
+                {"name": c.name, "passed": c.passed, "method": c.method, "detail": c.detail} for c in self.checks
+            ],
+        }
+
+    def summary(self) -> str:
+        ok = sum(c.passed for c in self.checks)
+        return f"{ok}/{len(self.checks)} checks passed"
+
+
+def _is_zero(obj) -> bool:
+    """Is a (possibly rational) Bezier object identically zero? (exact, on the coefficients)"""
+    return obj.is_zero()
+
+
+_is_zero_vector = _is_zero
+
+
+def extrude(curve: BezierCurve) -> BezierSurface:
+    """The curve as a surface constant in the second parameter (degree 0 in u)."""
+    return BezierSurface([[p] for p in curve.points], rational=curve.rational)
+
+
+def _sign(x) -> int:
+    x = shrink(x)
+    if isinstance(x, FieldElement):
+        return x.sign()
+    return (x > 0) - (x < 0)
+
+
+def _cross(a, b):
+    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+
+
+def _dot(a, b):
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+
+
+def _ball_curve(spine: BezierCurve, radius: Any, radius_curve: BezierCurve | None) -> BezierCurve:
+    """The curve of balls (s(t); r(t)) in R^{3,1} as a rational Bezier curve of dimension 4."""
+    if radius_curve is None:
+        return _append_const(spine, exact(radius))
+    return BezierCurve.stack([spine.to_rational_form(), radius_curve.to_rational_form()])
+
+
+def _append_const(spine: BezierCurve, r) -> BezierCurve:
+    sp = spine.to_rational_form()
+    pts = [[*p, p[0] * r] for p in sp.points]
+    return BezierCurve(pts, rational=True)
+
+
+def check_not_degenerate(patch: BezierSurface) -> tuple:
+    """Refuse a patch that is not a surface: F_t = F_u = 0 (a point) or F_t x F_u = 0 identically (a curve),
+    exactly on the Bernstein coefficients. Returns (F_t, F_u, F_t x F_u)."""
+    if patch.k != 2 or patch.dimension != 3:
+        raise InputError(
+            f"a blend patch is a surface in 3-space, got a {patch.k}-parameter object of dimension {patch.dimension}"
+        )
+    Ft, Fu = patch.derivative(0), patch.derivative(1)
+    if Ft.is_zero() and Fu.is_zero():
+        raise DegenerateConfigurationError(
+            "the patch is a single point (F_t = F_u = 0 identically): there is no surface to verify; a blend patch "
+            "needs a parameter interval of positive width and a nonzero radius"
+        )
+    Np = Ft.cross(Fu)
+    if Np.is_zero():
+        which = "t" if Ft.is_zero() else "u" if Fu.is_zero() else None
+        why = f"F_{which} = 0: it does not depend on {which}" if which else "F_t x F_u = 0 identically"
+        raise DegenerateConfigurationError(
+            f"the patch is a curve, not a surface ({why}); a blend patch needs a parameter interval of positive "
+            "width (t0 < t1) and characteristic arcs of positive length"
+        )
+    return Ft, Fu, Np
+
+
+def verify_blend_patch(
+    patch: BezierSurface,
+    spine: BezierCurve,
+    radius: Any,
+    surface0: NaturalQuadric,
+    surface1: NaturalQuadric,
+    bidegree: tuple[int, int] | None = None,
+    radius_curve: BezierCurve | None = None,
+    samples: int = 5,
+    seed: int = 2026,
+    raise_on_failure: bool = False,
+) -> Certificate:
+    """Verify a blend patch exactly (see the module docstring); returns a :class:`Certificate`.
+
+    A degenerate patch -- a point or a curve, F_t x F_u = 0 identically (e.g. from a zero-width parameter
+    interval) -- is refused with :class:`~symgeom.errors.DegenerateConfigurationError` before any check: every
+    identity above would hold trivially on it."""
+    _ft, _fu, Np = check_not_degenerate(patch)
+    cert = Certificate()
+    rng = random.Random(seed)
+    if bidegree is not None:
+        cert.add(
+            "bidegree",
+            tuple(patch.degree) == tuple(bidegree),
+            "exact",
+            f"patch {tuple(patch.degree)}, claimed {tuple(bidegree)}",
+        )
+    S = extrude(spine)
+    D = patch - S
+    if radius_curve is None:
+        r2 = exact(radius) ** 2
+        rr = None
+    else:
+        rs = extrude(radius_curve)
+        r2 = rs * rs
+        rr = rs * extrude(radius_curve.derivative())
+    on_pipe = D.dot(D) - r2
+    cert.add("pipe: |F - s|^2 = r^2", _is_zero(on_pipe), "exact expansion")
+    St = extrude(spine.derivative())
+    char = D.dot(St) if rr is None else D.dot(St) + rr
+    cert.add("characteristic plane: (F - s).s' + r r' = 0", _is_zero(char), "exact expansion")
+    ball = _ball_curve(spine, radius, radius_curve)
+    for u, surf, tag in ((0, surface0, "u=0"), (1, surface1, "u=1")):
+        bc = patch.isocurve(1, u)
+        cert.add(f"{tag} boundary lies on the {surf.kind}", _is_zero(point_residual(bc, surf)), "exact expansion")
+        cert.add(
+            f"{tag} balls in oriented contact with the {surf.kind}",
+            _is_zero(contact_residual(ball, surf)),
+            "exact expansion",
+        )
+        try:
+            tc = touching_curve(ball, surf)
+            same = bc.equals(tc)
+        except Exception as err:  # a failing construction is a failed check
+            same = False
+            tc = None
+            del err
+        cert.add(f"{tag} boundary is the touching curve (Lemma 2.4)", same, "exact projective equality")
+    # normals along the boundaries: (F_t x F_u) x (F - s) = 0
+    for u, tag in ((0, "u=0"), (1, "u=1")):
+        par = Np.isocurve(1, u).cross(D.isocurve(1, u))
+        cert.add(f"{tag} patch normal parallel to the ball normal", _is_zero_vector(par), "exact expansion")
+    # sample parameters: orientation of normals, minor arc, random point identities
+    ts = [fmpq(k, samples + 1) for k in range(1, samples + 1)]
+    numeric = not patch.field.params
+    if numeric:
+        orient_ok = True
+        arc_ok = True
+        details = []
+        for t in ts:
+            try:
+                s = spine(t)
+                r = exact(radius) if radius_curve is None else radius_curve(t)
+                F0, F1, Fm = patch(t, 0), patch(t, 1), patch(t, fmpq(1, 2))
+            except InputError:  # a point at infinity at this sample
+                continue
+            for F, surf in ((F0, surface0), (F1, surface1)):
+                try:
+                    nrm = surf.oriented_normal(F)
+                    ball_n = tuple(shrink((a - b) / r) for a, b in zip(s, F))
+                    if tuple(shrink(x) for x in nrm) != ball_n:
+                        orient_ok = False
+                        details.append(f"normal mismatch at t={t}")
+                except Exception:
+                    orient_ok = False
+                    details.append(f"no normal at t={t}")
+            c = _circle_centre(spine, radius_curve, t)
+            n0 = [a - b for a, b in zip(F0, c)]
+            n1 = [a - b for a, b in zip(F1, c)]
+            m = [a - b for a, b in zip(Fm, c)]
+            w = _cross(n0, n1)
+            if all(shrink(x) == 0 for x in w):
+                continue
+            try:
+                if not (_sign(_dot(_cross(n0, m), w)) > 0 and _sign(_dot(_cross(m, n1), w)) > 0):
+                    arc_ok = False
+                    details.append(f"complementary arc at t={t}")
+            except FieldError:
+                pass
+        cert.add(
+            "oriented normals agree with the surfaces (samples)",
+            orient_ok,
+            "exact at rational samples",
+            "; ".join(d for d in details if "normal" in d),
+        )
+        cert.add(
+            "minor arc: the patch is the swept arc, not its complement (samples)",
+            arc_ok,
+            "exact signs at rational samples",
+            "; ".join(d for d in details if "arc" in d),
+        )
+    ok = True
+    for _ in range(samples):
+        t = fmpq(rng.randint(0, 1000), 1000)
+        u = fmpq(rng.randint(0, 1000), 1000)
+        try:
+            F = patch(t, u)
+        except Exception:
+            continue
+        s = spine(t)
+        r = exact(radius) if radius_curve is None else radius_curve(t)
+        d = [a - b for a, b in zip(F, s)]
+        sd = spine.derivative()(t)
+        rdot = 0 if radius_curve is None else radius_curve.derivative()(t)
+        if shrink(_dot(d, d) - r * r) != 0 or shrink(_dot(d, sd) + r * rdot) != 0:
+            ok = False
+    cert.add("random rational points on the pipe and the characteristic circles", ok, "exact evaluation")
+    if raise_on_failure:
+        cert.raise_if_failed()
+    return cert
+
+
+def _circle_centre(spine: BezierCurve, radius_curve: BezierCurve | None, t: Any):
+    """Centre of the characteristic circle: s for pipes, s - r r' s' / |s'|^2 for canal surfaces."""
+    s = spine(t)
+    if radius_curve is None:
+        return s
+    sd = spine.derivative()(t)
+    r = radius_curve(t)
+    rd = radius_curve.derivative()(t)
+    k = r * rd / _dot(sd, sd)
+    return tuple(shrink(a - k * b) for a, b in zip(s, sd))
+
+
+__all__ = ["Certificate", "Check", "check_not_degenerate", "extrude", "verify_blend_patch"]
