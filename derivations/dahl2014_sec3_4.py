@@ -189,9 +189,9 @@ def eq3_26():
     E, F, G, e, f, g = sp.symbols("E F G e f g")
     D = E * G - F**2
     printed = sp.Matrix([[e * G - f * F, f * G - g * F], [f * E - e * F, g * E - f * F]]) / D
-    exact = sp.Matrix([[E, F], [F, G]]).inv() * sp.Matrix([[e, f], [f, g]])
-    check(all(sp.cancel(x) == 0 for x in printed - exact), "(3.26) is not I^{-1} II")
-    check(all(sp.cancel(x) == 0 for x in sp.Matrix(shape_from_forms(E, F, G, e, f, g)) - exact), "shape_from_forms")
+    inv_ii = sp.Matrix([[E, F], [F, G]]).inv() * sp.Matrix([[e, f], [f, g]])
+    check(all(sp.cancel(x) == 0 for x in printed - inv_ii), "(3.26) is not I^{-1} II")
+    check(all(sp.cancel(x) == 0 for x in sp.Matrix(shape_from_forms(E, F, G, e, f, g)) - inv_ii), "shape_from_forms")
     # the envelope's shape operator in the Frenet-jet symbols (normal +N): eigenvalues -kappa_1, -1/r (every curve)
     Sj, _P, dj = symbolic_shape()
     k1j = shrink(

@@ -52,7 +52,7 @@ def _split_polynomial(p: fmpq_mpoly, F: Field, var_idx: list[int], rest: Field) 
         if rest.is_rational:
             out[key] = poly.leading_coefficient() if not poly.is_zero() else 0
         else:
-            out[key] = FieldElement._make(rest, poly, rest.ctx.constant(1)).shrink()
+            out[key] = rest.from_polynomials(poly, rest.ctx.constant(1)).shrink()
     return out
 
 

@@ -286,7 +286,7 @@ class BernsteinForm:
                     g[rest] = g.get(rest, 0) + s
                 d = {}
                 for idx, terms in groups.items():
-                    d[idx] = FieldElement._make(F, F.ctx.from_dict(terms), den_f).shrink()
+                    d[idx] = F.from_polynomials(F.ctx.from_dict(terms), den_f).shrink()
                 out.append(d)
         self._cache[key] = out
         return out
@@ -817,7 +817,7 @@ class BernsteinForm:
         out = []
         for c in obj.coords:
             num = checked_compose(c, imgs, F.ctx, "evaluation")
-            e = FieldElement._make(F, num, den_f)
+            e = F.from_polynomials(num, den_f)
             out.append(e.shrink())
         return out
 

@@ -24,7 +24,8 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from symgeom.errors import DegenerateConfigurationError
-from symgeom.exact.field import FieldElement, shrink
+from symgeom.exact.field import shrink
+from symgeom.exact.vectors import sign
 from symgeom.laguerre.minkowski import OrientedSphere, minkowski_norm_squared, minkowski_product
 from symgeom.laguerre.surfaces import Cone, NaturalQuadric, OrientedPlane, SphereSurface
 
@@ -40,13 +41,6 @@ class Classification:
     touching_point: tuple | None = None
     degenerate: bool = False
     data: dict = field(default_factory=dict)
-
-
-def _sign(x) -> int:
-    x = shrink(x)
-    if isinstance(x, FieldElement):
-        return x.sign()
-    return (x > 0) - (x < 0)
 
 
 def cone_cone_quadratic(P: Cone, Q: Cone) -> tuple:
@@ -122,7 +116,7 @@ def classify_cones(P: Cone, Q: Cone) -> Classification:
             A == 0,
             data,
         )
-    if _sign(shrink(rp * rq)) < 0:
+    if sign(shrink(rp * rq)) < 0:
         return Classification(
             True, "isolated point", "the cones meet in an isolated point (Thm 2.15, case 2)", (p, q), None, A == 0, data
         )

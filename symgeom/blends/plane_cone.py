@@ -35,6 +35,7 @@ from symgeom.bezier.convert import curve_from_functions, surface_from_functions
 from symgeom.canal.patch import BlendPatch, parameter_interval
 from symgeom.errors import DegenerateConfigurationError, FieldError, InputError
 from symgeom.exact.field import FieldElement, exact, shrink, sqrt_of
+from symgeom.exact.vectors import cross, dot, sign, sub
 from symgeom.laguerre.dandelin import focal_spheres, foci
 from symgeom.laguerre.minkowski import OrientedSphere, minkowski_norm_squared
 from symgeom.laguerre.surfaces import Cone, OrientedPlane
@@ -47,17 +48,10 @@ DEFAULT_T_RANGE = {
 }
 
 
-def _sign(x) -> int:
-    x = shrink(x)
-    if isinstance(x, FieldElement):
-        return x.sign()
-    return (x > 0) - (x < 0)
-
-
 def _positive(x, name: str) -> Any:
     v = exact(x)
     try:
-        s = _sign(v)
+        s = sign(v)
     except FieldError:
         return v  # symbolic: no sign to check
     if s <= 0:
@@ -118,13 +112,13 @@ def _validate(spine: str, a: Any, b: Any, R: Any, v0: Any):
         b = _positive(b, "b")
         if spine == "elliptic":
             try:
-                if _sign(shrink(a - b)) == 0:
+                if sign(shrink(a - b)) == 0:
                     raise InputError(
                         f"a = b = {a}: the spine is a circle, the cone's axis is perpendicular to the plane (coaxial "
                         "case): the blend is a torus, not yet built by blend plane-cone; an elliptic spine needs "
                         "0 < b < a"
                     )
-                if _sign(shrink(a - b)) < 0:
+                if sign(shrink(a - b)) < 0:
                     raise InputError(f"an elliptic spine needs 0 < b < a, got a = {a}, b = {b}")
             except FieldError:
                 pass
@@ -134,7 +128,7 @@ def _validate(spine: str, a: Any, b: Any, R: Any, v0: Any):
     v0 = _positive(v0, "v0 (minus the radius of the offset focal sphere at the positive focal point)")
     rmin = minimal_radius_of_curvature(spine, a, b)
     try:
-        if _sign(shrink(R - rmin)) >= 0:
+        if sign(shrink(R - rmin)) >= 0:
             raise DegenerateConfigurationError(
                 f"the radius R = {R} is at or above the minimal radius of curvature {rmin} of the {spine} spine: "
                 "the pipe surface self-intersects (Dahl 2014, Thm 3.26); choose R < " + str(rmin)
@@ -180,7 +174,7 @@ def canonical_surfaces(spine: str, a: Any, b: Any, R: Any, v0: Any) -> tuple[Ori
 def _patch_from_family(family: BezierSurface, t0: Any, t1: Any, v0: Any, k: Any) -> BezierSurface:
     """Sec. 2.3.1: t in [t0, t1] -> [0, 1]; v = k v~/(1 - v~); subdivision at v~0 = v0/(v0 + k)."""
     P = family.segment(0, t0, t1)
-    if _sign(shrink(v0 + k)) != 0 and _sign(shrink(v0)) > 0:
+    if sign(shrink(v0 + k)) != 0 and sign(shrink(v0)) > 0:
         Q = P.moebius(1, [[1, -k], [0, k]])
         return Q.segment(1, 0, shrink(v0 / (v0 + k)))
     return P.segment(1, 0, v0)
@@ -189,7 +183,7 @@ def _patch_from_family(family: BezierSurface, t0: Any, t1: Any, v0: Any, k: Any)
 def _interval(spine: str, t0: Any, t1: Any) -> tuple:
     """[t0, t1] (defaults per spine), t0 < t1, and on one branch of the hyperbolic spine (its pole is t = 0)."""
     t0, t1 = parameter_interval(t0, t1, DEFAULT_T_RANGE[spine], "spine parameter interval")
-    if spine == "hyperbolic" and _sign(t0) * _sign(t1) <= 0:
+    if spine == "hyperbolic" and sign(t0) * sign(t1) <= 0:
         raise DegenerateConfigurationError(
             f"the hyperbolic spine has a pole at t = 0, inside [{t0}, {t1}]: choose t0, t1 on one branch (both > 0 "
             "or both < 0)"
@@ -224,18 +218,6 @@ def plane_cone_blend(
 # ----------------------------------------------------------------------------------------------------------
 
 
-def _dot(a, b):
-    return shrink(a[0] * b[0] + a[1] * b[1] + a[2] * b[2])
-
-
-def _sub(a, b):
-    return [shrink(x - y) for x, y in zip(a, b)]
-
-
-def _cross(a, b):
-    return [shrink(a[1] * b[2] - a[2] * b[1]), shrink(a[2] * b[0] - a[0] * b[2]), shrink(a[0] * b[1] - a[1] * b[0])]
-
-
 def coaxial_message(cone: Cone) -> str:
     """The refusal of the coaxial plane/cone (or plane/cylinder) configuration."""
     k = cone.kind_name
@@ -260,13 +242,13 @@ def canonical_frame(plane: OrientedPlane, cone: Cone, R: Any) -> dict:
             "(reverse the orientation of the plane or the cone, Dahl 2014, Rem. 2.7)"
         )
     Fpos = fs.minus
-    v0 = shrink(_dot(n, Fpos.center) - hR)
+    v0 = shrink(dot(n, Fpos.center) - hR)
     fo = foci(PR, fs)
     if fs.conic in ("ellipse", "hyperbola"):
         Fneg = fs.plus
         fpos, fneg = list(fo["minus"]), list(fo["plus"])
-        diff = _sub(fpos, fneg)
-        c2 = shrink(_dot(diff, diff) / 4)
+        diff = sub(fpos, fneg)
+        c2 = shrink(dot(diff, diff) / 4)
         if c2 == 0:
             raise InputError(coaxial_message(cone))
         a2 = shrink(minkowski_norm_squared(Fpos - Fneg) / 4)
@@ -280,21 +262,21 @@ def canonical_frame(plane: OrientedPlane, cone: Cone, R: Any) -> dict:
             raise DegenerateConfigurationError("a plane parallel to the generators of a cylinder cuts it in lines")
         f = list(fo["minus"])
         A = list(CR.apex())
-        hA = shrink(_dot(n, A) - hR)
+        hA = shrink(dot(n, A) - hR)
         if hA != shrink(2 * v0):
             raise DegenerateConfigurationError("internal: the apex height is not twice the focal height")
         Ap = [shrink(x - hA * y) for x, y in zip(A, n)]
-        diff = _sub(f, Ap)
+        diff = sub(f, Ap)
         if all(x == 0 for x in diff):  # pragma: no cover - a parabolic section has its focus off the apex's foot
             raise DegenerateConfigurationError("the focus of the parabolic section lies below the cone's apex")
-        dist = _sqrt(_dot(diff, diff))
+        dist = _sqrt(dot(diff, diff))
         a = shrink(v0 * v0 / dist)
         b, c = None, None
         e1 = [shrink(x / dist) for x in diff]
         O = [shrink(x - a * y) for x, y in zip(f, e1)]
         spine = "parabolic"
     e3 = n
-    e2 = _cross(e3, e1)
+    e2 = cross(e3, e1)
     M = [e1, e2, e3]
     return {"spine": spine, "a": a, "b": b, "c": c, "v0": v0, "R": R, "rotation": M, "origin": O}
 
@@ -312,8 +294,8 @@ def plane_cone_blend_general(
     M, O = fr["rotation"], fr["origin"]
     Mt = [[M[j][i] for j in range(3)] for i in range(3)]
     # the data in canonical coordinates must be the canonical plane and a member of the canonical family
-    plane_c = plane.transform(M, [-_dot(M[i], O) for i in range(3)])
-    cone_c = cone.transform(M, [-_dot(M[i], O) for i in range(3)])
+    plane_c = plane.transform(M, [-dot(M[i], O) for i in range(3)])
+    cone_c = cone.transform(M, [-dot(M[i], O) for i in range(3)])
     Rv = fr["R"]
     if list(plane_c.normal) != [0, 0, 1] or plane_c.h != shrink(-Rv):
         raise DegenerateConfigurationError("internal: the plane is not canonical after the rigid motion")
@@ -324,14 +306,14 @@ def plane_cone_blend_general(
             "opposite to the one the closed form covers, Dahl 2014, Rem. 2.7)"
         )
     rmin = minimal_radius_of_curvature(fr["spine"], fr["a"], fr["b"])
-    if _sign(shrink(Rv - rmin)) >= 0:
+    if sign(shrink(Rv - rmin)) >= 0:
         raise DegenerateConfigurationError(
             f"the radius R = {Rv} is at or above the minimal radius of curvature {rmin} of the spine conic: the "
             "pipe surface self-intersects (Dahl 2014, Thm 3.26)"
         )
     canon = (
         plane_cone_blend(fr["spine"], fr["a"], fr["b"], Rv, fr["v0"], t0, t1)
-        if _sign(fr["v0"]) > 0
+        if sign(fr["v0"]) > 0
         else (_negative_v0_blend(fr, t0, t1))
     )
     surf = canon.surface.transform(Mt, O)

@@ -21,19 +21,13 @@ from typing import Any
 
 from symgeom.errors import DegenerateConfigurationError, NotRationalError
 from symgeom.exact.field import FieldElement, exact, shrink, sqrt_of
+from symgeom.exact.vectors import sign
 from symgeom.laguerre.minkowski import OrientedSphere
 from symgeom.laguerre.surfaces import NaturalQuadric, OrientedPlane, SphereSurface
 
 
 def _sqrt(x):
     return sqrt_of(shrink(x))[0]
-
-
-def _sign(x) -> int:
-    x = shrink(x)
-    if isinstance(x, FieldElement):
-        return x.sign()
-    return (x > 0) - (x < 0)
 
 
 def quadric_form(surface: NaturalQuadric) -> tuple[list[list[Any]], list[Any], Any]:
@@ -159,7 +153,7 @@ def conic_point(K) -> list:
                 return [shrink(x + s * y) for x, y in zip(base, dirv)]
             continue
         disc = shrink(b * b - a * c)
-        if _sign(disc) < 0:
+        if sign(disc) < 0:
             continue
         s = shrink((-b + _sqrt(disc)) / a)
         return [shrink(x + s * y) for x, y in zip(base, dirv)]
@@ -250,7 +244,7 @@ def _plane_pair(K) -> list[tuple[list, list]]:
         out.append((kvec, [shrink(-c * x + 2 * b * y) for x, y in zip(f1, f2)]))
         return out
     disc = shrink(b * b - a * c)
-    if _sign(disc) < 0:
+    if sign(disc) < 0:
         raise NotRationalError("the pencil's pair of planes is complex: the offsets meet in isolated points only")
     rt = _sqrt(disc)
     for s in (1, -1):
@@ -316,7 +310,7 @@ def normalize_parameter(spine: list) -> list:
     from symgeom.exact.upoly import UPoly
 
     try:
-        D = UPoly.from_element(FieldElement._make(F, den, den.context().constant(1)))
+        D = UPoly.from_element(F.from_polynomials(den, den.context().constant(1)))
     except Exception:
         return spine
     if D.degree() < 1 or D[0] == 0:
@@ -371,7 +365,7 @@ def find_spine(s0: NaturalQuadric, s1: NaturalQuadric, R: Any) -> list:
             centre = [shrink(a + k * x) for a, x in zip(S0.center, d)]
             r2 = shrink(S0.radius**2 - k * k * dd)
             normal = d
-        if _sign(r2) <= 0:
+        if sign(r2) <= 0:
             raise DegenerateConfigurationError("the offsets do not meet in a circle for this radius")
         return circle_spine(centre, normal, r2)
     Q0, Q1 = quadric_form(o0), quadric_form(o1)

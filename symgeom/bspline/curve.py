@@ -15,11 +15,10 @@ import numpy as np
 from flint import fmpq
 
 from symgeom.bezier import BezierCurve
-from symgeom.bezier.form import _as_scalar
 from symgeom.bspline.blossom import lincomb, points_from_pieces, spline_blossom, spline_pieces
 from symgeom.bspline.knots import KnotVector, product_knots
 from symgeom.errors import InputError
-from symgeom.exact.field import shrink
+from symgeom.exact.field import exact, shrink
 
 
 class BSplineCurve:
@@ -39,9 +38,9 @@ class BSplineCurve:
         pts = []
         for p in points:
             if isinstance(p, (list, tuple, np.ndarray)):
-                pts.append([_as_scalar(c) for c in p])
+                pts.append([exact(c) for c in p])
             else:
-                pts.append([_as_scalar(p)])
+                pts.append([exact(p)])
         if len(pts) != kv.num_points:
             raise InputError(
                 f"{len(pts)} control points do not match {len(kv)} knots of degree {degree} "
@@ -93,7 +92,7 @@ class BSplineCurve:
     # -- evaluation ----------------------------------------------------------------------------------------
     def homogeneous(self, t: Any) -> list:
         """Exact homogeneous coordinates at t (de Boor)."""
-        v = _as_scalar(t, "parameter")
+        v = exact(t, what="parameter")
         j = self.knots.span_index(v)
         if self.degree == 0:
             return list(self.points[j])
@@ -179,7 +178,7 @@ class BSplineCurve:
     # -- knots -----------------------------------------------------------------------------------------------
     def insert_knot(self, x: Any, times: int = 1) -> BSplineCurve:
         """Boehm's knot insertion (exact); the curve is unchanged."""
-        v = _as_scalar(x, "knot")
+        v = exact(x, what="knot")
         a, b = self.domain
         if not a <= v <= b:
             raise InputError(f"knot {v} outside the domain [{a}, {b}]")
@@ -222,7 +221,7 @@ class BSplineCurve:
 
     def reparametrize(self, a: Any, b: Any) -> BSplineCurve:
         """Affine map of the knots so that the domain becomes [a, b] (Elber's common-domain step)."""
-        va, vb = _as_scalar(a, "a"), _as_scalar(b, "b")
+        va, vb = exact(a, what="a"), exact(b, what="b")
         if not va < vb:
             raise InputError("need a < b")
         t0, t1 = self.domain
@@ -384,14 +383,14 @@ class BSplineCurve:
         return out
 
     def scale(self, c: Any) -> BSplineCurve:
-        v = _as_scalar(c, "factor")
+        v = exact(c, what="factor")
         if self.rational:
             return self._new(self.degree, self.knots, [[p[0]] + [x * v for x in p[1:]] for p in self.points])
         return self._new(self.degree, self.knots, [[x * v for x in p] for p in self.points])
 
     def add_constant(self, values: Sequence[Any]) -> BSplineCurve:
         """Add a constant (Elber (2.10)): partition of unity, so every control point moves by it."""
-        vals = [_as_scalar(v, "constant") for v in values]
+        vals = [exact(v, what="constant") for v in values]
         if len(vals) != self.dimension:
             raise InputError("constant has the wrong length")
         if self.rational:
@@ -414,7 +413,7 @@ class BSplineCurve:
         if isinstance(other, BSplineCurve):
             return self.add(other, -1)
         vals = other if isinstance(other, (list, tuple)) else [other]
-        return self.add_constant([-_as_scalar(v) for v in vals])
+        return self.add_constant([-exact(v) for v in vals])
 
     def __mul__(self, other: Any) -> BSplineCurve:
         if isinstance(other, BSplineCurve):
@@ -442,7 +441,7 @@ class BSplineCurve:
     def continuity_at(self, x: Any, max_order: int | None = None) -> int:
         """The largest r such that the curve is C^r at x (exactly, from one-sided derivatives of the pieces);
         -1 if it jumps. Interior points only."""
-        v = _as_scalar(x, "parameter")
+        v = exact(x, what="parameter")
         pieces = self.clamp().bezier_pieces()
         left = [C for a, b, C in pieces if b == v]
         right = [C for a, b, C in pieces if a == v]

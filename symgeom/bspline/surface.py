@@ -14,12 +14,11 @@ import numpy as np
 from flint import fmpq
 
 from symgeom.bezier import BezierSurface
-from symgeom.bezier.form import _as_scalar
 from symgeom.bspline.blossom import lincomb, points_from_pieces, spline_blossom, spline_pieces
 from symgeom.bspline.curve import BSplineCurve, _merge_knots
 from symgeom.bspline.knots import KnotVector, product_knots
 from symgeom.errors import InputError
-from symgeom.exact.field import shrink
+from symgeom.exact.field import exact, shrink
 
 
 def _flatten_rows(points):
@@ -47,7 +46,7 @@ class BSplineSurface:
         for row in points:
             r = []
             for p in row:
-                r.append([_as_scalar(c) for c in p] if isinstance(p, (list, tuple, np.ndarray)) else [_as_scalar(p)])
+                r.append([exact(c) for c in p] if isinstance(p, (list, tuple, np.ndarray)) else [exact(p)])
             rows.append(r)
         if len(rows) != ku.num_points or any(len(r) != kv.num_points for r in rows):
             raise InputError(
@@ -62,7 +61,9 @@ class BSplineSurface:
         self._patches = None
 
     @classmethod
-    def _make(cls, ku: KnotVector, kv: KnotVector, rows, rational: bool) -> BSplineSurface:
+    def from_knot_vectors(cls, ku: KnotVector, kv: KnotVector, rows, rational: bool) -> BSplineSurface:
+        """A surface from checked knot vectors and a control net that symgeom built itself: no validation, as
+        cheap as possible (callers with user data use the constructor)."""
         obj = object.__new__(cls)
         obj.knots_u, obj.knots_v = ku, kv
         obj.points = [[[shrink(x) for x in p] for p in r] for r in rows]
@@ -100,7 +101,7 @@ class BSplineSurface:
 
     # -- evaluation --------------------------------------------------------------------------------------------
     def homogeneous(self, u: Any, v: Any) -> list:
-        uu, vv = _as_scalar(u, "u"), _as_scalar(v, "v")
+        uu, vv = exact(u, what="u"), exact(v, what="v")
         ku, kv = self.degree
         nv, nc = len(self.points[0]), self.ncoords
         rows = _flatten_rows(self.points)
@@ -211,7 +212,7 @@ class BSplineSurface:
         # stage 2: u-direction
         vecs = points_from_pieces(knots_u, ku, urow_pieces, check)
         pts = [_unflatten(vec, nvp, nc) for vec in vecs]
-        return cls._make(knots_u, knots_v, pts, rational)
+        return cls.from_knot_vectors(knots_u, knots_v, pts, rational)
 
     # -- knots ----------------------------------------------------------------------------------------------------
     def insert_knot(self, direction: Any, x: Any, times: int = 1) -> BSplineSurface:
@@ -220,14 +221,16 @@ class BSplineSurface:
         if d == 0:
             C = BSplineCurve(self.knots_u.degree, self.knots_u, _flatten_rows(self.points))
             C2 = C.insert_knot(x, times)
-            return self._make(C2.knots, self.knots_v, [_unflatten(p, nv, nc) for p in C2.points], self.rational)
+            return self.from_knot_vectors(
+                C2.knots, self.knots_v, [_unflatten(p, nv, nc) for p in C2.points], self.rational
+            )
         T = self.transpose().insert_knot(0, x, times)
         return T.transpose()
 
     def transpose(self) -> BSplineSurface:
         """Swap the roles of u and v."""
         rows = [[self.points[i][j] for i in range(len(self.points))] for j in range(len(self.points[0]))]
-        return self._make(self.knots_v, self.knots_u, rows, self.rational)
+        return self.from_knot_vectors(self.knots_v, self.knots_u, rows, self.rational)
 
     # -- derivative -------------------------------------------------------------------------------------------
     def derivative(self, direction: Any = 0) -> BSplineSurface:
@@ -244,12 +247,12 @@ class BSplineSurface:
         nv, nc = len(self.points[0]), self.ncoords
         C = BSplineCurve(self.knots_u.degree, self.knots_u, _flatten_rows(self.points))
         D = C.derivative()
-        return self._make(D.knots, self.knots_v, [_unflatten(p, nv, nc) for p in D.points], False)
+        return self.from_knot_vectors(D.knots, self.knots_v, [_unflatten(p, nv, nc) for p in D.points], False)
 
     # -- components and algebra ---------------------------------------------------------------------------------
     def components(self) -> list[BSplineSurface]:
         return [
-            self._make(self.knots_u, self.knots_v, [[[p[c]] for p in r] for r in self.points], False)
+            self.from_knot_vectors(self.knots_u, self.knots_v, [[[p[c]] for p in r] for r in self.points], False)
             for c in range(self.ncoords)
         ]
 
@@ -262,7 +265,7 @@ class BSplineSurface:
         mv = _merge_knots([c.knots_v for c in comps], kv)
         comps = [c._refine_to(mu, mv) for c in comps]
         rows = [[[c.points[i][j][0] for c in comps] for j in range(mv.num_points)] for i in range(mu.num_points)]
-        return cls._make(mu, mv, rows, rational)
+        return cls.from_knot_vectors(mu, mv, rows, rational)
 
     def _refine_to(self, mu: KnotVector, mv: KnotVector) -> BSplineSurface:
         cur = self
@@ -339,15 +342,17 @@ class BSplineSurface:
     def to_rational(self) -> BSplineSurface:
         if self.rational:
             return self
-        return self._make(self.knots_u, self.knots_v, [[[fmpq(1), *p] for p in r] for r in self.points], True)
+        return self.from_knot_vectors(
+            self.knots_u, self.knots_v, [[[fmpq(1), *p] for p in r] for r in self.points], True
+        )
 
     def scale(self, c: Any) -> BSplineSurface:
-        v = _as_scalar(c, "factor")
+        v = exact(c, what="factor")
         if self.rational:
             rows = [[[p[0]] + [x * v for x in p[1:]] for p in r] for r in self.points]
         else:
             rows = [[[x * v for x in p] for p in r] for r in self.points]
-        return self._make(self.knots_u, self.knots_v, rows, self.rational)
+        return self.from_knot_vectors(self.knots_u, self.knots_v, rows, self.rational)
 
     def __add__(self, other: BSplineSurface) -> BSplineSurface:
         return self.add(other, 1)
@@ -377,7 +382,7 @@ class BSplineSurface:
         """The isoparametric B-spline curve with ``direction`` fixed at ``value``."""
         d = _dir(direction)
         S = self if d == 0 else self.transpose()
-        val = _as_scalar(value, "parameter")
+        val = exact(value, what="parameter")
         ku = S.knots_u.degree
         nv, nc = len(S.points[0]), S.ncoords
         rows = _flatten_rows(S.points)

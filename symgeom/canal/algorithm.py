@@ -37,8 +37,9 @@ from symgeom.canal.coefficient import (
 from symgeom.canal.patch import BlendPatch
 from symgeom.canal.stereographic import lift, liftable, stereographic_projection
 from symgeom.errors import DegenerateConfigurationError, InputError
-from symgeom.exact.field import FieldElement, exact, shrink
+from symgeom.exact.field import exact, shrink
 from symgeom.exact.upoly import UPoly
+from symgeom.exact.vectors import cross, dot, sign
 from symgeom.laguerre.contact import contact_residual, touching_curve
 from symgeom.laguerre.surfaces import NaturalQuadric
 
@@ -116,21 +117,6 @@ def _unit_point(h: Sequence) -> list:
     return [shrink(x / h[0]) for x in h[1:]]
 
 
-def _cross(a, b):
-    return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
-
-
-def _dot(a, b):
-    return shrink(a[0] * b[0] + a[1] * b[1] + a[2] * b[2])
-
-
-def _sign(x) -> int:
-    x = shrink(x)
-    if isinstance(x, FieldElement):
-        return x.sign()
-    return (x > 0) - (x < 0)
-
-
 def _minor_arc(lam: UPoly, X, Y, centre, t: fmpq) -> bool | None:
     """Is P_S((1-u) lam X + u Y), u in [0,1], the minor arc at t? None if undecidable there."""
     Xt = [X[0](t), X[1](t)]
@@ -147,10 +133,10 @@ def _minor_arc(lam: UPoly, X, Y, centre, t: fmpq) -> bool | None:
     n0 = [shrink(a - b) for a, b in zip(_unit_point(p0), centre)]
     n1 = [shrink(a - b) for a, b in zip(_unit_point(p1), centre)]
     m = [shrink(a - b) for a, b in zip(_unit_point(pm), centre)]
-    w = _cross(n0, n1)
+    w = cross(n0, n1)
     if all(shrink(x) == 0 for x in w):
         return None
-    return _sign(_dot(_cross(n0, m), w)) > 0 and _sign(_dot(_cross(m, n1), w)) > 0
+    return sign(dot(cross(n0, m), w)) > 0 and sign(dot(cross(m, n1), w)) > 0
 
 
 @dataclass
@@ -227,7 +213,7 @@ def canal_patch(
     decided = None
     for t in samples:
         Bt = [b(t) for b in B]
-        n2 = _dot(Bt[1:], Bt[1:])
+        n2 = dot(Bt[1:], Bt[1:])
         if n2 == 0:
             continue
         centre = [shrink(-Bt[0] * x / n2) for x in Bt[1:]]

@@ -30,7 +30,8 @@ from flint import fmpq
 
 from symgeom.bezier import BezierCurve, BezierSurface
 from symgeom.errors import DegenerateConfigurationError, FieldError, InputError, VerificationError
-from symgeom.exact.field import FieldElement, exact, shrink
+from symgeom.exact.field import exact, shrink
+from symgeom.exact.vectors import cross, dot, sign
 from symgeom.laguerre.contact import contact_residual, point_residual, touching_curve
 from symgeom.laguerre.surfaces import NaturalQuadric
 
@@ -89,21 +90,6 @@ _is_zero_vector = _is_zero
 def extrude(curve: BezierCurve) -> BezierSurface:
     """The curve as a surface constant in the second parameter (degree 0 in u)."""
     return BezierSurface([[p] for p in curve.points], rational=curve.rational)
-
-
-def _sign(x) -> int:
-    x = shrink(x)
-    if isinstance(x, FieldElement):
-        return x.sign()
-    return (x > 0) - (x < 0)
-
-
-def _cross(a, b):
-    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
-
-
-def _dot(a, b):
-    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 
 
 def _ball_curve(spine: BezierCurve, radius: Any, radius_curve: BezierCurve | None) -> BezierCurve:
@@ -233,11 +219,11 @@ def verify_blend_patch(
             n0 = [a - b for a, b in zip(F0, c)]
             n1 = [a - b for a, b in zip(F1, c)]
             m = [a - b for a, b in zip(Fm, c)]
-            w = _cross(n0, n1)
+            w = cross(n0, n1)
             if all(shrink(x) == 0 for x in w):
                 continue
             try:
-                if not (_sign(_dot(_cross(n0, m), w)) > 0 and _sign(_dot(_cross(m, n1), w)) > 0):
+                if not (sign(dot(cross(n0, m), w)) > 0 and sign(dot(cross(m, n1), w)) > 0):
                     arc_ok = False
                     details.append(f"complementary arc at t={t}")
             except FieldError:
@@ -267,7 +253,7 @@ def verify_blend_patch(
         d = [a - b for a, b in zip(F, s)]
         sd = spine.derivative()(t)
         rdot = 0 if radius_curve is None else radius_curve.derivative()(t)
-        if shrink(_dot(d, d) - r * r) != 0 or shrink(_dot(d, sd) + r * rdot) != 0:
+        if shrink(dot(d, d) - r * r) != 0 or shrink(dot(d, sd) + r * rdot) != 0:
             ok = False
     cert.add("random rational points on the pipe and the characteristic circles", ok, "exact evaluation")
     if raise_on_failure:
@@ -283,7 +269,7 @@ def _circle_centre(spine: BezierCurve, radius_curve: BezierCurve | None, t: Any)
     sd = spine.derivative()(t)
     r = radius_curve(t)
     rd = radius_curve.derivative()(t)
-    k = r * rd / _dot(sd, sd)
+    k = r * rd / dot(sd, sd)
     return tuple(shrink(a - k * b) for a, b in zip(s, sd))
 
 

@@ -30,7 +30,7 @@ from symgeom.canal_geometry.functions import value
 from symgeom.canal_geometry.shape import Jet, cross, dot, surface_jet
 from symgeom.errors import DegenerateConfigurationError, InputError
 from symgeom.exact.field import Field, FieldElement, exact, shrink
-from symgeom.laguerre.curves import SphereCurve, _value
+from symgeom.laguerre.curves import SphereCurve, value_at
 
 # --------------------------------------------------------------------------------------------------------
 # curves in R^{3,1}
@@ -160,7 +160,7 @@ def end_sphere_contact(f: SphereCurve, t_end: Any) -> EndSphereContact:
     first nonzero derivative (Rem. 3.18: p_2 - p_0 for p_0 = p_1)."""
     a = f.speed_squared_at(t_end)
     d1 = f._at(f.d1, t_end)
-    ss = _value(f.nu_squared, f.var, exact(t_end))
+    ss = value_at(f.nu_squared, f.var, exact(t_end))
     limit = None
     if all(x == 0 for x in d1):
         d2 = f._at(f.d2, t_end)
@@ -224,7 +224,7 @@ def _common_factor_free(J: Jet) -> list:
         g = n if g is None else g.gcd(n)
     if g is None or g.is_constant():
         return m
-    ge = FieldElement._make(Fd, g, Fd.ctx.constant(1))
+    ge = Fd.from_polynomials(g, Fd.ctx.constant(1))
     return [shrink(x / ge) for x in polys]
 
 
@@ -296,8 +296,8 @@ def _num_den(x: Any, name: str):
         raise InputError("boundary matching needs rational functions of the boundary parameter alone")
     one = F.ctx.constant(1)
     return (
-        UPoly.from_element(FieldElement._make(F, x.num, one), name),
-        UPoly.from_element(FieldElement._make(F, x.den, one), name),
+        UPoly.from_element(F.from_polynomials(x.num, one), name),
+        UPoly.from_element(F.from_polynomials(x.den, one), name),
     )
 
 

@@ -28,11 +28,8 @@ from typing import Any
 
 from symgeom.errors import DegenerateConfigurationError, ExactnessError, InputError
 from symgeom.exact.field import FieldElement, Scalar, exact, shrink, sqrt_of
-from symgeom.laguerre.curves import SphereCurve, _value
-
-
-def _dot(a, b):
-    return shrink(a[0] * b[0] + a[1] * b[1] + a[2] * b[2])
+from symgeom.exact.vectors import dot
+from symgeom.laguerre.curves import SphereCurve, value_at
 
 
 def kappa1_numerator_terms(curve: SphereCurve) -> tuple:
@@ -51,7 +48,7 @@ def kappa1_from_normal(curve: SphereCurve, N: list, r: Any = None) -> Scalar:
     characteristic circle given by its unit vector N = (F - s)/r (exact rational functions allowed)."""
     L, anu2, P = kappa1_numerator_terms(curve)
     r = curve.radius if r is None else r
-    NP = _dot(N, P)
+    NP = dot(N, P)
     den = shrink(anu2 + r * L - r * NP)
     if den == 0:
         raise DegenerateConfigurationError("the canal surface is singular there (EG - F^2 = 0, see (3.45))")
@@ -177,18 +174,18 @@ def principal_curvatures_at(curve: SphereCurve, t: Any, theta: Any, dps: int = 3
         raise DegenerateConfigurationError(
             f"||f'||^2 = {a} <= 0 at t = {tt}: the canal surface is not real there (Rem. 1.2, Rem. 3.12)"
         )
-    c2 = _value(curve.spine_cross_squared, curve.var, tt)
+    c2 = value_at(curve.spine_cross_squared, curve.var, tt)
     if c2 == 0:
         raise DegenerateConfigurationError(
             f"s' x s'' = 0 at t = {tt}: the spine has no Frenet frame there, so theta (measured from n) is undefined "
             "(Rem. 3.9)"
         )
-    r = _value(curve.radius, curve.var, tt)
+    r = value_at(curve.radius, curve.var, tt)
     if r == 0:
         raise DegenerateConfigurationError("r(t) = 0: the sphere is a point, kappa_2 = 1/r is undefined")
     ang = parse_angle(theta, dps)
     L, anu2, _P = kappa1_numerator_terms(curve)
-    L, anu2 = _value(L, curve.var, tt), _value(anu2, curve.var, tt)
+    L, anu2 = value_at(L, curve.var, tt), value_at(anu2, curve.var, tt)
     W2 = shrink(a * c2)
     W = _try_sqrt(W2) if ang.exact else None
     l1sq = curve.value("lambda1_squared", tt)

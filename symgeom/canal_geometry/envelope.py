@@ -80,19 +80,25 @@ def characteristic_point(curve: SphereCurve, fs, t, theta, tangent_sign: int = -
     r1 = d1[3](t)
     nu = mpmath.norm(s1)
     T = s1 / nu
-    c = _cross(s1, s2)
+    c = mp_cross(s1, s2)
     cn = mpmath.norm(c)
     if cn == 0:
         raise DegenerateConfigurationError("s' x s'' = 0: no Frenet frame (Rem. 3.9)")
     b = c / cn
-    n = _cross(b, T)
+    n = mp_cross(b, T)
     rho = r1 / nu
     q = mpmath.sqrt(1 - rho * rho)
     N = tangent_sign * rho * T + q * (mpmath.cos(theta) * n + mpmath.sin(theta) * b)
     return s + r * N, N, s, r, s1, r1
 
 
-def _cross(a, b):
+def mp_cross(a, b):
+    """The cross product of two mpmath 3-vectors, as an ``mpmath.matrix`` (the float variant of
+    :func:`symgeom.exact.vectors.cross` for the numerical envelope).
+
+    >>> print(mp_cross([1, 0, 0], [0, 1, 0]).T)
+    [0.0  0.0  1.0]
+    """
     import mpmath
 
     return mpmath.matrix([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]])
@@ -134,7 +140,7 @@ def envelope_geometry(
         E = mpmath.fdot(Ft, Ft)
         Fm = mpmath.fdot(Ft, Fth)
         G = mpmath.fdot(Fth, Fth)
-        m = _cross(Ft, Fth)
+        m = mp_cross(Ft, Fth)
         mn = mpmath.norm(m)
         n = m / mn
         if mpmath.fdot(n, N) < 0:

@@ -106,7 +106,7 @@ def exact_sqrt(x: Any) -> Scalar:
     except Exception:
         raise NotRationalError(f"{x} is not the square of a rational function: the surface is not PN") from None
     rc, _ = sqrt_of(c)
-    return shrink(rc * FieldElement._make(F, sn, F.ctx.constant(1)) / FieldElement._make(F, sd, F.ctx.constant(1)))
+    return shrink(rc * F.from_polynomials(sn, F.ctx.constant(1)) / F.from_polynomials(sd, F.ctx.constant(1)))
 
 
 __all__ = ["curve_functions", "exact_sqrt", "partial", "surface_functions", "value"]

@@ -152,10 +152,10 @@ def _run_point(args: argparse.Namespace) -> int:
 
 def _regular_here(curve: Any, t: Any) -> bool:
     """|Lambda_1 (1 + r Lambda_2)| > |r| at t (the sharp form of (3.45), exact)."""
-    from symgeom.laguerre.curves import _value
+    from symgeom.laguerre.curves import value_at
     from symgeom.laguerre.regularity import canal_regularity_function
 
-    v = _value(canal_regularity_function(curve), curve.var, t)
+    v = value_at(canal_regularity_function(curve), curve.var, t)
     return v > 0
 
 

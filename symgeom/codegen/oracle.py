@@ -37,29 +37,12 @@ from symgeom.codegen.constants import decimal_literal, decimal_string, enclosure
 from symgeom.codegen.kernel import Source, source_of
 from symgeom.codegen.sampling import sample_points
 from symgeom.errors import InputError
-from symgeom.exact.field import FieldElement, Scalar, shrink
+from symgeom.exact.field import Scalar, shrink
+from symgeom.exact.vectors import cross, dot
+from symgeom.exact.vectors import sign as sign_of
 
 FORMAT = "symgeom-oracle/1"
 QUANTITIES = ("point", "d1", "d2", "normal", "curvature")
-
-
-def _sign(x: Scalar) -> int:
-    x = shrink(x)
-    if isinstance(x, FieldElement):
-        return x.sign()
-    return (x > 0) - (x < 0)
-
-
-def _dot(a, b):
-    return shrink(sum((x * y for x, y in zip(a, b)), fmpq(0)))
-
-
-def _cross(a, b):
-    return [
-        shrink(a[1] * b[2] - a[2] * b[1]),
-        shrink(a[2] * b[0] - a[0] * b[2]),
-        shrink(a[0] * b[1] - a[1] * b[0]),
-    ]
 
 
 class _Jets:
@@ -296,35 +279,35 @@ def _values(source: Source, point, quantities, order, jets) -> dict:
             for e in range(d, source.k):
                 out.update({f"d{pn[d]}{pn[e]}_{c}": v for c, v in zip(comp, P[(d, e)])})
     if "normal" in quantities or ("curvature" in quantities and source.k == 2):
-        n = _cross(P[(0,)], P[(1,)])
+        n = cross(P[(0,)], P[(1,)])
         if "normal" in quantities:
             out.update({"nx": n[0], "ny": n[1], "nz": n[2]})
     if "curvature" in quantities:
         if source.k == 2:
-            nn = _dot(n, n)
+            nn = dot(n, n)
             if nn == 0:
                 out["_undefined"] = "the surface is singular here (S_u x S_v = 0): no curvature"
             else:
-                E, F, G = _dot(P[(0,)], P[(0,)]), _dot(P[(0,)], P[(1,)]), _dot(P[(1,)], P[(1,)])
-                L, M, N = _dot(P[(0, 0)], n), _dot(P[(0, 1)], n), _dot(P[(1, 1)], n)
+                E, F, G = dot(P[(0,)], P[(0,)]), dot(P[(0,)], P[(1,)]), dot(P[(1,)], P[(1,)])
+                L, M, N = dot(P[(0, 0)], n), dot(P[(0, 1)], n), dot(P[(1, 1)], n)
                 out["K"] = shrink((L * N - M * M) / (nn * nn))
                 h = shrink(L * G - 2 * M * F + N * E)
                 H2 = shrink(h * h / (4 * nn * nn * nn))
                 out["H2"] = H2
-                out["H"] = _signed_sqrt(_sign(h), H2)
+                out["H"] = _signed_sqrt(sign_of(h), H2)
         else:
             d1, d2 = P[(0,)], P[(0, 0)]
-            s2 = _dot(d1, d1)
+            s2 = dot(d1, d1)
             if s2 == 0:
                 out["_undefined"] = "the curve is singular here (C' = 0): no curvature"
             elif source.dimension == 2:
                 w = shrink(d1[0] * d2[1] - d1[1] * d2[0])
                 k2 = shrink(w * w / (s2 * s2 * s2))
                 out["kappa2"] = k2
-                out["kappa"] = _signed_sqrt(_sign(w), k2)
+                out["kappa"] = _signed_sqrt(sign_of(w), k2)
             else:
-                c = _cross(d1, d2)
-                k2 = shrink(_dot(c, c) / (s2 * s2 * s2))
+                c = cross(d1, d2)
+                k2 = shrink(dot(c, c) / (s2 * s2 * s2))
                 out["kappa2"] = k2
                 out["kappa"] = _signed_sqrt(1, k2)
     return out
@@ -332,7 +315,7 @@ def _values(source: Source, point, quantities, order, jets) -> dict:
 
 def _signed_sqrt(sign: int, square: Scalar):
     """sign * sqrt(square) as a function prec -> arb (for correctly rounded decimals), or 0."""
-    if _sign(square) == 0 or sign == 0:
+    if sign_of(square) == 0 or sign == 0:
         return fmpq(0)
 
     def ball(prec: int) -> arb:

@@ -967,11 +967,11 @@ def exact(x: Any, field: Field | None = None, what: str = "value") -> Scalar:
         if m:
             return to_rational(x, what)
         return from_sympy(parse_expression(x, what=what))
-    refuse_float(x)
+    refuse_float(x, what)
     mod = type(x).__module__
     if mod.startswith("sympy"):
         return from_sympy(x)
-    return to_rational(x)
+    return to_rational(x, what)
 
 
 def from_sympy(e: Any, field: Field | None = None) -> Scalar:

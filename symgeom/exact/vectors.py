@@ -2,12 +2,12 @@
 
 One home for what every package needs (``sign``, ``dot``, ``cross``, ...), on exact scalars (``int``,
 ``fmpq``, :class:`~symgeom.exact.field.FieldElement`) and on anything else with ``+ - *`` (polynomials,
-mpmath numbers): the operations use only those, so one definition serves every ring. Vectors are sequences;
-results are tuples.
+mpmath numbers): the operations use only those, so one definition serves every ring; exact results are moved
+to their smallest field (:func:`~symgeom.exact.field.shrink`). Vectors are sequences; results are lists.
 
 >>> from flint import fmpq
 >>> sign(fmpq(-1, 3)), dot((1, 2, 3), (4, 5, 6)), cross((1, 0, 0), (0, 1, 0))
-(-1, 32, (0, 0, 1))
+(-1, 32, [0, 0, 1])
 """
 
 from __future__ import annotations
@@ -15,7 +15,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import Any
 
-from symgeom.exact.field import FieldElement
+from symgeom.exact.field import FieldElement, shrink
 
 
 def sign(x: Any) -> int:
@@ -31,7 +31,7 @@ def sign(x: Any) -> int:
 
 
 def dot(a: Sequence[Any], b: Sequence[Any]) -> Any:
-    """The Euclidean inner product sum a_i b_i (any length).
+    """The Euclidean inner product sum a_i b_i (any length; exact results in their smallest field).
 
     >>> dot([1, 2], [3, 4])
     11
@@ -39,43 +39,47 @@ def dot(a: Sequence[Any], b: Sequence[Any]) -> Any:
     acc = a[0] * b[0]
     for x, y in zip(a[1:], b[1:]):
         acc = acc + x * y
-    return acc
+    return shrink(acc)
 
 
-def cross(a: Sequence[Any], b: Sequence[Any]) -> tuple:
-    """The cross product of two 3-vectors.
+def cross(a: Sequence[Any], b: Sequence[Any]) -> list:
+    """The cross product of two 3-vectors (exact results in their smallest field).
 
     >>> cross((0, 1, 0), (0, 0, 1))
-    (1, 0, 0)
+    [1, 0, 0]
     """
-    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+    return [
+        shrink(a[1] * b[2] - a[2] * b[1]),
+        shrink(a[2] * b[0] - a[0] * b[2]),
+        shrink(a[0] * b[1] - a[1] * b[0]),
+    ]
 
 
-def sub(a: Sequence[Any], b: Sequence[Any]) -> tuple:
+def sub(a: Sequence[Any], b: Sequence[Any]) -> list:
     """a - b, componentwise.
 
     >>> sub((3, 2), (1, 1))
-    (2, 1)
+    [2, 1]
     """
-    return tuple(x - y for x, y in zip(a, b))
+    return [shrink(x - y) for x, y in zip(a, b)]
 
 
-def add(a: Sequence[Any], b: Sequence[Any]) -> tuple:
+def add(a: Sequence[Any], b: Sequence[Any]) -> list:
     """a + b, componentwise.
 
     >>> add((3, 2), (1, 1))
-    (4, 3)
+    [4, 3]
     """
-    return tuple(x + y for x, y in zip(a, b))
+    return [shrink(x + y) for x, y in zip(a, b)]
 
 
-def scale(s: Any, a: Sequence[Any]) -> tuple:
+def scale(s: Any, a: Sequence[Any]) -> list:
     """s a, componentwise.
 
     >>> scale(2, (1, -1))
-    (2, -2)
+    [2, -2]
     """
-    return tuple(s * x for x in a)
+    return [shrink(s * x) for x in a]
 
 
 def norm2(a: Sequence[Any]) -> Any:

@@ -49,7 +49,9 @@ class SphereFamily:
     info: dict = field(default_factory=dict)
 
 
-def _cross(a, b, vec: PolyVector):
+def poly_cross(a, b, vec: PolyVector):
+    """The cross product of two 3-vectors of polynomials multiplied in the ring of ``vec`` (the polynomial
+    variant of :func:`symgeom.exact.vectors.cross`)."""
     m = vec.mul
     return [m(a[1], b[2]) - m(a[2], b[1]), m(a[2], b[0]) - m(a[0], b[2]), m(a[0], b[1]) - m(a[1], b[0])]
 
@@ -96,8 +98,8 @@ def tangent_sphere_family(Q: Quadric, family: CircleFamily) -> SphereFamily | No
         return [Cv.mul(hh[1], C0) + Cv.mul(hh[4], C1), Cv.mul(hh[2], C0) + Cv.mul(hh[4], C2), Cv.mul(hh[3], C0)]
 
     hs, gs = scaled(h), scaled(g)
-    Xh = _cross(grad, sphere_grad(hs), Cv)
-    Xg = _cross(grad, sphere_grad(gs), Cv)
+    Xh = poly_cross(grad, sphere_grad(hs), Cv)
+    Xg = poly_cross(grad, sphere_grad(gs), Cv)
     rows = []
     for a, b in zip(Xh, Xg):
         va = PolyVector(K, C.variables, [a, b])

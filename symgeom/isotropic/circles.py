@@ -20,19 +20,14 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from symgeom.errors import DegenerateConfigurationError, InputError
-from symgeom.exact.field import FieldElement, Scalar, exact, shrink, sqrt_of
+from symgeom.exact.field import Scalar, exact, shrink, sqrt_of
+from symgeom.exact.vectors import sign
 from symgeom.isotropic.blaschke import sigma_map
 from symgeom.isotropic.linalg import coefficient_rows, nullspace, rank
 from symgeom.isotropic.polymap import PolyVector
 from symgeom.isotropic.spheres import IMSphere
 
 KINDS = ("line", "parabola", "ellipse")
-
-
-def _sign(x: Scalar) -> int:
-    if isinstance(x, FieldElement):
-        return x.sign()
-    return (x > 0) - (x < 0)
 
 
 @dataclass
@@ -205,7 +200,7 @@ def ellipse(centre: Sequence[Any], radius_squared: Any, plane: Sequence[Any], va
     needed)."""
     cx, cy = (exact(v) for v in centre)
     r2 = exact(radius_squared)
-    if _sign(r2) <= 0:
+    if sign(r2) <= 0:
         raise DegenerateConfigurationError(f"the top-view radius^2 {r2} is not positive: no real i-M circle")
     rho, _ = sqrt_of(r2)
     p, q, r = (exact(v) for v in plane)
@@ -254,7 +249,7 @@ def from_spheres(S1: IMSphere, S2: IMSphere, variable: str = "s") -> IMCircle:
         # the plane of the pencil: S1 - k1/dk (S1 - S2)
         lam = S1.k / dk
         plane = (shrink(S1.alpha - lam * da), shrink(S1.beta - lam * db), shrink(S1.gamma0 - lam * dg))
-        if _sign(r2) <= 0:
+        if sign(r2) <= 0:
             raise DegenerateConfigurationError("the two i-M spheres do not meet in a real i-M circle")
         return ellipse((cx, cy), r2, plane, variable)
     if da == 0 and db == 0:

@@ -34,6 +34,7 @@ from flint import fmpq
 
 from symgeom.errors import DegenerateConfigurationError, FieldError, InputError, NotRationalError, VerificationError
 from symgeom.exact.field import FieldElement, Scalar, exact, sqrt_of
+from symgeom.exact.vectors import sign as sign_of
 from symgeom.isotropic.forms import CanonicalForm, form
 from symgeom.isotropic.quadric import Quadric, inertia, matrix_rank
 from symgeom.isotropic.space import IsotropicIsometry
@@ -41,17 +42,6 @@ from symgeom.isotropic.space import IsotropicIsometry
 
 def _s(x: Any) -> Scalar:
     return x.shrink() if isinstance(x, FieldElement) else x
-
-
-def _sign(x: Scalar) -> int:
-    if isinstance(x, FieldElement):
-        try:
-            return x.sign()
-        except FieldError:
-            raise FieldError(
-                f"the sign of {x} depends on symbolic parameters; classify a quadric with numeric coefficients"
-            ) from None
-    return (x > 0) - (x < 0)
 
 
 # ------------------------------------------------------------------------------------------------------------
@@ -88,7 +78,7 @@ class PrincipalAxes:
             s, _ = sqrt_of(_s((1 - self.cos2) / 2))
         except Exception:
             return None
-        if _sign(self.sin2) < 0:
+        if sign_of(self.sin2) < 0:
             s = -s
         return _s(c), _s(s)
 
@@ -218,7 +208,7 @@ class Classification:
 # ------------------------------------------------------------------------------------------------------------
 
 
-def real_surface_type(Q: Quadric, sign: Callable[[Scalar], int] = _sign) -> str:
+def real_surface_type(Q: Quadric, sign: Callable[[Scalar], int] = sign_of) -> str:
     """An exact test independent of the classifier: 'surface' for a real irreducible quadric surface, else a
     reason ('pair of planes', 'no real points', 'a single point', 'a line', ...), from the rank and inertia of the
     4 x 4 matrix and of the quadratic part."""
@@ -242,7 +232,7 @@ def _inertia2(A, sign) -> tuple[int, int]:
     return p, n
 
 
-def leaf_of(Q: Quadric, sign: Callable[[Scalar], int] = _sign) -> tuple:
+def leaf_of(Q: Quadric, sign: Callable[[Scalar], int] = sign_of) -> tuple:
     """The invariant leaf of the decision tree (see the module docstring)."""
     A, b, g = Q.A, Q.b, Q.gamma
     if sign(g) != 0:
@@ -482,7 +472,7 @@ def classify(quadric: Any) -> Classification:
             f"the quadric has symbolic parameters {Q.parameters}; the class depends on their signs -- substitute "
             "numbers first"
         )
-    sign = _sign
+    sign = sign_of
     kind = real_surface_type(Q, sign)
     if kind != "surface":
         raise DegenerateConfigurationError(f"{Q} = 0 is not a real irreducible quadric surface: {kind}")

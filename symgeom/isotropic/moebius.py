@@ -304,7 +304,7 @@ def _c(v: Scalar, F):
 
 def _numerator(x: Scalar) -> Scalar:
     if isinstance(x, FieldElement):
-        return _s(FieldElement._make(x.field, x.num, x.field.ctx.constant(1)))
+        return _s(x.field.from_polynomials(x.num, x.field.ctx.constant(1)))
     return x
 
 

@@ -20,6 +20,7 @@ from flint import fmpq
 
 from symgeom.errors import InputError
 from symgeom.exact.field import FieldElement, Scalar, exact, to_sympy
+from symgeom.exact.vectors import sign as sign_of
 from symgeom.isotropic.polymap import PolyVector, field_with, poly_of, polynomial_of
 from symgeom.isotropic.space import IsotropicIsometry
 
@@ -268,7 +269,7 @@ def inertia(M: Sequence[Sequence[Scalar]], sign=None) -> tuple[int, int, int]:
     """(positive, negative, zero) eigenvalue counts of a real symmetric matrix, exactly: the characteristic
     polynomial of a symmetric matrix has only real roots, so Descartes' rule of signs counts them exactly.
     ``sign`` decides signs of symbolic entries (default: exact signs of numbers)."""
-    sg = sign or _sign
+    sg = sign or sign_of
     cs = characteristic_polynomial(M)
     n = len(M)
     zero = next(i for i, c in enumerate(cs) if sg(c) != 0)
@@ -281,12 +282,6 @@ def inertia(M: Sequence[Sequence[Scalar]], sign=None) -> tuple[int, int, int]:
 def _variations(signs: list[int]) -> int:
     s = [x for x in signs if x]
     return sum(1 for a, b in zip(s, s[1:]) if a != b)
-
-
-def _sign(x: Scalar) -> int:
-    if isinstance(x, FieldElement):
-        return x.sign()
-    return (x > 0) - (x < 0)
 
 
 def matrix_rank(M: Sequence[Sequence[Scalar]]) -> int:

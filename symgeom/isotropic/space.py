@@ -25,7 +25,8 @@ from dataclasses import dataclass
 from typing import Any
 
 from symgeom.errors import InputError
-from symgeom.exact.field import FieldElement, Scalar, exact, shrink
+from symgeom.exact.field import Scalar, exact, shrink
+from symgeom.exact.vectors import sign
 
 
 def isotropic_product(v: Sequence[Any], w: Sequence[Any]) -> Scalar:
@@ -48,12 +49,6 @@ def is_isotropic_direction(v: Sequence[Any]) -> bool:
     if all(x == 0 for x in a):
         raise InputError("the zero vector has no direction")
     return a[0] == 0 and a[1] == 0
-
-
-def _sign(x: Scalar) -> int:
-    if isinstance(x, FieldElement):
-        return x.sign()
-    return (x > 0) - (x < 0)
 
 
 @dataclass(frozen=True)
@@ -145,7 +140,7 @@ class IsotropicIsometry:
     def vertical_scaling(cls, c: Any) -> IsotropicIsometry:
         """z -> c z with c > 0 (sec. 1.2.1: 'vertical scalings by a strictly positive factor')."""
         cc = exact(c)
-        if _sign(cc) <= 0:
+        if sign(cc) <= 0:
             raise InputError(
                 "a vertical scaling needs a positive factor; c < 0 is a scaling composed with the "
                 "reflection in z = 0 (reflection_in_horizontal_plane)"

@@ -52,10 +52,6 @@ def from_homogeneous(w: Any, parts: Sequence[Any]) -> BernsteinForm:
     return cls(stacked.control_net(), rational=True)
 
 
-def _dot3(a, b):
-    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-
-
 def touching_curve(f: BezierCurve, surface: NaturalQuadric) -> BezierCurve:
     """The touching curve of the curve of spheres ``f`` (dimension 4) with a natural quadric: a rational
     space curve, assuming every sphere f(t) is in oriented contact with the surface (checked separately by

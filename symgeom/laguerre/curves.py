@@ -32,34 +32,16 @@ from flint import fmpq
 
 from symgeom.errors import DegenerateConfigurationError, FieldError, InputError
 from symgeom.exact.field import FieldElement, Scalar, exact, shrink, sqrt_of
+from symgeom.exact.vectors import cross, dot, sign
 from symgeom.laguerre.minkowski import minkowski_product
 from symgeom.laguerre.regularity import derivative
 
 
-def _value(x: Any, var: str, t: Any) -> Scalar:
-    """The exact value of a rational function of ``var`` at ``t``."""
+def value_at(x: Any, var: str, t: Any) -> Scalar:
+    """The exact value of a rational function of ``var`` at ``t`` (other scalars are constants)."""
     if isinstance(x, FieldElement) and var in x.field.params:
         return shrink(x.subs({var: t}))
     return x
-
-
-def _sign(x: Scalar) -> int:
-    x = shrink(x)
-    if isinstance(x, FieldElement):
-        return x.sign()
-    return (x > 0) - (x < 0)
-
-
-def _dot(a: Sequence[Any], b: Sequence[Any]):
-    return shrink(a[0] * b[0] + a[1] * b[1] + a[2] * b[2])
-
-
-def _cross(a: Sequence[Any], b: Sequence[Any]) -> list:
-    return [
-        shrink(a[1] * b[2] - a[2] * b[1]),
-        shrink(a[2] * b[0] - a[0] * b[2]),
-        shrink(a[0] * b[1] - a[1] * b[0]),
-    ]
 
 
 def _mp(x: Scalar, dps: int):
@@ -82,7 +64,7 @@ def _mpsqrt(x: Scalar, dps: int):
 
 def causal_type(norm_squared: Scalar) -> str:
     """'space-like', 'light-like' or 'time-like' for a Minkowski norm squared > 0, = 0, < 0 (sec. 1.1.2)."""
-    s = _sign(norm_squared)
+    s = sign(norm_squared)
     return "space-like" if s > 0 else "light-like" if s == 0 else "time-like"
 
 
@@ -227,12 +209,12 @@ class SphereCurve:
         """f(t), exactly."""
         tt = exact(t)
         self.check_finite_at(tt)
-        return [_value(x, self.var, tt) for x in self.f]
+        return [value_at(x, self.var, tt) for x in self.f]
 
     def _at(self, xs, t):
         tt = exact(t)
         self.check_finite_at(tt)
-        return [_value(x, self.var, tt) for x in xs]
+        return [value_at(x, self.var, tt) for x in xs]
 
     # -- Minkowski quantities --------------------------------------------------------------------------
     @cached_property
@@ -243,7 +225,7 @@ class SphereCurve:
     def speed_squared_at(self, t: Any):
         tt = exact(t)
         self.check_finite_at(tt)
-        return _value(self.speed_squared, self.var, tt)
+        return value_at(self.speed_squared, self.var, tt)
 
     def tangent_type(self, t: Any) -> str:
         """Causal character of f'(t) (sec. 1.1.2; the curve must be space-like for a real envelope)."""
@@ -281,7 +263,7 @@ class SphereCurve:
                 "surface is not real or degenerates to a point there"
             )
         K = self._at(self.curvature_vector, tt)
-        k2 = _value(self.minkowski_curvature_squared, self.var, tt)
+        k2 = value_at(self.minkowski_curvature_squared, self.var, tt)
         exact_frame = True
         try:
             ra = sqrt_of(a)[0]
@@ -293,7 +275,7 @@ class SphereCurve:
         elif k2 == 0:
             kind, n_m, km = "light-like normal", None, None
         else:
-            kind = "real" if _sign(k2) > 0 else "imaginary"
+            kind = "real" if sign(k2) > 0 else "imaginary"
             try:
                 rk_abs = sqrt_of(abs(k2))[0]
                 km = sqrt_of(k2)[0]
@@ -314,17 +296,17 @@ class SphereCurve:
     @cached_property
     def nu_squared(self):
         """nu^2 = |s'|^2."""
-        return _dot(self.d1, self.d1)
+        return dot(self.d1, self.d1)
 
     @cached_property
     def spine_cross(self) -> list:
         """s' x s''."""
-        return _cross(self.d1[:3], self.d2[:3])
+        return cross(self.d1[:3], self.d2[:3])
 
     @cached_property
     def spine_cross_squared(self):
         """|s' x s''|^2 (zero exactly where the spine has no Frenet frame)."""
-        return _dot(self.spine_cross, self.spine_cross)
+        return dot(self.spine_cross, self.spine_cross)
 
     @cached_property
     def kappa_squared(self):
@@ -339,12 +321,12 @@ class SphereCurve:
         c2 = self.spine_cross_squared
         if c2 == 0:
             raise DegenerateConfigurationError("the spine is a straight line: it has no Frenet frame (Rem. 3.9)")
-        return shrink(_dot(self.spine_cross, self.d3[:3]) / c2)
+        return shrink(dot(self.spine_cross, self.d3[:3]) / c2)
 
     @cached_property
     def spine_dot(self):
         """s' . s'' (= nu nu')."""
-        return _dot(self.d1[:3], self.d2[:3])
+        return dot(self.d1[:3], self.d2[:3])
 
     @cached_property
     def rho_squared(self):
@@ -378,9 +360,9 @@ class SphereCurve:
 
         tt = exact(t)
         with mpmath.workdps(dps + 10):
-            r1 = _mp(_value(self.d1[3], self.var, tt), dps + 10)
-            r2 = _mp(_value(self.d2[3], self.var, tt), dps + 10)
-            nu = mpmath.sqrt(_mp(_value(self.nu_squared, self.var, tt), dps + 10))
+            r1 = _mp(value_at(self.d1[3], self.var, tt), dps + 10)
+            r2 = _mp(value_at(self.d2[3], self.var, tt), dps + 10)
+            nu = mpmath.sqrt(_mp(value_at(self.nu_squared, self.var, tt), dps + 10))
             return (r1 * r1 - r2 * nu) / ((1 - (r1 / nu) ** 2) * nu**3)
 
     @cached_property
@@ -394,7 +376,7 @@ class SphereCurve:
         """The exact value of the rational invariant ``name`` (an attribute of this class) at ``t``."""
         tt = exact(t)
         self.check_finite_at(tt)
-        return _value(getattr(self, name), self.var, tt)
+        return value_at(getattr(self, name), self.var, tt)
 
     def lambda1_squared_at(self, t: Any):
         return self.value("lambda1_squared", t)
@@ -409,17 +391,17 @@ class SphereCurve:
         self.check_finite_at(tt)
         d1 = self._at(self.d1[:3], tt)
         d2 = self._at(self.d2[:3], tt)
-        v2 = _dot(d1, d1)
+        v2 = dot(d1, d1)
         if v2 == 0:
             raise DegenerateConfigurationError(f"s'({tt}) = 0: the spine is singular there")
-        c = _cross(d1, d2)
-        c2 = _dot(c, c)
+        c = cross(d1, d2)
+        c2 = dot(c, c)
         if c2 == 0:
             raise DegenerateConfigurationError(f"s' x s'' = 0 at t = {tt}: the Frenet frame is not defined (Rem. 3.9)")
         d3 = self._at(self.d3[:3], tt)
-        tau = shrink(_dot(c, d3) / c2)
+        tau = shrink(dot(c, d3) / c2)
         k2 = shrink(c2 / (v2 * v2 * v2))
-        P = [shrink(v2 * x - _dot(d1, d2) * y) for x, y in zip(d2, d1)]  # |P| = nu |s' x s''|
+        P = [shrink(v2 * x - dot(d1, d2) * y) for x, y in zip(d2, d1)]  # |P| = nu |s' x s''|
         nu, _ = sqrt_of(v2)
         cn, _ = sqrt_of(c2)
         kap, _ = sqrt_of(k2)

@@ -13,18 +13,10 @@ from dataclasses import dataclass
 
 from symgeom.errors import DegenerateConfigurationError
 from symgeom.exact.field import Scalar, shrink
+from symgeom.exact.vectors import dot
+from symgeom.exact.vectors import sign as sign_of
 from symgeom.laguerre.minkowski import OrientedSphere
 from symgeom.laguerre.surfaces import Cone, OrientedPlane
-
-
-def _dot3(a, b):
-    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-
-
-def _sign(x) -> int:
-    if hasattr(x, "sign"):
-        return x.sign()
-    return (x > 0) - (x < 0)
 
 
 @dataclass
@@ -50,8 +42,8 @@ def _on_line(cone: Cone, plane: OrientedPlane, sign: int) -> OrientedSphere | No
     n, h = plane.normal, plane.h
     c0, r0 = cone.p0.center, cone.p0.radius
     d = cone.direction
-    a = sign * (_dot3(n, c0) - h) - r0
-    b = sign * _dot3(n, d[:3]) - d[3]
+    a = sign * (dot(n, c0) - h) - r0
+    b = sign * dot(n, d[:3]) - d[3]
     if b == 0:
         if a == 0:
             raise DegenerateConfigurationError("every sphere of the cone touches the plane: the plane is tangent")
@@ -69,9 +61,9 @@ def focal_spheres(plane: OrientedPlane, cone: Cone) -> FocalSpheres:
         return FocalSpheres(minus, plus, "parabola")
     if minus.radius == 0 or plus.radius == 0:
         raise DegenerateConfigurationError("the plane passes through the apex: the section is degenerate")
-    hm = _dot3(plane.normal, minus.center) - plane.h
-    hp = _dot3(plane.normal, plus.center) - plane.h
-    s = _sign(shrink(hm * hp))
+    hm = dot(plane.normal, minus.center) - plane.h
+    hp = dot(plane.normal, plus.center) - plane.h
+    s = sign_of(shrink(hm * hp))
     if s == 0:
         raise DegenerateConfigurationError("a focal sphere has its centre on the plane: degenerate section")
     return FocalSpheres(minus, plus, "ellipse" if s < 0 else "hyperbola")

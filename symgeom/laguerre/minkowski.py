@@ -21,7 +21,8 @@ from dataclasses import dataclass
 from typing import Any
 
 from symgeom.errors import InputError
-from symgeom.exact.field import Scalar, exact, shrink
+from symgeom.exact.field import exact, shrink
+from symgeom.exact.vectors import sign
 
 
 def minkowski_product(v: Sequence[Any], w: Sequence[Any]):
@@ -39,14 +40,8 @@ def minkowski_norm_squared(v: Sequence[Any]):
 def causal_character(v: Sequence[Any]) -> str:
     """'space-like', 'light-like' or 'time-like' for ||v||^2 > 0, = 0, < 0 (Dahl 2014, sec. 1.1.2)."""
     n = minkowski_norm_squared(v)
-    s = _sign(n)
+    s = sign(n)
     return "space-like" if s > 0 else "light-like" if s == 0 else "time-like"
-
-
-def _sign(x: Scalar) -> int:
-    if hasattr(x, "sign"):
-        return x.sign()
-    return (x > 0) - (x < 0)
 
 
 @dataclass(frozen=True)

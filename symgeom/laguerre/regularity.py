@@ -54,7 +54,7 @@ def derivative(x: Any, var: str):
     F = x.field
     i = F.nrad + F.params.index(var)
     num = x.num.derivative(i) * x.den - x.num * x.den.derivative(i)
-    return FieldElement._make(F, num, x.den * x.den).shrink()
+    return F.from_polynomials(num, x.den * x.den).shrink()
 
 
 _d = derivative
@@ -130,8 +130,8 @@ def pipe_radius_is_regular(spine: Sequence[Any], radius: Any, var: str = "t", lo
     R = exact(radius)
     if isinstance(k2, FieldElement):
         F = k2.field
-        num = _univariate(FieldElement._make(F, k2.num, F.ctx.constant(1)), var)
-        den = _univariate(FieldElement._make(F, k2.den, F.ctx.constant(1)), var)
+        num = _univariate(F.from_polynomials(k2.num, F.ctx.constant(1)), var)
+        den = _univariate(F.from_polynomials(k2.den, F.ctx.constant(1)), var)
     else:
         num, den = fmpq_poly([k2]), fmpq_poly([1])
     Rq = R if not isinstance(R, FieldElement) else R.to_rational()
@@ -145,8 +145,8 @@ def rational_positive_on(x: Any, var: str = "t", lo: Any = None, hi: Any = None)
     if not isinstance(x, FieldElement):
         return exact(x) > 0
     F = x.field
-    num = _univariate(FieldElement._make(F, x.num, F.ctx.constant(1)), var)
-    den = _univariate(FieldElement._make(F, x.den, F.ctx.constant(1)), var)
+    num = _univariate(F.from_polynomials(x.num, F.ctx.constant(1)), var)
+    den = _univariate(F.from_polynomials(x.den, F.ctx.constant(1)), var)
     from symgeom.exact.realroots import real_root_count
 
     if den.degree() > 0:
@@ -212,8 +212,8 @@ def minimal_radius_of_curvature_estimate(
     if not isinstance(k2, FieldElement):
         return float("inf") if k2 == 0 else 1 / float(k2) ** 0.5
     F: Field = k2.field
-    num = _univariate(FieldElement._make(F, k2.num, F.ctx.constant(1)), var)
-    den = _univariate(FieldElement._make(F, k2.den, F.ctx.constant(1)), var)
+    num = _univariate(F.from_polynomials(k2.num, F.ctx.constant(1)), var)
+    den = _univariate(F.from_polynomials(k2.den, F.ctx.constant(1)), var)
     ts = np.linspace(lo, hi, samples)
     nv = np.polyval([float(num[k]) for k in range(num.degree(), -1, -1)], ts)
     dv = np.polyval([float(den[k]) for k in range(den.degree(), -1, -1)], ts)

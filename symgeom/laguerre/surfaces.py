@@ -21,6 +21,7 @@ from typing import Any
 
 from symgeom.errors import DegenerateConfigurationError, FieldError, InputError
 from symgeom.exact.field import FieldElement, exact, shrink
+from symgeom.exact.vectors import dot
 from symgeom.laguerre.minkowski import (
     OrientedSphere,
     as_sphere,
@@ -36,10 +37,6 @@ def _sign_or_none(x) -> int | None:
         return (x > 0) - (x < 0)
     except FieldError:
         return None
-
-
-def _dot3(a: Sequence[Any], b: Sequence[Any]):
-    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 
 
 class NaturalQuadric:
@@ -106,7 +103,7 @@ class OrientedPlane(NaturalQuadric):
         n = tuple(exact(x) for x in normal)
         if len(n) != 3:
             raise InputError("a plane normal has three coordinates")
-        nn = _dot3(n, n)
+        nn = dot(n, n)
         if nn != 1:
             raise InputError(
                 f"the plane normal must be a unit vector exactly (n . n = {nn}); divide by its length, which "
@@ -121,7 +118,7 @@ class OrientedPlane(NaturalQuadric):
 
     def isotropic_value(self, x: Any):
         s = as_sphere(x)
-        return shrink(_dot3(self.normal, s.center) - s.radius - self.offset_value)
+        return shrink(dot(self.normal, s.center) - s.radius - self.offset_value)
 
     def touching_point(self, x: Any) -> tuple:
         s = as_sphere(x)
@@ -139,7 +136,7 @@ class OrientedPlane(NaturalQuadric):
         m = _check_rotation(matrix)
         t = [exact(x) for x in translation]
         n2 = _apply(m, [0, 0, 0], self.normal)
-        return OrientedPlane(n2, shrink(self.offset_value + _dot3(n2, t)))
+        return OrientedPlane(n2, shrink(self.offset_value + dot(n2, t)))
 
     def opposite(self) -> OrientedPlane:
         return OrientedPlane([-x for x in self.normal], -self.offset_value)

@@ -135,7 +135,7 @@ def blend_surface(fb: FittedBranch, law: Any) -> BSplineSurface:
         breaks.append(l1)
     ku = KnotVector([breaks[0]] * (n + 1) + [x for x in breaks[1:-1] for _ in range(n)] + [breaks[-1]] * (n + 1), n)
     kv = KnotVector([0, 0, 0, 1, 1, 1], 2)
-    return BSplineSurface._make(ku, kv, rows, True)
+    return BSplineSurface.from_knot_vectors(ku, kv, rows, True)
 
 
 __all__ = ["DEGREE", "blend_surface", "fs_net", "fs_patch", "radius_squared"]

@@ -25,6 +25,7 @@ import numpy as np
 from symgeom.bspline import BSplineCurve
 from symgeom.errors import MarchingError
 from symgeom.exact.field import exact
+from symgeom.exact.vectors import cross
 from symgeom.numeric.spine import Pair, correct_law
 from symgeom.numeric.trace import Branch, Sample
 
@@ -381,17 +382,13 @@ def blend_normal_angles(a, b, c, da, db, n1, n2, r: float | None) -> tuple[float
     r2 = r * r if r is not None else (A @ A + B @ B) / 2
     s = c + r2 * (A + B) / (r2 + A @ B)
     out = []
-    for n_blend, n_base in ((_cross(da, s - a), n1), (_cross(db, b - s), n2)):
+    for n_blend, n_base in ((cross(da, s - a), n1), (cross(db, b - s), n2)):
         m = [float(v) for v in n_base]
-        c = _cross(n_blend, m)
+        c = cross(n_blend, m)
         out.append(
             math.atan2(math.sqrt(c[0] ** 2 + c[1] ** 2 + c[2] ** 2), abs(sum(x * y for x, y in zip(n_blend, m))))
         )
     return out[0], out[1]
-
-
-def _cross(a, b) -> tuple:
-    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
 
 
 __all__ = ["FittedBranch", "evaluate_spline", "exact_decimal", "fit_branch", "interpolate_open", "interpolate_periodic"]
