@@ -774,9 +774,9 @@ def thm3_25():
 def eq3_45():
     f = SphereCurve(["(1 - t**2)/(1 + t**2)", "2*t/(1 + t**2)", "0"], "3/4 - t**2")
     check(not printed_condition_3_45_at(f, 0), "the printed condition fails at t = 0")
-    from symgeom.laguerre.curves import _value
+    from symgeom.laguerre.curves import value_at
 
-    v = _value(canal_regularity_function(f), "t", fmpq(0))
+    v = value_at(canal_regularity_function(f), "t", fmpq(0))
     check(v > 0, "yet EG - F^2 != 0 on the whole circle t = 0")
     # direct: EG - F^2 of the envelope at theta = 0 (where the printed bound is tightest) is far from zero
     with mpmath.workdps(40):

@@ -24,7 +24,7 @@ from symgeom.canal_geometry.corner import (
 )
 from symgeom.canal_geometry.functions import curve_functions
 from symgeom.exact.field import shrink
-from symgeom.laguerre.curves import _value
+from symgeom.laguerre.curves import value_at
 from symgeom.laguerre.minkowski import OrientedSphere
 from symgeom.laguerre.regularity import curvature_squared
 from symgeom.verify import Erratum, Proved, check, result, sampled_note
@@ -96,9 +96,9 @@ def eq3_48():
             ]
             C = BezierCurve([[p[0], *[p[0] * x for x in p[1:]]] for p in pts], rational=True)
             k2 = curvature_squared(curve_functions(C, "t"))
-            exact_k2 = _value(k2, "t", fmpq(0))
+            exact_k2 = value_at(k2, "t", fmpq(0))
             check(shrink(exact_k2 - endpoint_curvature_squared(C, 0)) == 0, f"(3.48) at t = 0, degree {n}")
-            check(shrink(_value(k2, "t", fmpq(1)) - endpoint_curvature_squared(C, 1)) == 0, "(3.48) at t = 1")
+            check(shrink(value_at(k2, "t", fmpq(1)) - endpoint_curvature_squared(C, 1)) == 0, "(3.48) at t = 1")
             rows += 1
     return Proved(
         f"kappa(0)^2 and kappa(1)^2 of {rows} random rational Bezier space curves of degrees 2-5 (random weights) from "

@@ -493,3 +493,77 @@ def test_inputs_that_once_aborted_inside_flint(tmp_path, argv, doc):
     )
     assert r.returncode == 2, (r.returncode, r.stderr)
     assert r.stderr.startswith("symgeom: error: ") and r.stderr.count("\n") == 1
+
+
+# -- regressions from an independent probe -------------------------------------------------------------------
+
+B = "--spine=[t, t**2/2 + t/3, t**3/5 - t/7]"
+R = "--radius=1/5 + t/10 + t**2/20"
+PROBE_CASES = [
+    (["blend", "plane-cone", "--spine", "elliptic", "--a", "5", "--b", "3", "--R", "I", "--v0", "7/20"], "--R"),
+    (["blend", "plane-cone", "--spine", "elliptic", "--a", "5", "--b", "3", "--R", "sqrt(-1)", "--v0", "7/20"], "--R"),
+    (["eval", "--input", "curve.json", "--at", "I"], "--at"),
+    (["canal", "curvature", B, R, "--t=3/10", "--theta=asin(2)"], "--theta"),
+    (["canal", "curvature", B, R, "--t=3/10", "--theta=tan(pi/2)"], "--theta"),
+    (["canal", "curvature", "--spine=[(1+t)**999, t, t]", R, "--t=3/10", "--theta=7/10"], "max_construction_degree"),
+    (["isotropic", "dual", "--surface", "[s**500, t, s]"], "max_construction_degree"),
+    (["isotropic", "dual", "--surface", "[s, t, (s**2+t**2)**50]"], "max_construction_degree"),
+    (["isotropic", "dual", "--surface", "[1e300*s, t, s**2]"], "max_construction_bits"),
+    (["march", "--spec", "march-plane-cone.json", "--no-surface", "--radius=1e-300"], "tolerance"),
+    (["march", "--spec", "march-plane-cone.json", "-o", "march-plane-cone.json"], "-o"),
+    (["march", "--spec", "march-plane-cone.json", "--no-surface", "--tolerance=1e-14"], "tolerance must be"),
+    (["oracle", "--input", "expression.json", "--points", "2", "--quantity=point,,d1"], "--quantity"),
+    (["oracle", "--input", "expression.json", "--points", "2", "--quantity=point,point"], "--quantity"),
+    (["analyze", "curvature", "--input", "surface.json", "--levels=1,,4"], "--levels"),
+    (
+        ["codegen", "--target", "numpy", "--input", "expression.json", "--name", "k", "-o", "out", "--tolerance=1e300"],
+        "--tolerance",
+    ),
+]
+
+
+@pytest.mark.parametrize("argv, name", PROBE_CASES, ids=lambda c: " ".join(c) if isinstance(c, list) else "")
+def test_probe_regressions(work, argv, name):
+    assert_refused(argv, work, name)
+
+
+@pytest.mark.parametrize(
+    "change",
+    [
+        {"parameter_interval": ["0", "1" + "0" * 1999]},
+        {"parameter_interval": ["-1e300", "1e300"]},
+        {"parameter_interval": ["0", "1e-300"]},
+    ],
+)
+@pytest.mark.parametrize("verb", [["blend", "--spec"], ["canal", "curvature", "--spec"]])
+def test_blend_specs_too_large_to_check(work, change, verb):
+    spec = json.loads((work / "blend-plane-cone.json").read_text())
+    spec.update(change)
+    (work / "big.json").write_text(json.dumps(spec))
+    assert_refused([*verb, "big.json"], work, "/parameter_interval")
+
+
+def test_a_spine_of_too_high_degree(work):
+    spec = {
+        "surfaces": [
+            {"type": "plane", "normal": ["0", "0", "1"], "offset": "0"},
+            {"type": "plane", "normal": ["1", "0", "0"], "offset": "0"},
+        ],
+        "spine": {"type": "bezier-curve", "points": [["1", "0", "1", "1"]] * 3001},
+    }
+    (work / "big.json").write_text(json.dumps(spec))
+    assert_refused(["blend", "--spec", "big.json"], work, "max_construction_degree")
+
+
+def test_a_pipe_is_not_read(work):
+    import os
+
+    os.mkfifo(work / "pipe.json")
+    assert_refused(["eval", "--input", "pipe.json", "--at", "1/2"], work, "not a regular file")
+
+
+def test_values_beyond_floats_are_exact_and_printed(work):
+    rc, out, err, _s = run_cli(["eval", "--input", "curve.json", "--at", "1e300", "--json"], work)
+    assert rc == 0, err
+    row = json.loads(out)[0]
+    assert row["point"][0] == "1" + "0" * 300 and isinstance(row["decimal"][1], str)

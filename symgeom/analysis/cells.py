@@ -21,6 +21,7 @@ from dataclasses import dataclass
 
 from flint import fmpq
 
+from symgeom.bezier.contour import split_grid
 from symgeom.bezier.form import BernsteinForm
 from symgeom.errors import FieldError, InputError, ResourceLimitError
 
@@ -48,15 +49,7 @@ class IntGrid:
         col = 1 if form.rational else 0
         if form.rational and any(p[0] <= 0 for row in net for p in row):
             raise InputError("the sign of a rational scalar surface is that of its numerator only for weights > 0")
-        den = 1
-        for row in net:
-            for p in row:
-                den = den * int(p[col].q) // math.gcd(den, int(p[col].q))
-        return cls([[int(p[col].p) * (den // int(p[col].q)) for p in row] for row in net])
-
-    @property
-    def shape(self) -> tuple[int, int]:
-        return len(self.c), len(self.c[0])
+        return cls(_integers([[p[col] for p in row] for row in net])[0])
 
     def status(self) -> str:
         """One of pos, neg (strict on the closed cell), pos-open, neg-open (strict on the open cell), zero
@@ -95,10 +88,6 @@ class IntGrid:
             return 0
         return None
 
-    def bounds(self) -> tuple[int, int]:
-        flat = [x for row in self.c for x in row]
-        return min(flat), max(flat)
-
     @staticmethod
     def _split(col: list[int]) -> tuple[list[int], list[int]]:
         n = len(col) - 1
@@ -113,23 +102,11 @@ class IntGrid:
             right[n - r] = level[-1] << (n - r)
         return left, right
 
-    def _normalized(self, c: list[list[int]]) -> IntGrid:
-        g = 0
-        for row in c:
-            g = math.gcd(g, *row)
-            if g == 1:
-                break
-        if g > 1:
-            c = [[x // g for x in row] for row in c]
-        return IntGrid(c)
-
     def split_u(self) -> tuple[IntGrid, IntGrid]:
-        L, R = _raw_split_u(self.c)
-        return self._normalized(L), self._normalized(R)
+        return tuple(IntGrid(*_reduced(h)) for h in split_grid(self.c, 0, IntGrid._split))
 
     def split_v(self) -> tuple[IntGrid, IntGrid]:
-        L, R = _raw_split_v(self.c)
-        return self._normalized(L), self._normalized(R)
+        return tuple(IntGrid(*_reduced(h)) for h in split_grid(self.c, 1, IntGrid._split))
 
 
 class RatioGrid:
@@ -148,34 +125,18 @@ class RatioGrid:
         if form.k != 2 or not form.is_scalar or not form.rational or not form.field.is_rational:
             raise InputError("ratio grids are built from rational scalar Bezier surfaces over Q")
         net = form.control_net()
-        den = 1
-        for row in net:
-            for p in row:
-                for x in p:
-                    den = den * int(x.q) // math.gcd(den, int(x.q))
-        W = [[int(p[0].p) * (den // int(p[0].q)) for p in row] for row in net]
-        X = [[int(p[1].p) * (den // int(p[1].q)) for p in row] for row in net]
+        W, X = _integers([[p[0] for p in row] for row in net], [[p[1] for p in row] for row in net])
         return cls(X, W)
 
-    def _norm(self, num, den) -> RatioGrid:
-        g = 0
-        for row in num + den:
-            g = math.gcd(g, *row)
-            if g == 1:
-                break
-        if g > 1:
-            num = [[x // g for x in row] for row in num]
-            den = [[x // g for x in row] for row in den]
-        return RatioGrid(num, den)
+    def _split(self, direction: int) -> tuple[RatioGrid, RatioGrid]:
+        (n0, n1), (d0, d1) = (split_grid(g, direction, IntGrid._split) for g in (self.num, self.den))
+        return RatioGrid(*_reduced(n0, d0)), RatioGrid(*_reduced(n1, d1))
 
     def split_u(self) -> tuple[RatioGrid, RatioGrid]:
-        a, b = IntGrid(self.num), IntGrid(self.den)
-        (n0, n1), (d0, d1) = _raw_split_u(a.c), _raw_split_u(b.c)
-        return self._norm(n0, d0), self._norm(n1, d1)
+        return self._split(0)
 
     def split_v(self) -> tuple[RatioGrid, RatioGrid]:
-        (n0, n1), (d0, d1) = _raw_split_v(self.num), _raw_split_v(self.den)
-        return self._norm(n0, d0), self._norm(n1, d1)
+        return self._split(1)
 
     def upper(self) -> fmpq | None:
         """max n_ij / w_ij if every weight coefficient is positive, else None."""
@@ -190,25 +151,20 @@ class RatioGrid:
         return best
 
 
-def _raw_split_u(c: list[list[int]]) -> tuple[list[list[int]], list[list[int]]]:
-    m, n = len(c), len(c[0])
-    L = [[0] * n for _ in range(m)]
-    R = [[0] * n for _ in range(m)]
-    for j in range(n):
-        a, b = IntGrid._split([c[i][j] for i in range(m)])
-        for i in range(m):
-            L[i][j] = a[i]
-            R[i][j] = b[i]
-    return L, R
+def _integers(*grids: list[list[fmpq]]) -> list[list[list[int]]]:
+    """The grids of rationals times the least common denominator of all their entries (signs and ratios kept)."""
+    den = math.lcm(*(int(x.q) for g in grids for row in g for x in row))
+    return [[[int(x.p) * (den // int(x.q)) for x in row] for row in g] for g in grids]
 
 
-def _raw_split_v(c: list[list[int]]) -> tuple[list[list[int]], list[list[int]]]:
-    L, R = [], []
-    for row in c:
-        a, b = IntGrid._split(row)
-        L.append(a)
-        R.append(b)
-    return L, R
+def _reduced(*grids: list[list[int]]) -> tuple[list[list[int]], ...]:
+    """The integer grids divided by the gcd of all their entries."""
+    g = 0
+    for row in (row for grid in grids for row in grid):
+        g = math.gcd(g, *row)
+        if g == 1:
+            return grids
+    return tuple([[x // g for x in row] for row in grid] for grid in grids) if g > 1 else grids
 
 
 @dataclass
@@ -226,13 +182,6 @@ class Cell:
     @property
     def area(self) -> fmpq:
         return (self.u1 - self.u0) * (self.v1 - self.v0)
-
-    @property
-    def center(self) -> tuple[fmpq, fmpq]:
-        return (self.u0 + self.u1) / 2, (self.v0 + self.v1) / 2
-
-    def width(self) -> fmpq:
-        return max(self.u1 - self.u0, self.v1 - self.v0)
 
 
 Decide = Callable[[Callable[[str], int | None]], str | None]
@@ -329,38 +278,43 @@ def find_zero(form: BernsteinForm, max_level: int = 12, max_cells: int = 20_000)
     return None
 
 
-def restrict(form: BernsteinForm, cell: tuple[fmpq, fmpq, fmpq, fmpq]) -> BernsteinForm:
-    """The patch of a Bezier surface over a cell [u0, u1] x [v0, v1], reparametrized to the unit square."""
-    u0, u1, v0, v1 = cell
-    out = form
-    if (u0, u1) != (0, 1):
-        out = BernsteinForm.segment(out, 0, u0, u1)
-    if (v0, v1) != (0, 1):
-        out = BernsteinForm.segment(out, 1, v0, v1)
+def _ratios(form: BernsteinForm) -> list[tuple[tuple[int, ...], fmpq]]:
+    """(index, c / w) of every control coefficient of a scalar Bezier object (c for polynomial ones)."""
+    out = []
+
+    def walk(node, idx):
+        if len(idx) == form.k:
+            if form.rational and node[0] <= 0:
+                raise InputError("coefficient bounds of a rational scalar need positive weights")
+            out.append((idx, node[1] / node[0] if form.rational else node[0]))
+            return
+        for i, x in enumerate(node):
+            walk(x, (*idx, i))
+
+    walk(form.control_net(), ())
     return out
 
 
 def coefficient_range(form: BernsteinForm) -> tuple[fmpq, fmpq]:
     """(min, max) of the control coefficients of a scalar Bezier object over Q (rational: of c_j / w_j, weights
-    positive) -- a certified enclosure of its values on the whole cell."""
-    net = form.control_net()
-    flat = []
+    positive) -- a certified enclosure of its values on the whole cell.
 
-    def walk(node, depth):
-        if depth == form.k:
-            flat.append(node)
-            return
-        for x in node:
-            walk(x, depth + 1)
-
-    walk(net, 0)
-    if form.rational:
-        if any(p[0] <= 0 for p in flat):
-            raise InputError("coefficient bounds of a rational scalar need positive weights")
-        vals = [p[1] / p[0] for p in flat]
-    else:
-        vals = [p[0] for p in flat]
+    >>> from symgeom.bezier import BezierCurve
+    >>> coefficient_range(BezierCurve([[1], [-2], ["1/2"]]))
+    (-2, 1/2)
+    """
+    vals = [v for _, v in _ratios(form)]
     return min(vals), max(vals)
+
+
+def split_point(form: BernsteinForm, domain: tuple[fmpq, ...]) -> tuple[fmpq, ...]:
+    """Where Alg. 3.1 and Alg. 6.1 subdivide a piece over ``domain`` = (a_0, b_0, a_1, b_1, ...): at the node
+    i / n of the control coefficient of largest magnitude (the first of equals), kept in the middle half."""
+    idx, _ = max(_ratios(form), key=lambda e: abs(e[1]))
+    out = []
+    for i, n, a, b in zip(idx, form.degrees, domain[::2], domain[1::2]):
+        out.append(a + (b - a) * min(max(fmpq(i, max(n, 1)), fmpq(1, 4)), fmpq(3, 4)))
+    return tuple(out)
 
 
 __all__ = [
@@ -376,5 +330,5 @@ __all__ = [
     "classify_cells",
     "coefficient_range",
     "find_zero",
-    "restrict",
+    "split_point",
 ]

@@ -151,6 +151,18 @@ def unit_vector(v: Sequence[Scalar], bits: int = 64) -> tuple[list[Scalar], bool
         ctx.prec = old
 
 
+def merge_units(units: Sequence[tuple[list[Scalar], bool]], bits: int, cusp: str) -> tuple[list[Scalar], bool]:
+    """One normal from the unit normals of the pieces that meet at a point: theirs if they agree, else the unit
+    vector of their sum (a corner); ``cusp`` is the message when the sum vanishes."""
+    first = units[0][0]
+    if all(all(shrink(a - b) == 0 for a, b in zip(u, first)) for u, _ in units):
+        return units[0]
+    s = [sum((u[i] for u, _ in units), fmpq(0)) for i in range(len(first))]
+    if all(x == 0 for x in s):
+        raise DegenerateConfigurationError(cusp)
+    return unit_vector(s, bits)
+
+
 def round_rational(x: Any, bits: int | None) -> Scalar:
     """x rounded to a multiple of 2^-bits (rationals only; None or field elements: unchanged)."""
     if bits is None or isinstance(x, FieldElement):
@@ -166,4 +178,4 @@ def round_rational(x: Any, bits: int | None) -> Scalar:
     return fmpq(k, 1 << bits)
 
 
-__all__ = ["field_sqrt", "round_rational", "unit_vector"]
+__all__ = ["field_sqrt", "merge_units", "round_rational", "unit_vector"]

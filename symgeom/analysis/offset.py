@@ -30,19 +30,20 @@ is returned is always the exact coefficient bound of the curve that is returned.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 from flint import fmpq
 
 from symgeom.analysis._forms import quotient
-from symgeom.analysis.cells import coefficient_range
-from symgeom.analysis.normals import round_rational, unit_vector
+from symgeom.analysis.cells import coefficient_range, split_point
+from symgeom.analysis.normals import merge_units, round_rational, unit_vector
 from symgeom.bezier import BezierCurve
 from symgeom.bezier.form import BernsteinForm
 from symgeom.bspline import BSplineCurve, KnotVector
 from symgeom.errors import DegenerateConfigurationError, InputError
 from symgeom.exact.field import FieldElement, Scalar, exact, shrink
+from symgeom.exact.vectors import add, norm2, scale
 
 # ----------------------------------------------------------------------------------------------------------
 # input normalization
@@ -115,22 +116,10 @@ def offset_normal(C: BSplineCurve, t: fmpq, bits: int = 64) -> tuple[list[Scalar
     """N_o(t) = B_o x T = (-y', x') / ||C'|| (Definition 3.1), exact or a rational unit vector (see
     :mod:`symgeom.analysis.normals`). At a corner (one-sided tangents of different directions) the normalized
     sum of the one-sided normals is used."""
-    ders = _one_sided_derivatives(C, t)
-    units = []
-    for d in ders:
-        if d[0] == 0 and d[1] == 0:
-            continue
-        u, ex = unit_vector([-d[1], d[0]], bits)
-        units.append((u, ex))
+    units = [unit_vector([-d[1], d[0]], bits) for d in _one_sided_derivatives(C, t) if d[0] != 0 or d[1] != 0]
     if not units:
         raise DegenerateConfigurationError(f"the curve is singular at t = {t} (C' = 0): the offset normal is undefined")
-    first = units[0][0]
-    if all(shrink(u[0] - first[0]) == 0 and shrink(u[1] - first[1]) == 0 for u, _ in units):
-        return first, units[0][1]
-    s = [sum((u[i] for u, _ in units), fmpq(0)) for i in range(2)]
-    if s[0] == 0 and s[1] == 0:
-        raise DegenerateConfigurationError(f"the curve turns back at t = {t} (a cusp): the offset normal is undefined")
-    return unit_vector(s, bits)
+    return merge_units(units, bits, f"the curve turns back at t = {t} (a cusp): the offset normal is undefined")
 
 
 # ----------------------------------------------------------------------------------------------------------
@@ -140,11 +129,10 @@ def offset_normal(C: BSplineCurve, t: fmpq, bits: int = 64) -> tuple[list[Scalar
 
 @dataclass
 class ErrorPiece:
-    """epsilon on one knot span [a, b] as a scalar Bezier curve over [0, 1] (rational: weight W^2 first), and
-    its certified range [lo, hi] from the control coefficients."""
+    """epsilon on one piece, ``domain`` = (a, b) (surfaces: (u0, u1, v0, v1)), as a scalar Bezier object over
+    the unit interval or square (rational: weight W^2 first), and its certified range [lo, hi]."""
 
-    a: fmpq
-    b: fmpq
+    domain: tuple[fmpq, ...]
     epsilon: BernsteinForm
     lo: Scalar
     hi: Scalar
@@ -153,17 +141,61 @@ class ErrorPiece:
     def bound(self) -> Scalar:
         return max(-self.lo, self.hi)
 
-    def worst_parameter(self) -> fmpq:
-        """The node j / (2k) of the coefficient of largest magnitude, in the global parameter."""
-        net = self.epsilon.control_net()
-        n = len(net) - 1
-        vals = [(p[1] / p[0]) if self.epsilon.rational else p[0] for p in net]
-        j = max(range(n + 1), key=lambda i: abs(vals[i]))
-        return self.a + (self.b - self.a) * fmpq(j, n)
+
+class OffsetState:
+    """What curve and surface offsets share: the certified bound, Alg. 3.2's step and the history of steps."""
+
+    def history_json(self) -> list[dict]:
+        """The history without the exact values (JSON-ready)."""
+        return [{k: v for k, v in h.items() if k != "exact"} for h in self.history]
+
+    @property
+    def bound(self) -> Scalar:
+        """The certified bound max |epsilon| <= max_j |c_j / omega_j| over the whole domain."""
+        return max(p.bound for p in self.error_pieces())
+
+    def error_at(self, *params: Any) -> Scalar:
+        """epsilon at a parameter point, exactly."""
+        x = [exact(p) for p in params]
+        Dl, W = self._displacement()
+        psi = norm2(Dl(*x))
+        if W is not None:
+            w = W(*x)
+            psi = psi / (w * w)
+        d = self._d_at(*x)
+        return shrink(psi - d * d)
+
+    def perturbed(self):
+        """One step of Alg. 3.2: s <- s - epsilon / (2 d) at every node (rounded to 2^-bits if ``bits``)."""
+
+        def step(s, *x):
+            e = self.error_at(*x)
+            return round_rational(shrink(s - e / (2 * self._d_at(*x)) if e != 0 else s), self.bits)
+
+        return replace(self, magnitudes=self._map_nodes(step), history=list(self.history), _pieces=None)
+
+    def max_denominator_bits(self) -> int:
+        mags = [s for row in self.magnitudes for s in (row if isinstance(row, list) else [row])]
+        return max((int(fmpq(s).q).bit_length() for s in mags if not isinstance(s, FieldElement)), default=0)
+
+    def record(self, kind: str) -> dict:
+        """Append this state's step to the history (``error_bound`` as an exact string, ``exact`` the value)."""
+        b = self.bound
+        entry = {
+            "exact": b,
+            "step": len(self.history) + 1,
+            "kind": kind,
+            "control_points": self._size(),
+            "error_bound": str(b),
+            "error_bound_decimal": float(b),
+            "denominator_bits": self.max_denominator_bits(),
+        }
+        self.history.append(entry)
+        return entry
 
 
 @dataclass
-class CurveOffset:
+class CurveOffset(OffsetState):
     """An offset approximation of Elber's sec. 3.1: the curve, distance, node values, unit normals (exact or
     rational), the magnitudes s_i, and -- computed on demand -- the error function and its certified bound."""
 
@@ -199,18 +231,17 @@ class CurveOffset:
     def _d_at(self, t: fmpq) -> Scalar:
         return self.distance if self.distance_curve is None else self.distance_curve(t)
 
-    # -- the approximation ---------------------------------------------------------------------------------
+    def _map_nodes(self, f) -> list:
+        return [f(s, t) for t, s in zip(self.nodes, self.magnitudes)]
+
+    def _size(self) -> int:
+        return len(self.curve.points)
+
     @property
     def offset(self) -> BSplineCurve:
         """C^a_d as a B-spline curve (rational with the curve's weights if the curve is rational)."""
         C = self.curve
-        pts = []
-        for p, n, s in zip(C.points, self.normals, self.magnitudes):
-            if C.rational:
-                w = p[0]
-                pts.append([w, shrink(p[1] + w * s * n[0]), shrink(p[2] + w * s * n[1])])
-            else:
-                pts.append([shrink(p[0] + s * n[0]), shrink(p[1] + s * n[1])])
+        pts = [moved(p, s, n, C.rational) for p, n, s in zip(C.points, self.normals, self.magnitudes)]
         return BSplineCurve(C.degree, C.knots, pts, rational=C.rational)
 
     def offset_bezier(self) -> BezierCurve | None:
@@ -221,93 +252,28 @@ class CurveOffset:
     def _displacement(self) -> tuple[BSplineCurve, BSplineCurve | None]:
         C = self.curve
         w = [p[0] for p in C.points] if C.rational else [fmpq(1)] * len(C.points)
-        delta = [[shrink(wi * s * n[0]), shrink(wi * s * n[1])] for wi, s, n in zip(w, self.magnitudes, self.normals)]
-        Dl = BSplineCurve(C.degree, C.knots, delta)
+        delta = [scale(wi * s, n) for wi, s, n in zip(w, self.magnitudes, self.normals)]
         W = BSplineCurve(C.degree, C.knots, [[x] for x in w]) if C.rational else None
-        return Dl, W
+        return BSplineCurve(C.degree, C.knots, delta), W
 
-    # -- the error function --------------------------------------------------------------------------------
     def error_pieces(self) -> list[ErrorPiece]:
         """epsilon = ||delta||^2 - d^2 (3.6) / (3.8) on every knot span, with certified coefficient ranges."""
-        if self._pieces is not None:
-            return self._pieces
-        Dl, W = self._displacement()
-        dpieces = Dl.bezier_pieces()
-        wpieces = [c for _a, _b, c in W.bezier_pieces()] if W is not None else [None] * len(dpieces)
-        if self.distance_curve is not None:
-            bps = [a for a, _b, _c in dpieces] + [dpieces[-1][1]]
-            dist_pieces = [c for _a, _b, c in self.distance_curve.pieces_on(bps)]
-        else:
-            dist_pieces = [None] * len(dpieces)
-        out = []
-        for (a, b, Dp), Wp, dp in zip(dpieces, wpieces, dist_pieces):
-            psi = Dp.dot(Dp)
-            if dp is None:
-                sq = BezierCurve([[self.distance * self.distance]])
+        if self._pieces is None:
+            Dl, W = self._displacement()
+            dpieces = Dl.bezier_pieces()
+            wpieces = [c for _a, _b, c in W.bezier_pieces()] if W is not None else [None] * len(dpieces)
+            if self.distance_curve is not None:
+                bps = [a for a, _b, _c in dpieces] + [dpieces[-1][1]]
+                sqs = [c * c for _a, _b, c in self.distance_curve.pieces_on(bps)]
             else:
-                sq = dp * dp
-            if Wp is not None:
-                W2 = Wp * Wp
-                num = psi - sq * W2
-                eps = quotient(num, W2)
-            else:
-                eps = psi - sq
-            lo, hi = coefficient_range(eps)
-            out.append(ErrorPiece(a, b, eps, lo, hi))
-        self._pieces = out
-        return out
+                sqs = [BezierCurve([[self.distance * self.distance]])] * len(dpieces)
+            self._pieces = [error_piece((a, b), Dp, Wp, sq) for (a, b, Dp), Wp, sq in zip(dpieces, wpieces, sqs)]
+        return self._pieces
 
-    def history_json(self) -> list[dict]:
-        """The history without the exact values (JSON-ready)."""
-        return [{k: v for k, v in h.items() if k != "exact"} for h in self.history]
-
-    @property
-    def bound(self) -> Scalar:
-        """The certified bound max |epsilon| <= max_j |c_j / omega_j| over the whole domain."""
-        return max(p.bound for p in self.error_pieces())
-
-    def error_at(self, t: Any) -> Scalar:
-        """epsilon(t) exactly."""
-        Dl, W = self._displacement()
-        v = Dl(exact(t))
-        psi = v[0] * v[0] + v[1] * v[1]
-        if W is not None:
-            w = W(exact(t))
-            psi = psi / (w * w)
-        d = self._d_at(exact(t))
-        return shrink(psi - d * d)
-
-    # -- Alg. 3.2 ------------------------------------------------------------------------------------------
-    def perturbed(self) -> CurveOffset:
-        """One step of Alg. 3.2: s_i <- s_i - epsilon(xi_i) / (2 d(xi_i)) (rounded to 2^-bits if ``bits``)."""
-        new = []
-        for t, s in zip(self.nodes, self.magnitudes):
-            e = self.error_at(t)
-            s2 = s - e / (2 * self._d_at(t)) if e != 0 else s
-            new.append(round_rational(shrink(s2), self.bits))
-        return CurveOffset(
-            self.curve,
-            self.distance,
-            self.distance_curve,
-            self.nodes,
-            self.normals,
-            self.exact_normals,
-            new,
-            self.bits,
-            list(self.history),
-        )
-
-    # -- Alg. 3.1 ------------------------------------------------------------------------------------------
     def refined(self, tolerance: Scalar) -> CurveOffset:
         """Alg. 3.1, one step: a knot in every span whose bound exceeds ``tolerance`` (at its worst node, kept
         in the middle half of the span), then the translation offset of the refined curve."""
-        new_knots = []
-        for p in self.error_pieces():
-            if p.bound > tolerance:
-                t = p.worst_parameter()
-                lo = p.a + (p.b - p.a) / 4
-                hi = p.b - (p.b - p.a) / 4
-                new_knots.append(min(max(t, lo), hi))
+        new_knots = [split_point(p.epsilon, p.domain)[0] for p in self.error_pieces() if p.bound > tolerance]
         if not new_knots:
             return self
         C2 = self.curve.refine(sorted(new_knots))
@@ -316,29 +282,21 @@ class CurveOffset:
         out.history = list(self.history)
         return out
 
-    # -- reporting -----------------------------------------------------------------------------------------
-    def max_denominator_bits(self) -> int:
-        best = 0
-        for s in self.magnitudes:
-            if isinstance(s, FieldElement):
-                continue
-            best = max(best, int(fmpq(s).q).bit_length())
-        return best
 
-    def record(self, kind: str) -> dict:
-        """Append this state's step to the history (``error_bound`` as an exact string, ``exact`` the value)."""
-        b = self.bound
-        entry = {
-            "exact": b,
-            "step": len(self.history) + 1,
-            "kind": kind,
-            "control_points": len(self.curve.points),
-            "error_bound": str(b),
-            "error_bound_decimal": float(b),
-            "denominator_bits": self.max_denominator_bits(),
-        }
-        self.history.append(entry)
-        return entry
+def moved(p: list, s: Scalar, n: list, rational: bool) -> list:
+    """The control point p moved by s along the unit normal n (a weight point (w, w x): by w s n)."""
+    return [p[0], *add(p[1:], scale(p[0] * s, n))] if rational else add(p, scale(s, n))
+
+
+def error_piece(domain: tuple, Dp: BernsteinForm, Wp: BernsteinForm | None, sq: BernsteinForm) -> ErrorPiece:
+    """epsilon = (||Dp||^2 - sq Wp^2) / Wp^2 (or ||Dp||^2 - sq) on one piece, with its coefficient range."""
+    psi = Dp.dot(Dp)
+    if Wp is None:
+        eps = psi - sq
+    else:
+        W2 = Wp * Wp
+        eps = quotient(psi - sq * W2, W2)
+    return ErrorPiece(domain, eps, *coefficient_range(eps))
 
 
 # ----------------------------------------------------------------------------------------------------------
@@ -346,7 +304,7 @@ class CurveOffset:
 # ----------------------------------------------------------------------------------------------------------
 
 
-def perturb(state: CurveOffset, tolerance: Any, max_steps: int = 50, min_improvement: Any = 0) -> CurveOffset:
+def perturb(state: OffsetState, tolerance: Any, max_steps: int = 50, min_improvement: Any = 0) -> OffsetState:
     """Alg. 3.2 (with Q^a_{i+1} <- Q^a_i perturbed, erratum of the printed C_{i+1} <- C_i): perturb while the
     bound exceeds the tolerance and improves (by more than the fraction ``min_improvement``, 0: any
     improvement, the thesis's test); returns the best state (its history lists every step)."""
@@ -374,7 +332,7 @@ def perturb(state: CurveOffset, tolerance: Any, max_steps: int = 50, min_improve
     return best
 
 
-def refine(state: CurveOffset, tolerance: Any, max_steps: int = 30) -> CurveOffset:
+def refine(state: OffsetState, tolerance: Any, max_steps: int = 30) -> OffsetState:
     """Alg. 3.1: refine at the largest errors until the bound meets the tolerance."""
     tol = exact(tolerance)
     if not state.history:
@@ -404,13 +362,24 @@ def offset_curve(
     then one refinement step of Alg. 3.1, and again -- the schedule of Tables 3.2 and 3.3). ``distance`` is a
     nonzero exact number or a scalar curve d(t) (sec. 3.3). Perturbation counts as stalled when a step improves
     the bound by less than the fraction ``min_improvement``. The result's ``bound`` may exceed the tolerance
-    only if ``max_steps`` ran out; :func:`offset_curve` then returns the best approximation found."""
+    only if ``max_steps`` ran out; :func:`offset_curve` then returns the best approximation found.
+
+    >>> from symgeom.analysis.fixtures import circle_quadrant
+    >>> res = offset_curve(circle_quadrant(), "1/10", "1/1000")
+    >>> res.bound <= fmpq(1, 1000), res.history[0]["error_bound"], all(res.exact_normals)
+    (True, '...', True)
+    """
+    return run_offset(CurveOffset.translate, curve, distance, tolerance, method, bits, max_steps, min_improvement)
+
+
+def run_offset(translate, obj, distance, tolerance, method, bits, max_steps, min_improvement):
+    """The schedule of :func:`offset_curve` for the translation offset ``translate(obj, distance, bits)``."""
     tol = exact(tolerance)
     if not tol > 0:
         raise InputError("the tolerance must be positive")
     if method not in ("refine", "perturb", "perturb+refine"):
         raise InputError("method must be 'refine', 'perturb' or 'perturb+refine'")
-    state = CurveOffset.translate(curve, distance, bits)
+    state = translate(obj, distance, bits)
     state.record("translate")
     if method == "refine":
         return refine(state, tol, max_steps)

@@ -23,9 +23,9 @@ from typing import Any
 
 from flint import fmpq
 
-from symgeom.analysis._forms import quotient
-from symgeom.analysis.cells import classify_cells, coefficient_range
-from symgeom.analysis.normals import round_rational, unit_vector
+from symgeom.analysis.cells import classify_cells, split_point
+from symgeom.analysis.normals import merge_units, unit_vector
+from symgeom.analysis.offset import ErrorPiece, OffsetState, error_piece, moved, run_offset
 from symgeom.analysis.properties import SurfaceAnalysis
 from symgeom.analysis.regions import assemble_regions, to_domain
 from symgeom.bezier import BezierSurface
@@ -33,7 +33,8 @@ from symgeom.bezier.form import BernsteinForm
 from symgeom.bspline import BSplineSurface, KnotVector
 from symgeom.errors import DegenerateConfigurationError, InputError
 from symgeom.exact.coerce import to_rational
-from symgeom.exact.field import FieldElement, Scalar, exact, shrink
+from symgeom.exact.field import Scalar, exact
+from symgeom.exact.vectors import dot, scale
 
 
 def as_bspline_surface(surface: Any) -> BSplineSurface:
@@ -52,46 +53,17 @@ def surface_normal(S: BSplineSurface, u: fmpq, v: fmpq, bits: int = 64) -> tuple
     for (u0, u1, v0, v1), P in S.bezier_patches():
         if u0 <= u <= u1 and v0 <= v <= v1:
             n = SurfaceAnalysis(P).normal((u - u0) / (u1 - u0), (v - v0) / (v1 - v0))
-            if all(x == 0 for x in n):
-                continue
-            units.append(unit_vector(list(n), bits))
+            if any(x != 0 for x in n):
+                units.append(unit_vector(list(n), bits))
     if not units:
         raise DegenerateConfigurationError(
             f"the surface is singular at (u, v) = ({u}, {v}) (F_u x F_v = 0): the offset normal is undefined"
         )
-    first = units[0][0]
-    if all(all(shrink(a - b) == 0 for a, b in zip(un, first)) for un, _ in units):
-        return units[0]
-    s = [sum((un[i] for un, _ in units), fmpq(0)) for i in range(3)]
-    return unit_vector(s, bits)
+    return merge_units(units, bits, f"the normals at (u, v) = ({u}, {v}) cancel: the offset normal is undefined")
 
 
 @dataclass
-class SurfacePieceError:
-    domain: tuple[fmpq, fmpq, fmpq, fmpq]
-    epsilon: BernsteinForm
-    lo: Scalar
-    hi: Scalar
-
-    @property
-    def bound(self) -> Scalar:
-        return max(-self.lo, self.hi)
-
-    def worst_parameter(self) -> tuple[fmpq, fmpq]:
-        net = self.epsilon.control_net()
-        m, n = len(net) - 1, len(net[0]) - 1
-        best, bi, bj = None, 0, 0
-        for i, row in enumerate(net):
-            for j, p in enumerate(row):
-                val = abs(p[1] / p[0]) if self.epsilon.rational else abs(p[0])
-                if best is None or val > best:
-                    best, bi, bj = val, i, j
-        u0, u1, v0, v1 = self.domain
-        return u0 + (u1 - u0) * fmpq(bi, max(m, 1)), v0 + (v1 - v0) * fmpq(bj, max(n, 1))
-
-
-@dataclass
-class SurfaceOffset:
+class SurfaceOffset(OffsetState):
     """The offset approximation of a surface: nodes, unit normals, magnitudes s_ij, and its certified bound."""
 
     surface: BSplineSurface
@@ -104,7 +76,7 @@ class SurfaceOffset:
     magnitudes: list[list[Scalar]]
     bits: int | None = 64
     history: list[dict] = field(default_factory=list)
-    _pieces: list[SurfacePieceError] | None = None
+    _pieces: list[ErrorPiece] | None = None
 
     @classmethod
     def translate(cls, surface: Any, distance: Any, bits: int | None = 64) -> SurfaceOffset:
@@ -127,125 +99,54 @@ class SurfaceOffset:
                 raise InputError("the offset distance must be nonzero")
         nu, nv = S.knots_u.greville(), S.knots_v.greville()
         nb = 64 if bits is None else bits
-        normals, flags, mags = [], [], []
-        for u in nu:
-            rn, rf, rm = [], [], []
-            for v in nv:
-                n, ex = surface_normal(S, u, v, nb)
-                rn.append(n)
-                rf.append(ex)
-                rm.append(d if D is None else D(u, v))
-            normals.append(rn)
-            flags.append(rf)
-            mags.append(rm)
-        return cls(S, d, D, nu, nv, normals, flags, mags, bits)
+        normals = [[surface_normal(S, u, v, nb) for v in nv] for u in nu]
+        flags = [[e for _, e in r] for r in normals]
+        mags = [[d if D is None else D(u, v) for v in nv] for u in nu]
+        return cls(S, d, D, nu, nv, [[n for n, _ in r] for r in normals], flags, mags, bits)
 
     def _d_at(self, u, v) -> Scalar:
         return self.distance if self.distance_surface is None else self.distance_surface(u, v)
 
+    def _map_nodes(self, f) -> list:
+        return [[f(s, u, v) for v, s in zip(self.nodes_v, row)] for u, row in zip(self.nodes_u, self.magnitudes)]
+
+    def _size(self) -> list[int]:
+        return [len(self.surface.points), len(self.surface.points[0])]
+
     @property
     def offset(self) -> BSplineSurface:
         S = self.surface
-        rows = []
-        for prow, nrow, srow in zip(S.points, self.normals, self.magnitudes):
-            row = []
-            for p, n, s in zip(prow, nrow, srow):
-                if S.rational:
-                    w = p[0]
-                    row.append([w] + [shrink(p[k + 1] + w * s * n[k]) for k in range(3)])
-                else:
-                    row.append([shrink(p[k] + s * n[k]) for k in range(3)])
-            rows.append(row)
+        grid = zip(S.points, self.normals, self.magnitudes)
+        rows = [[moved(p, s, n, S.rational) for p, n, s in zip(*r)] for r in grid]
         return BSplineSurface(S.degree, (S.knots_u, S.knots_v), rows, S.rational)
 
     def _displacement(self) -> tuple[BSplineSurface, BSplineSurface | None]:
         S = self.surface
-        rows, wrows = [], []
-        for prow, nrow, srow in zip(S.points, self.normals, self.magnitudes):
-            row, wrow = [], []
-            for p, n, s in zip(prow, nrow, srow):
-                w = p[0] if S.rational else fmpq(1)
-                row.append([shrink(w * s * x) for x in n])
-                wrow.append([w])
-            rows.append(row)
-            wrows.append(wrow)
+        w = [[p[0] if S.rational else fmpq(1) for p in row] for row in S.points]
+        rows = [[scale(x * s, n) for x, s, n in zip(*r)] for r in zip(w, self.magnitudes, self.normals)]
         Dl = BSplineSurface(S.degree, (S.knots_u, S.knots_v), rows)
-        W = BSplineSurface(S.degree, (S.knots_u, S.knots_v), wrows) if S.rational else None
+        W = BSplineSurface(S.degree, (S.knots_u, S.knots_v), [[[x] for x in r] for r in w]) if S.rational else None
         return Dl, W
 
-    def history_json(self) -> list[dict]:
-        """The history without the exact values (JSON-ready)."""
-        return [{k: v for k, v in h.items() if k != "exact"} for h in self.history]
-
-    def error_pieces(self) -> list[SurfacePieceError]:
-        if self._pieces is not None:
-            return self._pieces
-        Dl, W = self._displacement()
-        dp = Dl.bezier_patches()
-        wp = W.bezier_patches() if W is not None else [None] * len(dp)
-        out = []
-        for (dom, Dq), wq in zip(dp, wp):
-            psi = Dq.dot(Dq)
+    def error_pieces(self) -> list[ErrorPiece]:
+        if self._pieces is None:
+            Dl, W = self._displacement()
+            dp = Dl.bezier_patches()
+            wp = [q for _d, q in W.bezier_patches()] if W is not None else [None] * len(dp)
             if self.distance_surface is not None:
-                u0, u1, v0, v1 = dom
-                dd = self.distance_surface.patch(u0, u1, v0, v1)
-                sq = dd * dd
+                sqs = [self.distance_surface.patch(*dom) ** 2 for dom, _ in dp]
             else:
-                sq = BezierSurface([[[self.distance * self.distance]]])
-            if wq is not None:
-                W2 = wq[1] * wq[1]
-                eps = quotient(psi - sq * W2, W2)
-            else:
-                eps = psi - sq
-            lo, hi = coefficient_range(eps)
-            out.append(SurfacePieceError(dom, eps, lo, hi))
-        self._pieces = out
-        return out
-
-    @property
-    def bound(self) -> Scalar:
-        return max(p.bound for p in self.error_pieces())
-
-    def error_at(self, u: Any, v: Any) -> Scalar:
-        Dl, W = self._displacement()
-        uu, vv = exact(u), exact(v)
-        x = Dl(uu, vv)
-        psi = sum(c * c for c in x)
-        if W is not None:
-            w = W(uu, vv)
-            psi = psi / (w * w)
-        d = self._d_at(uu, vv)
-        return shrink(psi - d * d)
-
-    def perturbed(self) -> SurfaceOffset:
-        new = []
-        for u, srow in zip(self.nodes_u, self.magnitudes):
-            row = []
-            for v, s in zip(self.nodes_v, srow):
-                e = self.error_at(u, v)
-                row.append(round_rational(shrink(s - e / (2 * self._d_at(u, v))) if e != 0 else s, self.bits))
-            new.append(row)
-        return SurfaceOffset(
-            self.surface,
-            self.distance,
-            self.distance_surface,
-            self.nodes_u,
-            self.nodes_v,
-            self.normals,
-            self.exact_normals,
-            new,
-            self.bits,
-            list(self.history),
-        )
+                sqs = [BezierSurface([[[self.distance * self.distance]]])] * len(dp)
+            self._pieces = [error_piece(dom, Dq, wq, sq) for (dom, Dq), wq, sq in zip(dp, wp, sqs)]
+        return self._pieces
 
     def refined(self, tolerance: Scalar) -> SurfaceOffset:
         us, vs = set(), set()
         for p in self.error_pieces():
             if p.bound > tolerance:
-                u, v = p.worst_parameter()
-                u0, u1, v0, v1 = p.domain
-                us.add(min(max(u, u0 + (u1 - u0) / 4), u1 - (u1 - u0) / 4))
-                vs.add(min(max(v, v0 + (v1 - v0) / 4), v1 - (v1 - v0) / 4))
+                u, v = split_point(p.epsilon, p.domain)
+                us.add(u)
+                vs.add(v)
         S = self.surface
         for u in sorted(us):
             S = S.insert_knot(0, u)
@@ -255,25 +156,6 @@ class SurfaceOffset:
         out = SurfaceOffset.translate(S, dist, self.bits)
         out.history = list(self.history)
         return out
-
-    def record(self, kind: str) -> dict:
-        b = self.bound
-        bits = 0
-        for row in self.magnitudes:
-            for s in row:
-                if not isinstance(s, FieldElement):
-                    bits = max(bits, int(fmpq(s).q).bit_length())
-        entry = {
-            "exact": b,
-            "step": len(self.history) + 1,
-            "kind": kind,
-            "control_points": [len(self.surface.points), len(self.surface.points[0])],
-            "error_bound": str(b),
-            "error_bound_decimal": float(b),
-            "denominator_bits": bits,
-        }
-        self.history.append(entry)
-        return entry
 
 
 def offset_surface(
@@ -288,44 +170,13 @@ def offset_surface(
     """An offset approximation of a Bezier or B-spline surface with certified bound max |epsilon| <= tolerance
     (see :func:`symgeom.analysis.offset.offset_curve` for ``method``, ``bits``, ``max_steps`` and
     ``min_improvement``)."""
-    rate = 1 - exact(min_improvement)
-    tol = exact(tolerance)
-    if not tol > 0:
-        raise InputError("the tolerance must be positive")
-    if method not in ("refine", "perturb", "perturb+refine"):
-        raise InputError("method must be 'refine', 'perturb' or 'perturb+refine'")
-    state = SurfaceOffset.translate(surface, distance, bits)
-    state.record("translate")
-    steps = 0
-    while state.bound > tol and steps < max_steps:
-        if method in ("perturb", "perturb+refine"):
-            nxt = state.perturbed()
-            nxt.record("perturb")
-            steps += 1
-            if nxt.bound < state.bound:
-                stalled = nxt.bound > rate * state.bound
-                state = nxt
-                if not stalled or method == "perturb":
-                    continue
-            else:
-                nxt.history[-1]["kind"] = "perturb (no improvement: discarded)"
-                state.history = nxt.history
-                if method == "perturb":
-                    break
-            if state.bound <= tol:
-                break
-        state = state.refined(tol)
-        state.record("refine")
-        steps += 1
-    return state
+    return run_offset(SurfaceOffset.translate, surface, distance, tolerance, method, bits, max_steps, min_improvement)
 
 
 def normal_flip(surface: BernsteinForm, offset: BernsteinForm) -> BernsteinForm:
     """nu^ = <n^_S, n^_O> (3.9) for Bezier patches S and O over one parameter square: a scalar surface whose
     sign is that of nu = <n, n_O> (positive weights)."""
-    a, b = SurfaceAnalysis(surface), SurfaceAnalysis(offset)
-    Na, Nb = a.normal_numerator, b.normal_numerator
-    return Na[0] * Nb[0] + Na[1] * Nb[1] + Na[2] * Nb[2]
+    return dot(SurfaceAnalysis(surface).normal_numerator, SurfaceAnalysis(offset).normal_numerator)
 
 
 @dataclass
@@ -341,9 +192,6 @@ class FlipRegions:
         for r in self.regions:
             out[r.label] = out.get(r.label, 0) + 1
         return out
-
-    def flipped_area(self) -> fmpq:
-        return sum((c.area for c in self.cells if c.label == "flipped"), fmpq(0))
 
 
 def self_intersection_regions(surface: Any, offset: Any, tolerance: Any = "1/32") -> FlipRegions:

@@ -6,6 +6,10 @@ an orientation first: :func:`outward_orientation` compares the normal at the pat
 from a reference point inside the solid -- the z-axis for the surfaces of revolution (rim, body, lid, bottom)
 and the centre of the tube's cross-section, the midpoint of S(u, 0) and S(u, 1), for handle and spout, whose
 v-isocurves are half cross-sections. The sign is decided exactly.
+
+>>> P = teapot_patches()
+>>> len(P), P[0](0, 0), group_of(13), outward_orientation(13, P[13])
+(32, (7/5, 0, 12/5), 'handle', -1)
 """
 
 from __future__ import annotations
@@ -16,6 +20,7 @@ from symgeom.analysis.properties import SurfaceAnalysis
 from symgeom.analysis.teapot_data import GROUPS, NEWELL_PATCHES
 from symgeom.bezier import BezierSurface
 from symgeom.errors import DegenerateConfigurationError, InputError
+from symgeom.exact.vectors import add, dot, scale, sign, sub
 
 
 def teapot_patches() -> list[BezierSurface]:
@@ -32,11 +37,9 @@ def group_of(index: int) -> str:
 
 def _reference(group: str, patch: BezierSurface, u: fmpq, v: fmpq, p) -> list:
     if group in ("handle", "spout"):  # v-isocurves are half cross-sections of a tube
-        a, b = patch(u, 0), patch(u, 1)
-        return [(x + y) / 2 for x, y in zip(a, b)]
+        return scale(fmpq(1, 2), add(patch(u, 0), patch(u, 1)))
     if group == "rim":  # u-isocurves are the profile of the lip, a half tube
-        a, b = patch(0, v), patch(1, v)
-        return [(x + y) / 2 for x, y in zip(a, b)]
+        return scale(fmpq(1, 2), add(patch(0, v), patch(1, v)))
     return [fmpq(0), fmpq(0), p[2]]  # surfaces of revolution: the axis at the same height
 
 
@@ -46,12 +49,10 @@ def outward_orientation(index: int, patch: BezierSurface) -> int:
     g = group_of(index)
     A = SurfaceAnalysis(patch)
     for u, v in ((fmpq(1, 2), fmpq(1, 2)), (fmpq(1, 3), fmpq(1, 2)), (fmpq(2, 3), fmpq(1, 3))):
-        n = A.normal(u, v)
         p = patch(u, v)
-        ref = _reference(g, patch, u, v, p)
-        s = sum((x - r) * m for x, r, m in zip(p, ref, n))
-        if s != 0:
-            return 1 if s > 0 else -1
+        s = sign(dot(sub(p, _reference(g, patch, u, v, p)), A.normal(u, v)))
+        if s:
+            return s
     raise DegenerateConfigurationError(f"teapot patch {index}: the normal is tangent to the radius at every probe")
 
 

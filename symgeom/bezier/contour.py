@@ -28,6 +28,7 @@ from symgeom.errors import FieldError, InputError
 from symgeom.exact.bernstein import bernstein_to_power
 from symgeom.exact.coerce import to_rational
 from symgeom.exact.realroots import isolate_roots, split_half
+from symgeom.exact.vectors import sign
 
 
 @dataclass
@@ -72,51 +73,23 @@ def _grid_of(surface, level: fmpq) -> list[list[fmpq]]:
     return [[p[0] - level for p in row] for row in net]
 
 
-def _split_u(g):
-    m = len(g) - 1
-    n = len(g[0]) - 1
-    left = [[None] * (n + 1) for _ in range(m + 1)]
-    right = [[None] * (n + 1) for _ in range(m + 1)]
-    for j in range(n + 1):
-        lc, rc = split_half([g[i][j] for i in range(m + 1)])
-        for i in range(m + 1):
-            left[i][j] = lc[i]
-            right[i][j] = rc[i]
-    return left, right
-
-
-def _split_v(g):
-    lefts, rights = [], []
-    for row in g:
-        lc, rc = split_half(row)
-        lefts.append(lc)
-        rights.append(rc)
-    return lefts, rights
+def split_grid(g: list[list[Any]], direction: int, split=split_half) -> tuple[list[list[Any]], list[list[Any]]]:
+    """The two halves of the coefficient grid g[i][j] of a patch split at the middle of u (0) or v (1)."""
+    if direction == 1:
+        halves = [split(row) for row in g]
+        return [h[0] for h in halves], [h[1] for h in halves]
+    cols = [split(list(col)) for col in zip(*g)]
+    return [list(r) for r in zip(*(c[0] for c in cols))], [list(r) for r in zip(*(c[1] for c in cols))]
 
 
 def _strict_sign(vals) -> int:
     s = None
     for x in vals:
-        if x > 0:
-            t = 1
-        elif x < 0:
-            t = -1
-        else:
+        t = sign(x)
+        if t == 0 or t != (s or t):
             return 0
-        if s is None:
-            s = t
-        elif s != t:
-            return 0
+        s = t
     return s or 0
-
-
-def _monotone(g) -> bool:
-    m, n = len(g) - 1, len(g[0]) - 1
-    if m >= 1 and _strict_sign(g[i + 1][j] - g[i][j] for i in range(m) for j in range(n + 1)):
-        return True
-    if n >= 1 and _strict_sign(g[i][j + 1] - g[i][j] for i in range(m + 1) for j in range(n)):
-        return True
-    return False
 
 
 def _edge_roots(coeffs: list[fmpq]) -> list | None:
@@ -235,12 +208,12 @@ def contour(
             continue
         if u1 - u0 >= v1 - v0:
             um = (u0 + u1) / 2
-            a, b = _split_u(g)
+            a, b = split_grid(g, 0)
             stack.append(((um, u1, v0, v1), b))
             stack.append(((u0, um, v0, v1), a))
         else:
             vm = (v0 + v1) / 2
-            a, b = _split_v(g)
+            a, b = split_grid(g, 1)
             stack.append(((u0, u1, vm, v1), b))
             stack.append(((u0, u1, v0, vm), a))
     if interior_points:
@@ -388,4 +361,4 @@ def _chain(patches: list[ContourPatch]) -> list[np.ndarray]:
     return lines
 
 
-__all__ = ["Contour", "ContourPatch", "contour"]
+__all__ = ["Contour", "ContourPatch", "contour", "split_grid"]

@@ -35,7 +35,7 @@ from symgeom.bezier.convert import curve_from_functions, surface_from_functions
 from symgeom.canal.patch import BlendPatch, parameter_interval
 from symgeom.errors import DegenerateConfigurationError, FieldError, InputError
 from symgeom.exact.field import FieldElement, exact, shrink, sqrt_of
-from symgeom.exact.vectors import cross, dot, sign, sub
+from symgeom.exact.vectors import cross, dot3, sign, sub
 from symgeom.laguerre.dandelin import focal_spheres, foci
 from symgeom.laguerre.minkowski import OrientedSphere, minkowski_norm_squared
 from symgeom.laguerre.surfaces import Cone, OrientedPlane
@@ -242,13 +242,13 @@ def canonical_frame(plane: OrientedPlane, cone: Cone, R: Any) -> dict:
             "(reverse the orientation of the plane or the cone, Dahl 2014, Rem. 2.7)"
         )
     Fpos = fs.minus
-    v0 = shrink(dot(n, Fpos.center) - hR)
+    v0 = shrink(dot3(n, Fpos.center) - hR)
     fo = foci(PR, fs)
     if fs.conic in ("ellipse", "hyperbola"):
         Fneg = fs.plus
         fpos, fneg = list(fo["minus"]), list(fo["plus"])
         diff = sub(fpos, fneg)
-        c2 = shrink(dot(diff, diff) / 4)
+        c2 = shrink(dot3(diff, diff) / 4)
         if c2 == 0:
             raise InputError(coaxial_message(cone))
         a2 = shrink(minkowski_norm_squared(Fpos - Fneg) / 4)
@@ -262,14 +262,14 @@ def canonical_frame(plane: OrientedPlane, cone: Cone, R: Any) -> dict:
             raise DegenerateConfigurationError("a plane parallel to the generators of a cylinder cuts it in lines")
         f = list(fo["minus"])
         A = list(CR.apex())
-        hA = shrink(dot(n, A) - hR)
+        hA = shrink(dot3(n, A) - hR)
         if hA != shrink(2 * v0):
             raise DegenerateConfigurationError("internal: the apex height is not twice the focal height")
         Ap = [shrink(x - hA * y) for x, y in zip(A, n)]
         diff = sub(f, Ap)
         if all(x == 0 for x in diff):  # pragma: no cover - a parabolic section has its focus off the apex's foot
             raise DegenerateConfigurationError("the focus of the parabolic section lies below the cone's apex")
-        dist = _sqrt(dot(diff, diff))
+        dist = _sqrt(dot3(diff, diff))
         a = shrink(v0 * v0 / dist)
         b, c = None, None
         e1 = [shrink(x / dist) for x in diff]
@@ -294,8 +294,8 @@ def plane_cone_blend_general(
     M, O = fr["rotation"], fr["origin"]
     Mt = [[M[j][i] for j in range(3)] for i in range(3)]
     # the data in canonical coordinates must be the canonical plane and a member of the canonical family
-    plane_c = plane.transform(M, [-dot(M[i], O) for i in range(3)])
-    cone_c = cone.transform(M, [-dot(M[i], O) for i in range(3)])
+    plane_c = plane.transform(M, [-dot3(M[i], O) for i in range(3)])
+    cone_c = cone.transform(M, [-dot3(M[i], O) for i in range(3)])
     Rv = fr["R"]
     if list(plane_c.normal) != [0, 0, 1] or plane_c.h != shrink(-Rv):
         raise DegenerateConfigurationError("internal: the plane is not canonical after the rigid motion")

@@ -21,7 +21,114 @@ from symgeom.errors import InputError
 from symgeom.exact.field import exact, shrink
 
 
-class BSplineCurve:
+def exact_point(p: Any) -> list:
+    """A control point as a list of exact coordinates (a bare scalar: a 1-D point)."""
+    return [exact(c) for c in p] if isinstance(p, (list, tuple, np.ndarray)) else [exact(p)]
+
+
+class SplineAlgebra:
+    """What B-spline curves and surfaces share: exact evaluation, operators on the control points and the
+    rational algebra on the homogeneous coordinates (module docstring)."""
+
+    __slots__ = ()
+
+    @property
+    def dimension(self) -> int:
+        return self.ncoords - 1 if self.rational else self.ncoords
+
+    @property
+    def is_scalar(self) -> bool:
+        return self.dimension == 1
+
+    def __call__(self, *params: Any):
+        if any(isinstance(x, np.ndarray) for x in params):
+            return self.evaluate(*params)
+        h = self.homogeneous(*params)
+        if self.rational:
+            if h[0] == 0:
+                raise InputError(f"the weight vanishes at {', '.join(str(x) for x in params)}")
+            h = [shrink(x / h[0]) for x in h[1:]]
+        return h[0] if self.dimension == 1 else tuple(h)
+
+    def components(self) -> list:
+        """The homogeneous coordinates as scalar polynomial splines (weight first if rational)."""
+        return [self._map_points(lambda p, c=c: [p[c]], False) for c in range(self.ncoords)]
+
+    def component(self, i: int):
+        """The i-th Cartesian coordinate (a rational scalar spline keeps the weight)."""
+        return self._map_points(lambda p: [p[0], p[1 + i]] if self.rational else [p[i]])
+
+    def to_rational(self):
+        return self if self.rational else self._map_points(lambda p: [fmpq(1), *p], True)
+
+    def scale(self, c: Any):
+        v = exact(c, what="factor")
+        return self._map_points(lambda p: [p[0]] + [x * v for x in p[1:]] if self.rational else [x * v for x in p])
+
+    def add_constant(self, values: Sequence[Any]):
+        """Add a constant (Elber (2.10)): partition of unity, so every control point moves by it."""
+        vals = [exact(v, what="constant") for v in values]
+        if len(vals) != self.dimension:
+            raise InputError("constant has the wrong length")
+        if self.rational:
+            return self._map_points(lambda p: [p[0]] + [x + c * p[0] for x, c in zip(p[1:], vals)])
+        return self._map_points(lambda p: [x + c for x, c in zip(p, vals)])
+
+    def _rational_derivative(self, *direction: int):
+        """(X'W - XW') / W**2 on spline products (the quotient rule)."""
+        W, *X = self.components()
+        dW = W.derivative(*direction)
+        nums = [x.derivative(*direction).multiply(W).add(x.multiply(dW), -1) for x in X]
+        return type(self).from_components([W.multiply(W), *nums], rational=True)
+
+    def _rational_add(self, other, sign: int):
+        """(Wa Wb, Xa Wb + Xb Wa) (Elber (2.11)), or (W, Xa + Xb) when the weights agree."""
+        ca, cb = self.to_rational().components(), other.to_rational().components()
+        Wa, Wb = ca[0], cb[0]
+        if Wa.equals(Wb):
+            return type(self).from_components([Wa] + [x.add(y, sign) for x, y in zip(ca[1:], cb[1:])], rational=True)
+        nums = [x.multiply(Wb).add(y.multiply(Wa), sign) for x, y in zip(ca[1:], cb[1:])]
+        return type(self).from_components([Wa.multiply(Wb), *nums], rational=True)
+
+    def _rational_multiply(self, other):
+        """(W1 W2, X1 X2) for a rational scalar times a rational spline."""
+        A, B = self.to_rational(), other.to_rational()
+        if not A.is_scalar:
+            A, B = B, A
+        ca, cb = A.components(), B.components()
+        return type(self).from_components([ca[0].multiply(cb[0])] + [ca[1].multiply(y) for y in cb[1:]], rational=True)
+
+    def equals(self, other) -> bool:
+        """Equality as functions on the common domain (piece by piece)."""
+        if not isinstance(other, type(self)) or self.domain != other.domain or self.dimension != other.dimension:
+            return False
+        return all(p[-1].equals(q[-1]) for p, q in zip(*self._common(other)))
+
+    def __add__(self, other: Any):
+        if isinstance(other, type(self)):
+            return self.add(other, 1)
+        return self.add_constant(other if isinstance(other, (list, tuple)) else [other])
+
+    def __sub__(self, other: Any):
+        if isinstance(other, type(self)):
+            return self.add(other, -1)
+        return self.add_constant([-exact(v) for v in (other if isinstance(other, (list, tuple)) else [other])])
+
+    def __mul__(self, other: Any):
+        return self.multiply(other) if isinstance(other, type(self)) else self.scale(other)
+
+    __rmul__ = __mul__
+
+    def __neg__(self):
+        return self.scale(-1)
+
+    def __eq__(self, other: object) -> bool:
+        return isinstance(other, type(self)) and self.equals(other)
+
+    __hash__ = None  # type: ignore[assignment]
+
+
+class BSplineCurve(SplineAlgebra):
     """A B-spline curve of degree k: ``BSplineCurve(degree, knots, points, rational=False)``.
 
     ``points`` are n control points (lists of exact coordinates, or bare scalars for scalar curves; weight
@@ -35,12 +142,7 @@ class BSplineCurve:
         kv = knots if isinstance(knots, KnotVector) else KnotVector(knots, degree)
         if kv.degree != degree:
             raise InputError(f"knot vector of degree {kv.degree} given for degree {degree}")
-        pts = []
-        for p in points:
-            if isinstance(p, (list, tuple, np.ndarray)):
-                pts.append([exact(c) for c in p])
-            else:
-                pts.append([exact(p)])
+        pts = [exact_point(p) for p in points]
         if len(pts) != kv.num_points:
             raise InputError(
                 f"{len(pts)} control points do not match {len(kv)} knots of degree {degree} "
@@ -66,14 +168,6 @@ class BSplineCurve:
         return len(self.points[0])
 
     @property
-    def dimension(self) -> int:
-        return self.ncoords - 1 if self.rational else self.ncoords
-
-    @property
-    def is_scalar(self) -> bool:
-        return self.dimension == 1
-
-    @property
     def domain(self) -> tuple[fmpq, fmpq]:
         return self.knots.domain
 
@@ -81,13 +175,22 @@ class BSplineCurve:
         kind = "rational " if self.rational else ""
         return f"<{kind}BSplineCurve degree {self.degree}, {len(self.points)} points, dimension {self.dimension}>"
 
-    def _new(self, degree, knots, points, rational=None) -> BSplineCurve:
-        obj = object.__new__(BSplineCurve)
-        obj.knots = knots if isinstance(knots, KnotVector) else KnotVector(knots, degree)
+    @classmethod
+    def _raw(cls, knots: KnotVector, points: Sequence[list], rational: bool) -> BSplineCurve:
+        """A curve from data symgeom built itself: no validation."""
+        obj = object.__new__(cls)
+        obj.knots = knots
         obj.points = [[shrink(x) for x in p] for p in points]
-        obj.rational = self.rational if rational is None else rational
+        obj.rational = rational
         obj._pieces = None
         return obj
+
+    def _new(self, degree, knots, points, rational=None) -> BSplineCurve:
+        kv = knots if isinstance(knots, KnotVector) else KnotVector(knots, degree)
+        return BSplineCurve._raw(kv, points, self.rational if rational is None else rational)
+
+    def _map_points(self, f, rational=None) -> BSplineCurve:
+        return self._new(self.degree, self.knots, [f(p) for p in self.points], rational)
 
     # -- evaluation ----------------------------------------------------------------------------------------
     def homogeneous(self, t: Any) -> list:
@@ -97,16 +200,6 @@ class BSplineCurve:
         if self.degree == 0:
             return list(self.points[j])
         return [shrink(x) for x in spline_blossom(self.knots, self.degree, self.points, j, [v] * self.degree)]
-
-    def __call__(self, t: Any):
-        if isinstance(t, np.ndarray):
-            return self.evaluate(t)
-        h = self.homogeneous(t)
-        if self.rational:
-            if h[0] == 0:
-                raise InputError(f"the weight vanishes at t = {t}")
-            h = [shrink(x / h[0]) for x in h[1:]]
-        return h[0] if self.dimension == 1 else tuple(h)
 
     def evaluate(self, t: Any) -> np.ndarray:
         """Float evaluation at an array of parameters in the domain (via the Bezier pieces)."""
@@ -167,13 +260,7 @@ class BSplineCurve:
                 raise InputError(f"piece of degree {C.degree} above the spline degree {k}")
             Ce = C.elevate(k - C.degree) if C.degree < k else C
             raw.append((a, b, Ce.points))
-        pts = points_from_pieces(knots, k, raw, check)
-        obj = object.__new__(cls)
-        obj.knots = knots
-        obj.points = [[shrink(x) for x in p] for p in pts]
-        obj.rational = rational
-        obj._pieces = None
-        return obj
+        return cls._raw(knots, points_from_pieces(knots, k, raw, check), rational)
 
     # -- knots -----------------------------------------------------------------------------------------------
     def insert_knot(self, x: Any, times: int = 1) -> BSplineCurve:
@@ -233,12 +320,7 @@ class BSplineCurve:
         """dC/dt with Elber's (2.4) corrected: k (P_{i+1} - P_i) / (t_{i+k+1} - t_{i+1}) on the knots with the
         first and last dropped. Rational curves by the quotient rule (X'W - XW') / W**2 on spline products."""
         if self.rational:
-            comps = self.components()
-            W = comps[0]
-            dW = W.derivative()
-            W2 = W.multiply(W)
-            nums = [X.derivative().multiply(W).add(X.multiply(dW), -1) for X in comps[1:]]
-            return BSplineCurve.from_components([W2, *nums], rational=True)
+            return self._rational_derivative()
         k = self.degree
         t = self.knots.knots
         P = self.points
@@ -262,20 +344,7 @@ class BSplineCurve:
             del knots[i + 1]
         return self._new(k - 1, knots, new)
 
-    # -- components --------------------------------------------------------------------------------------------
-    def components(self) -> list[BSplineCurve]:
-        """The homogeneous coordinates as scalar polynomial splines (weight first if rational)."""
-        return [
-            self._new(self.degree, self.knots, [[p[c]] for p in self.points], rational=False)
-            for c in range(self.ncoords)
-        ]
-
-    def component(self, i: int) -> BSplineCurve:
-        """The i-th Cartesian coordinate (a rational scalar spline keeps the weight)."""
-        if self.rational:
-            return self._new(self.degree, self.knots, [[p[0], p[1 + i]] for p in self.points], rational=True)
-        return self._new(self.degree, self.knots, [[p[i]] for p in self.points])
-
+    # -- components ----------------------------------------------------------------------------------------------
     @classmethod
     def from_components(cls, comps: Sequence[BSplineCurve], rational: bool = False) -> BSplineCurve:
         """Stack scalar polynomial splines (brought to a common degree and knot vector) into one curve."""
@@ -306,12 +375,7 @@ class BSplineCurve:
         if not isinstance(by, int) or by < 0:
             raise InputError("elevation must be a non-negative int")
         c = self.clamp()
-        k = c.degree + by
-        kv = c.knots
-        knots = []
-        for x in kv.distinct():
-            knots += [x] * (kv.multiplicity(x) + by)
-        target = KnotVector(knots, k)
+        target = KnotVector(elevated_knots(c.knots, by), c.degree + by)
         pieces = [(a, b, C.elevate(by)) for a, b, C in c.bezier_pieces()]
         return BSplineCurve.from_bezier_pieces(pieces, target)
 
@@ -326,19 +390,14 @@ class BSplineCurve:
         bps = sorted(set(a.knots.breakpoints()) | set(b.knots.breakpoints()))
         return a, b, a.pieces_on(bps), b.pieces_on(bps)
 
+    def _common(self, other: BSplineCurve):
+        return self._common_pieces(other)[2:]
+
     def add(self, other: BSplineCurve, sign: int = 1) -> BSplineCurve:
         """Sum / difference (Elber (2.6), (2.11)); the knot vector is the union with maximal multiplicities at
         the common degree."""
         if self.rational or other.rational:
-            A = self if self.rational else self.to_rational()
-            B = other if other.rational else other.to_rational()
-            ca, cb = A.components(), B.components()
-            Wa, Wb = ca[0], cb[0]
-            if Wa.equals(Wb):
-                nums = [x.add(y, sign) for x, y in zip(ca[1:], cb[1:])]
-                return BSplineCurve.from_components([Wa, *nums], rational=True)
-            nums = [x.multiply(Wb).add(y.multiply(Wa), sign) for x, y in zip(ca[1:], cb[1:])]
-            return BSplineCurve.from_components([Wa.multiply(Wb), *nums], rational=True)
+            return self._rational_add(other, sign)
         if self.ncoords != other.ncoords:
             raise InputError("dimensions differ")
         a, b, pa, pb = self._common_pieces(other)
@@ -358,14 +417,7 @@ class BSplineCurve:
         if not (A.is_scalar or B.is_scalar):
             raise InputError("product of two vector splines is ambiguous: use dot() or components")
         if A.rational or B.rational:
-            A = A if A.rational else A.to_rational()
-            B = B if B.rational else B.to_rational()
-            if not A.is_scalar:
-                A, B = B, A
-            ca, cb = A.components(), B.components()
-            W = ca[0].multiply(cb[0])
-            nums = [ca[1].multiply(y) for y in cb[1:]]
-            return BSplineCurve.from_components([W, *nums], rational=True)
+            return A._rational_multiply(B)
         if not A.is_scalar:
             A, B = B, A
         a, b, pa, pb = A._common_pieces(B)
@@ -381,62 +433,6 @@ class BSplineCurve:
             term = self.component(i).multiply(other.component(i))
             out = term if out is None else out.add(term)
         return out
-
-    def scale(self, c: Any) -> BSplineCurve:
-        v = exact(c, what="factor")
-        if self.rational:
-            return self._new(self.degree, self.knots, [[p[0]] + [x * v for x in p[1:]] for p in self.points])
-        return self._new(self.degree, self.knots, [[x * v for x in p] for p in self.points])
-
-    def add_constant(self, values: Sequence[Any]) -> BSplineCurve:
-        """Add a constant (Elber (2.10)): partition of unity, so every control point moves by it."""
-        vals = [exact(v, what="constant") for v in values]
-        if len(vals) != self.dimension:
-            raise InputError("constant has the wrong length")
-        if self.rational:
-            return self._new(
-                self.degree, self.knots, [[p[0]] + [x + c * p[0] for x, c in zip(p[1:], vals)] for p in self.points]
-            )
-        return self._new(self.degree, self.knots, [[x + c for x, c in zip(p, vals)] for p in self.points])
-
-    def to_rational(self) -> BSplineCurve:
-        if self.rational:
-            return self
-        return self._new(self.degree, self.knots, [[fmpq(1), *p] for p in self.points], rational=True)
-
-    def __add__(self, other: Any) -> BSplineCurve:
-        if isinstance(other, BSplineCurve):
-            return self.add(other, 1)
-        return self.add_constant(other if isinstance(other, (list, tuple)) else [other])
-
-    def __sub__(self, other: Any) -> BSplineCurve:
-        if isinstance(other, BSplineCurve):
-            return self.add(other, -1)
-        vals = other if isinstance(other, (list, tuple)) else [other]
-        return self.add_constant([-exact(v) for v in vals])
-
-    def __mul__(self, other: Any) -> BSplineCurve:
-        if isinstance(other, BSplineCurve):
-            return self.multiply(other)
-        return self.scale(other)
-
-    __rmul__ = __mul__
-
-    def __neg__(self) -> BSplineCurve:
-        return self.scale(-1)
-
-    # -- comparison ----------------------------------------------------------------------------------------------
-    def equals(self, other: BSplineCurve) -> bool:
-        """Equality as functions on the common domain (piece by piece)."""
-        if not isinstance(other, BSplineCurve) or self.domain != other.domain or self.dimension != other.dimension:
-            return False
-        _a, _b, pa, pb = self._common_pieces(other)
-        return all(P.equals(Q) for (_a, _b, P), (_c, _d, Q) in zip(pa, pb))
-
-    def __eq__(self, other: object) -> bool:
-        return isinstance(other, BSplineCurve) and self.equals(other)
-
-    __hash__ = None  # type: ignore[assignment]
 
     def continuity_at(self, x: Any, max_order: int | None = None) -> int:
         """The largest r such that the curve is C^r at x (exactly, from one-sided derivatives of the pieces);
@@ -465,6 +461,11 @@ class BSplineCurve:
             r = order
             dl, dr = dl.derivative(), dr.derivative()
         return r
+
+
+def elevated_knots(kv: KnotVector, by: int) -> list:
+    """The knots of the degree elevation by ``by``: every distinct knot gains multiplicity ``by``."""
+    return [x for x in kv.distinct() for _ in range(kv.multiplicity(x) + by)]
 
 
 def _merge_knots(kvs: Sequence[KnotVector], degree: int) -> KnotVector:

@@ -14,8 +14,9 @@ import numpy as np
 from flint import fmpq
 
 from symgeom.bezier import BezierSurface
+from symgeom.bezier.surface import _dir
 from symgeom.bspline.blossom import lincomb, points_from_pieces, spline_blossom, spline_pieces
-from symgeom.bspline.curve import BSplineCurve, _merge_knots
+from symgeom.bspline.curve import BSplineCurve, SplineAlgebra, _merge_knots, elevated_knots, exact_point
 from symgeom.bspline.knots import KnotVector, product_knots
 from symgeom.errors import InputError
 from symgeom.exact.field import exact, shrink
@@ -29,7 +30,7 @@ def _unflatten(vec, nv, nc):
     return [list(vec[j * nc : (j + 1) * nc]) for j in range(nv)]
 
 
-class BSplineSurface:
+class BSplineSurface(SplineAlgebra):
     """``BSplineSurface((ku, kv), (knots_u, knots_v), points, rational=False)`` with ``points[i][j]``
     (i along u). Rational surfaces hold weight points, weight first."""
 
@@ -42,12 +43,7 @@ class BSplineSurface:
             raise InputError("a B-spline surface needs two degrees and two knot vectors")
         ku = knots[0] if isinstance(knots[0], KnotVector) else KnotVector(knots[0], degrees[0])
         kv = knots[1] if isinstance(knots[1], KnotVector) else KnotVector(knots[1], degrees[1])
-        rows = []
-        for row in points:
-            r = []
-            for p in row:
-                r.append([exact(c) for c in p] if isinstance(p, (list, tuple, np.ndarray)) else [exact(p)])
-            rows.append(r)
+        rows = [[exact_point(p) for p in row] for row in points]
         if len(rows) != ku.num_points or any(len(r) != kv.num_points for r in rows):
             raise InputError(
                 f"control net must be {ku.num_points} x {kv.num_points} for these knot vectors and degrees"
@@ -81,14 +77,6 @@ class BSplineSurface:
         return len(self.points[0][0])
 
     @property
-    def dimension(self) -> int:
-        return self.ncoords - 1 if self.rational else self.ncoords
-
-    @property
-    def is_scalar(self) -> bool:
-        return self.dimension == 1
-
-    @property
     def domain(self) -> tuple[tuple[fmpq, fmpq], tuple[fmpq, fmpq]]:
         return self.knots_u.domain, self.knots_v.domain
 
@@ -111,16 +99,6 @@ class BSplineSurface:
         jv = self.knots_v.span_index(vv)
         h = pts[jv] if kv == 0 else spline_blossom(self.knots_v, kv, pts, jv, [vv] * kv)
         return [shrink(x) for x in h]
-
-    def __call__(self, u: Any, v: Any):
-        if isinstance(u, np.ndarray) or isinstance(v, np.ndarray):
-            return self.evaluate(u, v)
-        h = self.homogeneous(u, v)
-        if self.rational:
-            if h[0] == 0:
-                raise InputError("the weight vanishes here")
-            h = [shrink(x / h[0]) for x in h[1:]]
-        return h[0] if self.dimension == 1 else tuple(h)
 
     def evaluate(self, u: Any, v: Any) -> np.ndarray:
         uu = np.asarray(u, dtype=float).ravel()
@@ -237,11 +215,7 @@ class BSplineSurface:
         """Partial derivative, Elber (2.5) with the corrected denominator t_{i+k+1} - t_{i+1}."""
         d = _dir(direction)
         if self.rational:
-            comps = self.components()
-            W = comps[0]
-            dW = W.derivative(d)
-            nums = [X.derivative(d).multiply(W).add(X.multiply(dW), -1) for X in comps[1:]]
-            return BSplineSurface.from_components([W.multiply(W), *nums], rational=True)
+            return self._rational_derivative(d)
         if d == 1:
             return self.transpose().derivative(0).transpose()
         nv, nc = len(self.points[0]), self.ncoords
@@ -250,11 +224,9 @@ class BSplineSurface:
         return self.from_knot_vectors(D.knots, self.knots_v, [_unflatten(p, nv, nc) for p in D.points], False)
 
     # -- components and algebra ---------------------------------------------------------------------------------
-    def components(self) -> list[BSplineSurface]:
-        return [
-            self.from_knot_vectors(self.knots_u, self.knots_v, [[[p[c]] for p in r] for r in self.points], False)
-            for c in range(self.ncoords)
-        ]
+    def _map_points(self, f, rational=None) -> BSplineSurface:
+        rows = [[f(p) for p in r] for r in self.points]
+        return self.from_knot_vectors(self.knots_u, self.knots_v, rows, self.rational if rational is None else rational)
 
     @classmethod
     def from_components(cls, comps: Sequence[BSplineSurface], rational: bool = False) -> BSplineSurface:
@@ -282,8 +254,8 @@ class BSplineSurface:
         if bu == 0 and bv == 0:
             return self
         ku, kv = self.degree
-        kn_u = KnotVector(_elevated_knots(self.knots_u, bu), ku + bu)
-        kn_v = KnotVector(_elevated_knots(self.knots_v, bv), kv + bv)
+        kn_u = KnotVector(elevated_knots(self.knots_u, bu), ku + bu)
+        kn_v = KnotVector(elevated_knots(self.knots_v, bv), kv + bv)
         if not (self.knots_u.is_clamped() and self.knots_v.is_clamped()):
             raise InputError("elevation of surfaces needs clamped knot vectors")
         patches = [(d, S.elevate((bu, bv))) for d, S in self.bezier_patches()]
@@ -299,17 +271,10 @@ class BSplineSurface:
     def multiply(self, other: BSplineSurface) -> BSplineSurface:
         """Product with a scalar surface: knot rule in each direction, exact patch products (2.14)."""
         A, B = self, other
-        if A.rational or B.rational:
-            A = A if A.rational else A.to_rational()
-            B = B if B.rational else B.to_rational()
-            if not A.is_scalar:
-                A, B = B, A
-            ca, cb = A.components(), B.components()
-            return BSplineSurface.from_components(
-                [ca[0].multiply(cb[0])] + [ca[1].multiply(y) for y in cb[1:]], rational=True
-            )
         if not (A.is_scalar or B.is_scalar):
             raise InputError("product of two vector surfaces is ambiguous")
+        if A.rational or B.rational:
+            return A._rational_multiply(B)
         if not A.is_scalar:
             A, B = B, A
         pa, pb = A._common(B)
@@ -320,15 +285,7 @@ class BSplineSurface:
 
     def add(self, other: BSplineSurface, sign: int = 1) -> BSplineSurface:
         if self.rational or other.rational:
-            A = self if self.rational else self.to_rational()
-            B = other if other.rational else other.to_rational()
-            ca, cb = A.components(), B.components()
-            if ca[0].equals(cb[0]):
-                return BSplineSurface.from_components(
-                    [ca[0]] + [x.add(y, sign) for x, y in zip(ca[1:], cb[1:])], rational=True
-                )
-            nums = [x.multiply(cb[0]).add(y.multiply(ca[0]), sign) for x, y in zip(ca[1:], cb[1:])]
-            return BSplineSurface.from_components([ca[0].multiply(cb[0]), *nums], rational=True)
+            return self._rational_add(other, sign)
         ku = max(self.degree[0], other.degree[0])
         kv = max(self.degree[1], other.degree[1])
         A = self.elevate((ku - self.degree[0], kv - self.degree[1]))
@@ -338,45 +295,6 @@ class BSplineSurface:
         mv = _merge_knots([A.knots_v, B.knots_v], kv)
         patches = [(d, P + Q if sign > 0 else P - Q) for (d, P), (_e, Q) in zip(pa, pb)]
         return BSplineSurface.from_bezier_patches(patches, mu, mv)
-
-    def to_rational(self) -> BSplineSurface:
-        if self.rational:
-            return self
-        return self.from_knot_vectors(
-            self.knots_u, self.knots_v, [[[fmpq(1), *p] for p in r] for r in self.points], True
-        )
-
-    def scale(self, c: Any) -> BSplineSurface:
-        v = exact(c, what="factor")
-        if self.rational:
-            rows = [[[p[0]] + [x * v for x in p[1:]] for p in r] for r in self.points]
-        else:
-            rows = [[[x * v for x in p] for p in r] for r in self.points]
-        return self.from_knot_vectors(self.knots_u, self.knots_v, rows, self.rational)
-
-    def __add__(self, other: BSplineSurface) -> BSplineSurface:
-        return self.add(other, 1)
-
-    def __sub__(self, other: BSplineSurface) -> BSplineSurface:
-        return self.add(other, -1)
-
-    def __mul__(self, other: Any) -> BSplineSurface:
-        if isinstance(other, BSplineSurface):
-            return self.multiply(other)
-        return self.scale(other)
-
-    __rmul__ = __mul__
-
-    def equals(self, other: BSplineSurface) -> bool:
-        if not isinstance(other, BSplineSurface) or self.domain != other.domain:
-            return False
-        pa, pb = self._common(other)
-        return all(P.equals(Q) for (_d, P), (_e, Q) in zip(pa, pb))
-
-    def __eq__(self, other: object) -> bool:
-        return isinstance(other, BSplineSurface) and self.equals(other)
-
-    __hash__ = None  # type: ignore[assignment]
 
     def isocurve(self, direction: Any, value: Any) -> BSplineCurve:
         """The isoparametric B-spline curve with ``direction`` fixed at ``value``."""
@@ -389,21 +307,6 @@ class BSplineSurface:
         j = S.knots_u.span_index(val)
         vec = rows[j] if ku == 0 else spline_blossom(S.knots_u, ku, rows, j, [val] * ku)
         return BSplineCurve(S.knots_v.degree, S.knots_v, _unflatten(vec, nv, nc), rational=S.rational)
-
-
-def _elevated_knots(kv: KnotVector, by: int) -> list:
-    out = []
-    for x in kv.distinct():
-        out += [x] * (kv.multiplicity(x) + by)
-    return out
-
-
-def _dir(direction: Any) -> int:
-    if direction in (0, "u"):
-        return 0
-    if direction in (1, "v"):
-        return 1
-    raise InputError(f"direction must be 0/'u' or 1/'v', got {direction!r}")
 
 
 __all__ = ["BSplineSurface", "lincomb"]

@@ -39,7 +39,7 @@ from symgeom.canal.stereographic import lift, liftable, stereographic_projection
 from symgeom.errors import DegenerateConfigurationError, InputError
 from symgeom.exact.field import exact, shrink
 from symgeom.exact.upoly import UPoly
-from symgeom.exact.vectors import cross, dot, sign
+from symgeom.exact.vectors import cross, dot3, sign
 from symgeom.laguerre.contact import contact_residual, touching_curve
 from symgeom.laguerre.surfaces import NaturalQuadric
 
@@ -136,7 +136,7 @@ def _minor_arc(lam: UPoly, X, Y, centre, t: fmpq) -> bool | None:
     w = cross(n0, n1)
     if all(shrink(x) == 0 for x in w):
         return None
-    return sign(dot(cross(n0, m), w)) > 0 and sign(dot(cross(m, n1), w)) > 0
+    return sign(dot3(cross(n0, m), w)) > 0 and sign(dot3(cross(m, n1), w)) > 0
 
 
 @dataclass
@@ -213,7 +213,7 @@ def canal_patch(
     decided = None
     for t in samples:
         Bt = [b(t) for b in B]
-        n2 = dot(Bt[1:], Bt[1:])
+        n2 = dot3(Bt[1:], Bt[1:])
         if n2 == 0:
             continue
         centre = [shrink(-Bt[0] * x / n2) for x in Bt[1:]]

@@ -31,7 +31,7 @@ from flint import fmpq
 from symgeom.bezier import BezierCurve, BezierSurface
 from symgeom.errors import DegenerateConfigurationError, FieldError, InputError, VerificationError
 from symgeom.exact.field import exact, shrink
-from symgeom.exact.vectors import cross, dot, sign
+from symgeom.exact.vectors import cross, dot3, sign
 from symgeom.laguerre.contact import contact_residual, point_residual, touching_curve
 from symgeom.laguerre.surfaces import NaturalQuadric
 
@@ -223,7 +223,7 @@ def verify_blend_patch(
             if all(shrink(x) == 0 for x in w):
                 continue
             try:
-                if not (sign(dot(cross(n0, m), w)) > 0 and sign(dot(cross(m, n1), w)) > 0):
+                if not (sign(dot3(cross(n0, m), w)) > 0 and sign(dot3(cross(m, n1), w)) > 0):
                     arc_ok = False
                     details.append(f"complementary arc at t={t}")
             except FieldError:
@@ -253,7 +253,7 @@ def verify_blend_patch(
         d = [a - b for a, b in zip(F, s)]
         sd = spine.derivative()(t)
         rdot = 0 if radius_curve is None else radius_curve.derivative()(t)
-        if shrink(dot(d, d) - r * r) != 0 or shrink(dot(d, sd) + r * rdot) != 0:
+        if shrink(dot3(d, d) - r * r) != 0 or shrink(dot3(d, sd) + r * rdot) != 0:
             ok = False
     cert.add("random rational points on the pipe and the characteristic circles", ok, "exact evaluation")
     if raise_on_failure:
@@ -269,7 +269,7 @@ def _circle_centre(spine: BezierCurve, radius_curve: BezierCurve | None, t: Any)
     sd = spine.derivative()(t)
     r = radius_curve(t)
     rd = radius_curve.derivative()(t)
-    k = r * rd / dot(sd, sd)
+    k = r * rd / dot3(sd, sd)
     return tuple(shrink(a - k * b) for a, b in zip(s, sd))
 
 

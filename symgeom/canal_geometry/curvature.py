@@ -28,7 +28,7 @@ from typing import Any
 
 from symgeom.errors import DegenerateConfigurationError, ExactnessError, InputError
 from symgeom.exact.field import FieldElement, Scalar, exact, shrink, sqrt_of
-from symgeom.exact.vectors import dot
+from symgeom.exact.vectors import dot3
 from symgeom.laguerre.curves import SphereCurve, value_at
 
 
@@ -48,7 +48,7 @@ def kappa1_from_normal(curve: SphereCurve, N: list, r: Any = None) -> Scalar:
     characteristic circle given by its unit vector N = (F - s)/r (exact rational functions allowed)."""
     L, anu2, P = kappa1_numerator_terms(curve)
     r = curve.radius if r is None else r
-    NP = dot(N, P)
+    NP = dot3(N, P)
     den = shrink(anu2 + r * L - r * NP)
     if den == 0:
         raise DegenerateConfigurationError("the canal surface is singular there (EG - F^2 = 0, see (3.45))")

@@ -20,15 +20,112 @@ from symgeom.errors import InputError
 
 
 def exact_option(text: Any, option: str, variables: Sequence[str] | None = ()) -> Any:
-    """An exact number (or, with ``variables``, an expression in them) given on the command line.
+    """A real exact number (or, with ``variables``, a real expression in them) given on the command line;
+    values with an imaginary part (``I``, ``sqrt(-2)``) are refused.
 
     >>> exact_option("7/20", "--v0")
     7/20
     """
-    from symgeom.exact.field import from_sympy
+    from symgeom.exact.field import FieldElement, from_sympy
     from symgeom.exact.grammar import parse_expression
 
-    return from_sympy(parse_expression(text, variables=variables, what=option))
+    v = from_sympy(parse_expression(text, variables=variables, what=option))
+    if isinstance(v, FieldElement) and v.field.has_imaginary_unit and v.imag != 0:
+        raise InputError(f"{option}: {text!r:.60} is not a real number")
+    return v
+
+
+def _bits_of(x: Any) -> int:
+    from symgeom.exact.field import FieldElement
+
+    if isinstance(x, FieldElement):
+        return max(
+            (max(int(c.p).bit_length(), int(c.q).bit_length()) for p in (x.num, x.den) for c in p.coeffs()), default=1
+        )
+    if hasattr(x, "coeffs"):  # a flint polynomial
+        return max((max(int(c.p).bit_length(), int(c.q).bit_length()) for c in x.coeffs()), default=1)
+    q = x
+    return max(int(q.p).bit_length(), int(q.q).bit_length())
+
+
+def check_construction_size(values: Iterable[Any], degree: int, what: str) -> None:
+    """Refuse data too large for the costly constructions: degree above ``max_construction_degree`` or numbers
+    above ``max_construction_bits`` (:data:`symgeom.exact.guards.LIMITS`), before any work.
+
+    >>> check_construction_size([1, 2], 3, "--spine")
+    """
+    from symgeom.errors import ResourceLimitError
+    from symgeom.exact.guards import LIMITS
+
+    if degree > LIMITS.max_construction_degree:
+        raise ResourceLimitError(
+            f"{what}: degree {degree} is above the limit max_construction_degree = {LIMITS.max_construction_degree}"
+            " (--limit max_construction_degree=N raises it; the cost grows like a high power of the degree)"
+        )
+    bits = max((_bits_of(v) for v in values), default=1)
+    if bits > LIMITS.max_construction_bits:
+        raise ResourceLimitError(
+            f"{what}: numbers of {bits} bits, above the limit max_construction_bits = "
+            f"{LIMITS.max_construction_bits} (--limit max_construction_bits=N raises it)"
+        )
+
+
+def check_spec_size(spec: Any, option: str) -> None:
+    """The size checks of :func:`check_construction_size` on the curve of spheres of a blend spec and on its
+    parameter interval (a huge interval makes every patch check expensive)."""
+    from symgeom.exact.jsondata import number_from_json
+
+    if not isinstance(spec, dict):
+        return
+    spine = spec.get("spine")
+    if isinstance(spine, dict) and isinstance(spine.get("points"), list):
+        n = len(spine["points"]) - 1
+        check_construction_size([], n, f"{option} /spine")
+    iv = spec.get("parameter_interval")
+    if isinstance(iv, list):
+        for i, x in enumerate(iv):
+            v = number_from_json(x, f"/parameter_interval/{i}")
+            check_construction_size([v], 0, f"{option} /parameter_interval/{i}")
+            if not -(10**6) <= v <= 10**6:
+                raise InputError(f"{option} /parameter_interval/{i}: at most 10^6 in magnitude")
+
+
+def decimal(x: Any) -> Any:
+    """A float for the ``decimal`` fields of the output, or, beyond the range of floats, a 17-digit string.
+
+    >>> decimal("1/4"), decimal("10**400")
+    (0.25, '1.0e+400')
+    """
+    from symgeom.exact.field import exact
+
+    v = exact(x)
+    try:
+        f = float(v)
+        if f not in (float("inf"), float("-inf")):
+            return f
+    except OverflowError:
+        pass
+    import mpmath
+
+    return mpmath.nstr(v.to_mpmath(30) if hasattr(v, "to_mpmath") else mpmath.mpf(int(v.p)) / int(v.q), 17)
+
+
+def list_option(text: Any, option: str, most: int = 32) -> list[str]:
+    """A comma-separated list given on the command line: no empty item, no repeated item, at most ``most``.
+
+    >>> list_option("point, d1", "--quantity")
+    ['point', 'd1']
+    """
+    if not isinstance(text, str):
+        raise InputError(f"{option}: expected a comma-separated list")
+    items = [s.strip() for s in text.split(",")]
+    if not all(items):
+        raise InputError(f"{option}: an empty item in {text!r:.60}")
+    if len(set(items)) != len(items):
+        raise InputError(f"{option}: an item appears twice in {text!r:.60}")
+    if len(items) > most:
+        raise InputError(f"{option}: at most {most} items")
+    return items
 
 
 def rational_option(text: Any, option: str) -> Any:
@@ -140,8 +237,12 @@ def write_output(output: Any, text: str, inputs: Iterable[Any] = (), option: str
 
 __all__ = [
     "bounded_int",
+    "check_construction_size",
     "check_output",
+    "check_spec_size",
+    "decimal",
     "exact_option",
+    "list_option",
     "positive_rational_option",
     "rational_option",
     "read_json_option",

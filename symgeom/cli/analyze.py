@@ -17,7 +17,7 @@ from typing import Any
 
 from flint import fmpq
 
-from symgeom.cli._common import bounded_int, positive_rational_option
+from symgeom.cli._common import bounded_int, list_option, positive_rational_option
 from symgeom.errors import InputError
 
 COMMAND = "analyze"
@@ -47,7 +47,7 @@ def run(args: argparse.Namespace) -> int:
         raise InputError(f"--tolerance: at least 1/4096 (the cells are squares of that side), got {args.tolerance}")
     levels = None
     if args.levels:
-        levels = [positive_rational_option(s.strip(), "--levels") for s in args.levels.split(",") if s.strip()]
+        levels = [positive_rational_option(s, "--levels") for s in list_option(args.levels, "--levels")]
         if not 1 <= len(levels) <= 32:
             raise InputError("--levels: from 1 to 32 comma-separated positive numbers")
     obj = io.load(args.input)

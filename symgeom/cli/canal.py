@@ -22,8 +22,15 @@ import argparse
 import json
 from typing import Any
 
-from symgeom.cli._common import bounded_int, exact_option, rational_option, read_json_option
-from symgeom.errors import InputError
+from symgeom.cli._common import (
+    bounded_int,
+    check_construction_size,
+    check_spec_size,
+    exact_option,
+    rational_option,
+    read_json_option,
+)
+from symgeom.errors import InputError, VerificationError
 
 COMMAND = "canal"
 
@@ -54,6 +61,16 @@ def parse_vector(text: str, n: int = 3, what: str = "vector") -> list:
     if len(e) != n:
         raise InputError(f'{what}: expected a list of {n} expressions such as "[t, t**2/2, 0]", got {len(e)}')
     return [from_sympy(x) for x in e]
+
+
+def _degree_in_t(x: Any) -> int:
+    """The degree in t of an exact rational function of t (numerator plus denominator)."""
+    from symgeom.exact.field import FieldElement
+
+    if not isinstance(x, FieldElement) or "t" not in x.field.params:
+        return 0
+    i = x.field.ctx.names().index("t")
+    return sum(max((int(m[i]) for m in p.monoms()), default=0) for p in (x.num, x.den))
 
 
 def _check_symbols(xs, allowed: set[str], what: str) -> None:
@@ -92,8 +109,13 @@ def _run_point(args: argparse.Namespace) -> int:
             raise InputError(f"--{name} is required (or give --spec SPEC.json)")
     if args.digits < 1 or args.digits > 1000:
         raise InputError("--digits must be between 1 and 1000")
+    from symgeom.exact.grammar import parse_angle
+
+    parse_angle(args.theta, "--theta")  # refuse a bad angle before any work
     spine = parse_vector(args.spine, what="--spine")
     r = exact_option(args.radius, "--radius", variables=("t",))
+    for name, vals in (("--spine", spine), ("--radius", [r])):
+        check_construction_size(vals, max(_degree_in_t(v) for v in vals), name)
     _check_symbols([*spine, r], {"t"}, "the spine and radius")
     t = rational_option(args.t, "--t")
     curve = SphereCurve(spine, r, "t")
@@ -163,7 +185,12 @@ def _run_spec(args: argparse.Namespace) -> int:
     from symgeom.blends.spec import blend_from_spec
     from symgeom.canal_geometry.certify import certify_patch
 
-    patch = blend_from_spec(read_json_option(args.spec, "--spec"))
+    spec = read_json_option(args.spec, "--spec")
+    check_spec_size(spec, "--spec")
+    patch = blend_from_spec(spec)
+    cert = patch.verify()
+    if not cert.passed:
+        raise VerificationError(f"the blend of the spec failed verification: {cert.failures()[0].name}")
     a = certify_patch(patch)
     c = a.certificate
     data = {

@@ -113,8 +113,8 @@ def run(args: argparse.Namespace) -> int:
         from symgeom.exact.coerce import to_rational
 
         tol = to_rational(args.tolerance, "--tolerance")
-        if not tol > 0:
-            raise InputError(f"--tolerance must be positive, got {args.tolerance!r}")
+        if not 0 < tol <= 1:
+            raise InputError(f"--tolerance: a relative error bound in (0, 1], got {args.tolerance!r:.40}")
     flags = None
     if args.flags is not None:
         try:

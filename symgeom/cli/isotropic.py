@@ -21,7 +21,7 @@ import json
 import re
 from typing import Any
 
-from symgeom.cli._common import bounded_int
+from symgeom.cli._common import bounded_int, check_construction_size
 from symgeom.errors import InputError
 
 COMMAND = "isotropic"
@@ -177,6 +177,7 @@ def _dual(args: argparse.Namespace) -> int:
         if not isinstance(obj, BezierSurface):
             raise InputError("--input must hold a bezier-surface")
         F = PolyVector.from_bezier(obj, variables)
+    check_construction_size(F.coords, max(F.bidegree()), "--surface" if args.surface else "--input")
     if F.coords[0].is_zero():
         raise InputError("the surface has a zero weight")
     if args.inverse:

@@ -51,10 +51,12 @@ class _ArgumentParser(argparse.ArgumentParser):
         raise UsageError(f"{verb}: {message}" if verb else message)
 
 
-def _one_line(text: str) -> str:
-    """A message as one printable line (line breaks and undecodable bytes escaped)."""
+def _one_line(text: str, most: int = 600) -> str:
+    """A message as one printable line (line breaks and undecodable bytes escaped, at most ``most``
+    characters: a long value is cut in the middle)."""
     s = text.encode("utf-8", "backslashreplace").decode("utf-8")
-    return s.replace("\r", "\\r").replace("\n", "\\n")
+    s = s.replace("\r", "\\r").replace("\n", "\\n")
+    return s if len(s) <= most else s[: most - 100] + " ... " + s[-95:]
 
 
 def _apply_limits(items: Sequence[str] | None) -> None:
@@ -200,7 +202,7 @@ def _cmd_eval(args: argparse.Namespace) -> int:
     from symgeom import io
     from symgeom.bezier import BezierSurface
     from symgeom.bspline import BSplineSurface
-    from symgeom.cli._common import exact_option
+    from symgeom.cli._common import decimal, exact_option
 
     if len(args.at) > 10_000:
         raise InputError("--at: at most 10000 parameter values")
@@ -215,13 +217,14 @@ def _cmd_eval(args: argparse.Namespace) -> int:
         val = obj(*vals)
         coords = val if isinstance(val, tuple) else (val,)
         out.append(
-            {"at": parts, "point": [io.number_to_string(c) for c in coords], "decimal": [float(c) for c in coords]}
+            {"at": parts, "point": [io.number_to_string(c) for c in coords], "decimal": [decimal(c) for c in coords]}
         )
     if args.json:
         print(json.dumps(out, indent=2))
     else:
         for o in out:
-            print(f"{','.join(o['at'])}: ({', '.join(o['point'])})  ~ ({', '.join(f'{x:.15g}' for x in o['decimal'])})")
+            approx = ", ".join(x if isinstance(x, str) else f"{x:.15g}" for x in o["decimal"])
+            print(f"{','.join(o['at'])}: ({', '.join(o['point'])})  ~ ({approx})")
     return 0
 
 
@@ -241,6 +244,8 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 
 def _main(argv: Sequence[str] | None) -> int:
+    # exact results can have more than Python's default 4300 digits; the input limits bound their size instead
+    sys.set_int_max_str_digits(0)
     try:
         parser = _parser()
         args = parser.parse_args(argv)

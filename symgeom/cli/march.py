@@ -20,7 +20,7 @@ import sys
 import time
 from typing import Any
 
-from symgeom.cli._common import read_json_option, write_output
+from symgeom.cli._common import check_output, read_json_option, write_output
 from symgeom.errors import InputError
 
 COMMAND = "march"
@@ -82,6 +82,8 @@ def run(args: argparse.Namespace) -> int:
     )
 
     spec = read_json_option(args.spec, "--spec")
+    if args.output:
+        check_output(args.output, [args.spec])
     if not isinstance(spec, dict):
         raise InputError("a march spec is a JSON object")
     f1, f2, objs = faces_from_spec(spec)
@@ -91,6 +93,11 @@ def run(args: argparse.Namespace) -> int:
     opts.pop("tolerance", None)
     if not tol > 0:
         raise InputError(f"the tolerance must be positive, got {tol}")
+    if law.constant and 0 < float(law.c) < 10 * tol:
+        raise InputError(
+            f"the radius {float(law.c):g} is below 10 x the tolerance {tol:g}: no blend of that size can be fitted "
+            "to it (a smaller --tolerance, or radius 0 for the intersection curve)"
+        )
     if args.precision is not None:
         opts["precision"] = precision_option(args.precision, "--precision")
     if args.components is not None:

@@ -17,7 +17,7 @@ import argparse
 import sys
 from typing import Any
 
-from symgeom.cli._common import bounded_int, exact_option, positive_rational_option, write_output
+from symgeom.cli._common import bounded_int, decimal, exact_option, positive_rational_option, write_output
 from symgeom.errors import InputError
 
 COMMAND = "offset"
@@ -66,8 +66,8 @@ def _bits(s: str) -> int | None:
         return None
     try:
         return bounded_int(8, 4096)(s)
-    except argparse.ArgumentTypeError as err:
-        raise InputError(f"--bits: 'exact' or a {err}") from None
+    except argparse.ArgumentTypeError:
+        raise InputError(f"--bits: 'exact' or a whole number from 8 to 4096, got {s!r:.40}") from None
 
 
 def run(args: argparse.Namespace) -> int:
@@ -121,7 +121,7 @@ def run(args: argparse.Namespace) -> int:
         "tolerance_kind": "euclidean" if args.euclidean else "squared (epsilon = ||delta||^2 - d^2)",
         "epsilon_tolerance": io.number_to_string(tol_eps),
         "error_bound": io.number_to_string(bound),
-        "error_bound_decimal": float(bound),
+        "error_bound_decimal": decimal(bound),
         "error_bound_rounded_up": io.number_to_string(round_up(bound)),
         "error_bound_meaning": "max over the whole domain of |epsilon| <= error_bound, certified by the control "
         "coefficients of epsilon (Elber 1992, sec. 3.1)",
@@ -141,12 +141,16 @@ def run(args: argparse.Namespace) -> int:
         print(text)
     if not met:
         print(
-            f"symgeom: warning: tolerance not met after {len(res.history)} steps (bound {float(bound):.3e}); "
+            f"symgeom: warning: tolerance not met after {len(res.history)} steps (bound {_short(decimal(bound))}); "
             "increase --max-steps",
             file=sys.stderr,
         )
         return 1
     return 0
+
+
+def _short(x) -> str:
+    return x if isinstance(x, str) else f"{x:.3e}"
 
 
 __all__ = ["COMMAND", "add_parser", "run"]

@@ -14,7 +14,7 @@ import argparse
 import json
 from typing import Any
 
-from symgeom.cli._common import bounded_int, write_output
+from symgeom.cli._common import bounded_int, list_option, write_output
 from symgeom.errors import InputError
 
 COMMAND = "oracle"
@@ -43,7 +43,7 @@ def run(args: argparse.Namespace) -> int:
     from symgeom.codegen.inputs import load_input
     from symgeom.codegen.oracle import oracle, to_csv
 
-    quantities = [q.strip() for q in args.quantity.split(",") if q.strip()]
+    quantities = list_option(args.quantity, "--quantity")
     obj = load_input(args.input)
     data = oracle(obj, args.points, args.seed, args.digits, quantities)
     text = json.dumps(data, indent=1) if args.format == "json" else to_csv(data)

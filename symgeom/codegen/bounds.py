@@ -42,6 +42,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass, field
+from itertools import product
 from typing import Any
 
 from flint import arb, fmpq, fmpq_mpoly
@@ -55,6 +56,7 @@ from symgeom.codegen.constants import (
     enclosure,
     is_power_of_two,
     magnitude,
+    magnitude_interval,
     rounding_error,
 )
 from symgeom.codegen.ir import Piece, Program
@@ -62,6 +64,7 @@ from symgeom.codegen.ranges import (
     bernstein_coefficients,
     context,
     crude_upper_bound,
+    net_from_nested,
     net_lower_bound,
     subdivide_net,
     upper_bound,
@@ -84,16 +87,6 @@ class PieceBound:
     """Exact values (polynomials in x0, x1, ...) of the output nodes and their numerators and denominators,
     when every constant is rational: the kernel's proof evaluates these instead of the program."""
 
-    def to_json(self) -> dict:
-        return {
-            "absolute": [float(x) for x in self.absolute],
-            "denominator_lower": {str(k): float(v) for k, v in self.denominator_lower.items()},
-        }
-
-
-def _rational_constants(program: Program) -> bool:
-    return all(not isinstance(c, FieldElement) for c in program.constants())
-
 
 def _is_multiaffine(P: fmpq_mpoly) -> bool:
     return P.is_zero() or all(int(d) <= 1 for d in P.degrees())
@@ -101,15 +94,16 @@ def _is_multiaffine(P: fmpq_mpoly) -> bool:
 
 def _one_sign_at_corners(P: fmpq_mpoly, box: Sequence[tuple[fmpq, fmpq]]) -> int:
     """+1 / -1 if the multi-affine P is >= 0 / <= 0 at every corner of the box (hence on the box), else 0."""
-    corners: list[tuple[fmpq, ...]] = [()]
-    for a, b in box:
-        corners = [(*c, a) for c in corners] + [(*c, b) for c in corners]
-    vals = [P(*c) if P.context().nvars() else P.leading_coefficient() for c in corners]
-    if all(v >= 0 for v in vals):
-        return 1
-    if all(v <= 0 for v in vals):
-        return -1
-    return 0
+    vals = [P(*c) if P.context().nvars() else P.leading_coefficient() for c in product(*box)]
+    return 1 if all(v >= 0 for v in vals) else (-1 if all(v <= 0 for v in vals) else 0)
+
+
+def _exact_factor(prog: Program, n) -> tuple[fmpq, int] | None:
+    """(|c|, the other factor) of a product by a constant c = +-2^k (exact in binary64), else None."""
+    for p, q in (n.args, n.args[::-1]):
+        if prog.is_const(p) and is_power_of_two(prog.value_of(p)):
+            return abs(fmpq(prog.value_of(p))), q
+    return None
 
 
 def gamma(n: int) -> fmpq:
@@ -181,11 +175,7 @@ def analyze(prog: Program, box, u: fmpq | None = None, eta: fmpq | None = None) 
         elif op == "mul":
             a, b = n.args
             V.append(V[a] * V[b] if V[a] is not None and V[b] is not None else None)
-            exact_factor = None
-            for p, q in ((a, b), (b, a)):
-                if prog.is_const(p) and is_power_of_two(prog.value_of(p)):
-                    exact_factor = (abs(fmpq(prog.value_of(p))), q)
-                    break
+            exact_factor = _exact_factor(prog, n)
             if exact_factor is not None:
                 c, q = exact_factor
                 M.append(M[q] * c)
@@ -273,43 +263,21 @@ def _sub_boxes(box, levels: int) -> dict[tuple[int, ...], tuple[tuple[fmpq, fmpq
 
 def _denominator_subnets(piece: Piece, W: int, v: fmpq_mpoly | None, box, levels: int) -> dict:
     """The Bernstein nets of the denominator on the sub-boxes (local coordinates of each)."""
-    from symgeom.codegen.ranges import net_from_nested
-
     net = piece.denominators.get(W)
     if net is not None:
         degs, raw = net_from_nested(net, len(box))
-        lohi = {}
         # rational enclosures of algebraic coefficients keep sub-box lower bounds rigorous (see ranges)
-        from symgeom.codegen.constants import magnitude_interval
-
-        sign = None
-        lo = {}
-        for idx, c in raw.items():
-            a, b = magnitude_interval(c)
-            lo[idx] = a
-            lohi[idx] = (a, b)
+        lohi = {idx: magnitude_interval(c) for idx, c in raw.items()}
         if all(a == b for a, b in lohi.values()):
-            nets = subdivide_net(lo, degs, levels)
-            return {key: (degs, sub) for key, sub in nets.items()}
-        # algebraic weights: certify the sign once on the whole box, then subdivide the lower-bound net
-        sign, _low = net_lower_bound(net, len(box), "denominator (weight)")
-        base = {idx: (a if sign > 0 else -b) for idx, (a, b) in lohi.items()}
-        nets = subdivide_net(base, degs, levels)
-        return {key: (degs, sub) for key, sub in nets.items()}
-    if v is None:
+            coeffs = {idx: a for idx, (a, _b) in lohi.items()}
+        else:  # algebraic weights: certify the sign once on the whole box, then subdivide the lower-bound net
+            sign = net_lower_bound(net, len(box), "denominator (weight)")[0]
+            coeffs = {idx: (a if sign > 0 else -b) for idx, (a, b) in lohi.items()}
+    elif v is None:
         raise DegenerateConfigurationError("internal: no Bernstein net for an algebraic denominator")
-    degs, coeffs = bernstein_coefficients(v, box)
-    nets = subdivide_net(coeffs, degs, levels)
-    return {key: (degs, sub) for key, sub in nets.items()}
-
-
-def _nest(coeffs: dict, degs: tuple[int, ...]) -> Any:
-    def build(prefix, d):
-        if d == len(degs):
-            return coeffs[prefix]
-        return [build((*prefix, i), d + 1) for i in range(degs[d] + 1)]
-
-    return build((), 0)
+    else:
+        degs, coeffs = bernstein_coefficients(v, box)
+    return {key: (degs, sub) for key, sub in subdivide_net(coeffs, degs, levels).items()}
 
 
 # ------------------------------------------------------------------------------------------------------------
@@ -322,30 +290,17 @@ class PointwiseAnalyzer:
 
     def __init__(self, program: Program):
         self.program = program
-        self.exact = _rational_constants(program)
-        self._consts: dict[int, tuple[Any, Any]] = {}
-        for i, n in enumerate(program.nodes):
-            if n.op == "const":
-                c = n.value
-                err = rounding_error(c)
-                if self.exact:
-                    self._consts[i] = (fmpq(c), err)
-                else:
-                    self._consts[i] = (enclosure(c, self.PREC), self._ball(err))
-        self._pow2 = {}
-        for i, n in enumerate(program.nodes):
-            if n.op == "mul":
-                for p, q in ((n.args[0], n.args[1]), (n.args[1], n.args[0])):
-                    if program.is_const(p) and is_power_of_two(program.value_of(p)):
-                        self._pow2[i] = (abs(fmpq(program.value_of(p))), q)
-                        break
-
-    @property
-    def _gamma(self) -> dict:
-        if not hasattr(self, "_gammas"):
-            sizes = {len(n.args) // 2 for n in self.program.nodes if n.op == "dot"}
-            self._gammas = {k: (gamma(k) if self.exact else self._ball(gamma(k))) for k in sizes}
-        return self._gammas
+        self.exact = all(not isinstance(c, FieldElement) for c in program.constants())
+        self._consts: dict[int, tuple[Any, Any]] = {
+            i: (fmpq(n.value), rounding_error(n.value))
+            if self.exact
+            else (enclosure(n.value, self.PREC), self._ball(rounding_error(n.value)))
+            for i, n in enumerate(program.nodes)
+            if n.op == "const"
+        }
+        self._pow2 = {i: f for i, n in enumerate(program.nodes) if n.op == "mul" and (f := _exact_factor(program, n))}
+        sizes = {len(n.args) // 2 for n in program.nodes if n.op == "dot"}
+        self._gamma = {k: (gamma(k) if self.exact else self._ball(gamma(k))) for k in sizes}
 
     def _ball(self, q: fmpq) -> arb:
         return enclosure(q, self.PREC)
@@ -354,12 +309,8 @@ class PointwiseAnalyzer:
         """(exact output values, error bounds) at an exact point; balls when the constants are algebraic."""
         if self.exact:
             return self._run(point, fmpq(U), fmpq(ETA), [fmpq(x) for x in point])
-        old = flint_ctx.prec
-        flint_ctx.prec = self.PREC
-        try:
+        with flint_ctx.workprec(self.PREC):
             return self._run(point, self._ball(U), self._ball(ETA), [self._ball(fmpq(x)) for x in point])
-        finally:
-            flint_ctx.prec = old
 
     def _run(self, point, u, eta, xs):
         prog = self.program
@@ -410,7 +361,7 @@ class PointwiseAnalyzer:
             else:
                 a, b = n.args
                 w = abs(V[b])
-                if not _positive(w - E[b]):
+                if not w - E[b] > 0:
                     raise DegenerateConfigurationError(
                         f"at {tuple(str(x) for x in point)} the denominator is within its rounding error of zero"
                     )
@@ -418,12 +369,6 @@ class PointwiseAnalyzer:
                 V.append(v)
                 E.append((E[a] * w + abs(V[a]) * E[b]) / (w * (w - E[b])) * u1 + abs(v) * u + eta)
         return [V[o] for o in prog.outputs], [E[o] for o in prog.outputs]
-
-
-def _positive(x: Any) -> bool:
-    if isinstance(x, arb):
-        return x > 0
-    return x > 0
 
 
 def upper_of(x: Any) -> fmpq:

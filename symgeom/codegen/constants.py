@@ -66,12 +66,8 @@ def arb_to_fmpq(x: arb) -> fmpq:
 
 
 def _endpoint(x: arb, upper: bool) -> fmpq:
-    old = flint_ctx.prec
-    flint_ctx.prec = 1 << 16  # endpoints are computed (rounded outward) at the current precision: make it exact
-    try:
+    with flint_ctx.workprec(1 << 16):  # endpoints are rounded outward at the current precision: make it exact
         return arb_to_fmpq(x.upper() if upper else x.lower())
-    finally:
-        flint_ctx.prec = old
 
 
 def arb_upper(x: arb) -> fmpq:
@@ -90,12 +86,8 @@ def enclosure(c: Scalar, prec: int = 200) -> arb:
     if isinstance(c, FieldElement):
         return _arb_of(c, prec)
     q = fmpq(c)
-    old = flint_ctx.prec
-    flint_ctx.prec = prec
-    try:
+    with flint_ctx.workprec(prec):
         return arb(q.p) / arb(q.q)
-    finally:
-        flint_ctx.prec = old
 
 
 def to_double(c: Scalar) -> float:
@@ -163,17 +155,13 @@ def is_power_of_two(c: Scalar) -> bool:
 def round_up(c: Scalar) -> float:
     """The smallest double >= c (exact comparison)."""
     d = to_double(c)
-    if _compare(double_to_fmpq(d), c) < 0:
-        d = math.nextafter(d, math.inf)
-    return d
+    return math.nextafter(d, math.inf) if _compare(double_to_fmpq(d), c) < 0 else d
 
 
 def round_down(c: Scalar) -> float:
     """The largest double <= c (exact comparison)."""
     d = to_double(c)
-    if _compare(double_to_fmpq(d), c) > 0:
-        d = math.nextafter(d, -math.inf)
-    return d
+    return math.nextafter(d, -math.inf) if _compare(double_to_fmpq(d), c) > 0 else d
 
 
 def _compare(q: fmpq, c: Scalar) -> int:
@@ -256,22 +244,15 @@ def decimal_string(x: Any, digits: int = 17) -> str:
         return _decimal_of_balls(x, digits)
     x = shrink(x)
     if isinstance(x, FieldElement):
-        if x.is_zero():
-            return "0"
-        c = x
-        return _decimal_of_balls(lambda prec: _arb_of(c, prec), digits)
-    return _decimal_of_rational(fmpq(x) if not isinstance(x, fmpq) else x, digits)
+        return "0" if x.is_zero() else _decimal_of_balls(lambda prec: _arb_of(x, prec), digits)
+    return _decimal_of_rational(fmpq(x), digits)
 
 
 def _decimal_of_balls(f: Callable[[int], arb], digits: int) -> str:
     prec = 4 * digits + 64
     while prec <= 1 << 18:
-        old = flint_ctx.prec
-        flint_ctx.prec = prec
-        try:
+        with flint_ctx.workprec(prec):
             b = f(prec)
-        finally:
-            flint_ctx.prec = old
         lo, hi = arb_lower(b), arb_upper(b)
         a, c = _decimal_of_rational(lo, digits), _decimal_of_rational(hi, digits)
         if a == c and (lo > 0 or hi < 0):

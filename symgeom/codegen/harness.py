@@ -31,7 +31,8 @@ import operator
 import statistics
 import sys
 import time
-from dataclasses import dataclass, field
+from collections import Counter
+from dataclasses import dataclass, field, fields
 from typing import Any
 
 import numpy as np
@@ -77,35 +78,12 @@ class VerificationReport:
         return self.status == "passed"
 
     def to_json(self) -> dict:
-        d = {
-            "target": self.target,
-            "status": self.status,
-            "reason": self.reason,
-            "toolchain": self.toolchain,
-            "flags": self.flags,
-        }
-        if self.status == "skipped":
-            return d
-        d.update(
-            {
-                "points": self.points,
-                "seed": self.seed,
-                "sampling": self.kinds,
-                "max_abs_error": self.max_abs_error,
-                "max_rel_error": self.max_rel_error,
-                "max_componentwise_rel_error": self.max_componentwise_rel_error,
-                "max_ulps": self.max_ulps,
-                "max_componentwise_ulps": self.max_componentwise_ulps,
-                "max_abs_error_at_exact_zeros": self.max_abs_error_at_exact_zeros,
-                "max_pointwise_bound": self.max_pointwise_bound,
-                "uniform_bound": self.uniform_bound,
-                "error_over_pointwise_bound": self.error_over_pointwise_bound,
-                "error_over_uniform_bound": self.error_over_uniform_bound,
-                "worst": self.worst,
-                "violations": self.violations[:10],
-                "timing": self.timing,
-            }
-        )
+        """The fields up to ``timing`` (``kinds`` as ``sampling``, the first 10 violations); a skipped run has the
+        first five only."""
+        names = [f.name for f in fields(self)][: 5 if self.status == "skipped" else 21]
+        d = {("sampling" if f == "kinds" else f): getattr(self, f) for f in names}
+        if "violations" in d:
+            d["violations"] = d["violations"][:10]
         return d
 
     def summary(self) -> str:
@@ -239,21 +217,12 @@ def _compare(kernel: Any, samples, out: np.ndarray) -> VerificationReport:
     nout = len(kernel.outputs)
     analyzers = {idx: PointwiseAnalyzer(p.program) for idx, p in kernel.piecewise.pieces.items()}
     uniform = kernel.absolute_bound
-    max_abs = [0.0] * nout
-    max_crel = [0.0] * nout
-    max_ulps = [0.0] * nout
-    max_culps = [0.0] * nout
-    max_zero = [0.0] * nout
-    max_pb = [0.0] * nout
-    max_rel = 0.0
-    util_p = 0.0
-    util_u = 0.0
+    max_abs, max_crel, max_ulps, max_culps, max_zero, max_pb = ([0.0] * nout for _ in range(6))
+    max_rel = util_p = util_u = 0.0
     violations: list[str] = []
     worst: dict = {}
-    kinds: dict[str, int] = {}
     errors = np.zeros((len(samples), nout))
     for si, s in enumerate(samples):
-        kinds[s.kind] = kinds.get(s.kind, 0) + 1
         where = "(" + ", ".join(str(x) for x in s.point) + ")"
         exact_vals = kernel.reference(s.point)
         idx = kernel.piecewise.piece_index(s.point)
@@ -269,21 +238,20 @@ def _compare(kernel: Any, samples, out: np.ndarray) -> VerificationReport:
                 mags.append(0.0)
                 continue
             fq = double_to_fmpq(f)
+            pv = pvals[c]
             if isinstance(q, FieldElement):
                 qb = enclosure(q, 192)
                 eb = abs(arb(fq.p) / arb(fq.q) - qb)
                 e_lo, e_hi = arb_lower(eb), arb_upper(eb)
-                if not (isinstance(pvals[c], arb) and pvals[c].overlaps(qb)):
-                    violations.append(f"the program's exact value differs from the object at {where}")
+                same = isinstance(pv, arb) and pv.overlaps(qb)
                 qmag = float(abs(q))
             else:
                 qf = fmpq(q)
                 e_lo = e_hi = abs(fq - qf)
-                pv = pvals[c]
                 same = (pv == qf) if not isinstance(pv, arb) else pv.contains(arb(qf.p) / arb(qf.q))
-                if not same:
-                    violations.append(f"the program's exact value differs from the object at {where}")
                 qmag = abs(float(qf))
+            if not same:
+                violations.append(f"the program's exact value differs from the object at {where}")
             B = upper_of(pbounds[c])
             if e_lo > B:
                 violations.append(
@@ -304,12 +272,7 @@ def _compare(kernel: Any, samples, out: np.ndarray) -> VerificationReport:
             if ef > max_abs[c]:
                 max_abs[c] = ef
                 if ef >= max(max_abs):
-                    worst = {
-                        "point": [str(x) for x in s.point],
-                        "kind": s.kind,
-                        "output": kernel.outputs[c],
-                        "error": ef,
-                    }
+                    worst = dict(point=[str(x) for x in s.point], kind=s.kind, output=kernel.outputs[c], error=ef)
             if qmag:
                 max_crel[c] = max(max_crel[c], ef / qmag)
                 max_culps[c] = max(max_culps[c], ef / _ulp(to_double(q)))
@@ -321,23 +284,21 @@ def _compare(kernel: Any, samples, out: np.ndarray) -> VerificationReport:
                 util_p = max(util_p, ef / bf)
             if uniform[c] > 0:
                 util_u = max(util_u, ef / float(uniform[c]))
-        scale = max(mags) if mags else 0.0
-        if scale > 0:
+        scale = max(mags, default=0.0)
+        if scale > 0:  # ulps of the point's largest output
             max_rel = max(max_rel, max(errs_u) / scale)
-            big = max(exact_vals[c] for c in range(nout) if mags[c] == scale) if nout else 0
-            u_big = _ulp(abs(to_double(big)))
-            for c in range(nout):
-                max_ulps[c] = max(max_ulps[c], errs_u[c] / u_big)
+            u_big = _ulp(abs(to_double(max(exact_vals[c] for c in range(nout) if mags[c] == scale))))
         elif max(errs_u, default=0.0) > 0:
-            max_rel = math.inf
-            for c in range(nout):
-                max_ulps[c] = max(max_ulps[c], errs_u[c] / _ulp(0.0))
-    rep = VerificationReport(
+            max_rel, u_big = math.inf, _ulp(0.0)
+        else:
+            continue
+        max_ulps = [max(m, e / u_big) for m, e in zip(max_ulps, errs_u)]
+    return VerificationReport(
         target="",
         status="failed" if violations else "passed",
         reason=violations[0] if violations else "every error is within the pointwise and the uniform bound",
         points=len(samples),
-        kinds=kinds,
+        kinds=dict(Counter(s.kind for s in samples)),
         max_abs_error=max_abs,
         max_rel_error=max_rel,
         max_componentwise_rel_error=max_crel,
@@ -352,7 +313,6 @@ def _compare(kernel: Any, samples, out: np.ndarray) -> VerificationReport:
         violations=violations,
         errors=errors,
     )
-    return rep
 
 
 __all__ = [

@@ -66,93 +66,52 @@ class Source:
     obj: Any
 
 
-def _field_name(obj: BernsteinForm) -> str:
-    return repr(obj.field)
-
-
 def source_of(obj: Any) -> Source:
     """Pieces, domain and description of a supported object (InputError for anything else)."""
-    one = ((fmpq(0), fmpq(1)),)
+    if isinstance(obj, Expression):
+        k = len(obj.variables)
+        pieces = [SourcePiece((0,) * k, obj.domain, None)]
+        return Source("expression", k, obj.dimension, obj.rational, obj.describe(), obj.domain, ((),) * k, pieces, obj)
+    extra: dict = {}
     if isinstance(obj, (BezierCurve, BezierSurface)):
         if obj.field.params:
             raise InputError(
                 f"the object depends on the parameters {obj.field.params}: substitute values (.subs) before "
                 "generating code"
             )
-        k = obj.k
-        desc = {
-            "type": "bezier-curve" if k == 1 else "bezier-surface",
-            "rational": obj.rational,
-            "degree": obj.degree if k == 1 else list(obj.degree),
-            "dimension": obj.dimension,
-            "field": _field_name(obj),
-        }
-        return Source(
-            "curve" if k == 1 else "surface",
-            k,
-            obj.dimension,
-            obj.rational,
-            desc,
-            one * k,
-            ((),) * k,
-            [SourcePiece((0,) * k, one * k, obj)],
-            obj,
-        )
-    if isinstance(obj, BSplineCurve):
+        kind, k, domain = "bezier", obj.k, ((fmpq(0), fmpq(1)),) * obj.k
+        pieces, bps = [SourcePiece((0,) * k, domain, obj)], ((),) * k
+    elif isinstance(obj, BSplineCurve):
         raw = obj.bezier_pieces()
+        kind, k, domain = "bspline", 1, (obj.domain,)
         pieces = [SourcePiece((i,), ((a, b),), C) for i, (a, b, C) in enumerate(raw)]
-        _check_fields([p.bezier for p in pieces])
-        bps = tuple(a for a, _b, _C in raw[1:])
-        desc = {
-            "type": "bspline-curve",
-            "rational": obj.rational,
-            "degree": obj.degree,
-            "knots": [str(x) for x in obj.knots],
-            "dimension": obj.dimension,
-            "field": _field_name(raw[0][2]),
-        }
-        return Source("curve", 1, obj.dimension, obj.rational, desc, (obj.domain,), (bps,), pieces, obj)
-    if isinstance(obj, BSplineSurface):
+        bps = (tuple(a for a, _b, _C in raw[1:]),)
+        extra["knots"] = [str(x) for x in obj.knots]
+    elif isinstance(obj, BSplineSurface):
         patches = obj.bezier_patches()
         us = sorted({d[0] for d, _S in patches})
         vs = sorted({d[2] for d, _S in patches})
+        kind, k, domain = "bspline", 2, tuple(obj.domain)
         pieces = [SourcePiece((us.index(d[0]), vs.index(d[2])), ((d[0], d[1]), (d[2], d[3])), S) for d, S in patches]
-        _check_fields([p.bezier for p in pieces])
-        desc = {
-            "type": "bspline-surface",
-            "rational": obj.rational,
-            "degree": list(obj.degree),
-            "knots": [[str(x) for x in obj.knots_u], [str(x) for x in obj.knots_v]],
-            "dimension": obj.dimension,
-            "field": _field_name(patches[0][1]),
-        }
-        du, dv = obj.domain
-        return Source(
-            "surface", 2, obj.dimension, obj.rational, desc, (du, dv), (tuple(us[1:]), tuple(vs[1:])), pieces, obj
+        bps = (tuple(us[1:]), tuple(vs[1:]))
+        extra["knots"] = [[str(x) for x in obj.knots_u], [str(x) for x in obj.knots_v]]
+    else:
+        raise InputError(
+            f"cannot generate a kernel for {type(obj).__name__}: give a Bezier or B-spline curve or surface, or an "
+            "Expression"
         )
-    if isinstance(obj, Expression):
-        k = len(obj.variables)
-        return Source(
-            "expression",
-            k,
-            obj.dimension,
-            obj.rational,
-            obj.describe(),
-            obj.domain,
-            ((),) * k,
-            [SourcePiece((0,) * k, obj.domain, None)],
-            obj,
-        )
-    raise InputError(
-        f"cannot generate a kernel for {type(obj).__name__}: give a Bezier or B-spline curve or surface, or an "
-        "Expression"
-    )
-
-
-def _check_fields(forms: Sequence[BernsteinForm]) -> None:
-    for f in forms:
-        if f.field.params:
-            raise InputError(f"the object depends on the parameters {f.field.params}: substitute values first")
+    for p in pieces:
+        if p.bezier.field.params:
+            raise InputError(f"the object depends on the parameters {p.bezier.field.params}: substitute values first")
+    desc = {
+        "type": f"{kind}-{'curve' if k == 1 else 'surface'}",
+        "rational": obj.rational,
+        "degree": obj.degree if k == 1 else list(obj.degree),
+        **extra,
+        "dimension": obj.dimension,
+        "field": repr(pieces[0].bezier.field),
+    }
+    return Source("curve" if k == 1 else "surface", k, obj.dimension, obj.rational, desc, domain, bps, pieces, obj)
 
 
 @dataclass
@@ -187,10 +146,7 @@ class Kernel:
     @property
     def absolute_bound(self) -> list[fmpq]:
         """The promised bound per output: the largest over the pieces."""
-        out = [fmpq(0)] * len(self.outputs)
-        for b in self.bounds.values():
-            out = [max(x, y) for x, y in zip(out, b.absolute)]
-        return out
+        return [max(col) for col in zip(*(b.absolute for b in self.bounds.values()))]
 
     def operation_counts(self) -> dict[str, int]:
         return self.piecewise.operation_counts()
@@ -200,9 +156,8 @@ class Kernel:
         return _reference(self, point)
 
     def describe(self) -> dict:
-        d = dict(self.source.description)
         return {
-            "object": d,
+            "object": dict(self.source.description),
             "quantity": self.quantity,
             "inputs": list(self.inputs),
             "outputs": list(self.outputs),
@@ -329,59 +284,43 @@ def build_kernel(
     if strategy != "auto" and strategy not in avail:
         raise InputError(f"the strategy {strategy!r} does not apply here; available: {', '.join(avail)}")
     names = avail if strategy == "auto" else [strategy]
-    candidates = []
-    built = {}
-    scale = None
+    built, exact_relative, scale = {}, {}, None
     for s in names:
         pw, forms = _build_pieces(source, q, s)
-        if scale is None:
-            scale = _output_scale(source, forms, pw)
+        scale = _output_scale(source, forms, pw) if scale is None else scale
         bounds = {idx: uniform_bound(p) for idx, p in pw.pieces.items()}
-        worst = max(max(b.absolute) for b in bounds.values())
-        candidates.append(
-            {
-                "strategy": s,
-                "cost": _cost(pw),
-                "operations": pw.operation_counts(),
-                "bound": worst,
-                "relative": worst / scale,
-            }
-        )
         built[s] = (pw, forms, bounds)
-    if strategy == "auto":
-        ok = [c for c in candidates if c["relative"] <= tol]
-        if ok:
-            chosen = min(ok, key=lambda c: (c["cost"], names.index(c["strategy"])))
-            reason = (
-                f"fewest operations ({chosen['cost']}, a division counted as {DIVISION_COST}) among the strategies "
-                f"whose bound is at most {float(tol):.0e} of the output scale {float(scale):.3e}"
-            )
-        else:
-            chosen = min(candidates, key=lambda c: (c["relative"], c["cost"]))
-            reason = f"no strategy reaches the tolerance {float(tol):.0e}: the most accurate one"
-        chosen_by = "auto"
+        exact_relative[s] = max(max(b.absolute) for b in bounds.values()) / scale
+    cost = {s: _cost(built[s][0]) for s in names}
+    ok = [s for s in names if exact_relative[s] <= tol]
+    if strategy != "auto":
+        s, reason = strategy, "requested"
+    elif ok:
+        s = min(ok, key=lambda c: cost[c])
+        reason = (
+            f"fewest operations ({cost[s]}, a division counted as {DIVISION_COST}) among the strategies "
+            f"whose bound is at most {float(tol):.0e} of the output scale {float(scale):.3e}"
+        )
     else:
-        chosen = candidates[0]
-        reason = "requested"
-        chosen_by = "user"
-    s = chosen["strategy"]
-    pw, forms, bounds = built[s]
+        s = min(names, key=lambda c: (exact_relative[c], cost[c]))
+        reason = f"no strategy reaches the tolerance {float(tol):.0e}: the most accurate one"
     choice = {
-        "chosen_by": chosen_by,
+        "chosen_by": "auto" if strategy == "auto" else "user",
         "reason": reason,
         "output_scale": float(scale),
         "tolerance": float(tol),
         "candidates": [
             {
-                "strategy": c["strategy"],
-                "cost": c["cost"],
-                "operations": c["operations"],
-                "uniform_bound": float(c["bound"]),
-                "relative_to_scale": float(c["relative"]),
+                "strategy": c,
+                "cost": cost[c],
+                "operations": built[c][0].operation_counts(),
+                "uniform_bound": float(exact_relative[c] * scale),
+                "relative_to_scale": float(exact_relative[c]),
             }
-            for c in candidates
+            for c in names
         ],
     }
+    pw, forms, bounds = built[s]
     kernel = Kernel(source, quantity_name, s, choice, pw, bounds, forms)
     if prove:
         kernel.proof = prove_kernel(kernel)
@@ -403,18 +342,11 @@ def _reference(kernel: Kernel, point: Sequence[fmpq]) -> list[Scalar]:
     if src.kind == "expression":
         return src.obj.value(point)
     obj = src.obj
-    if kernel.quantity == "point" and isinstance(obj, (BSplineCurve, BSplineSurface)):
+    q = kernel.quantity
+    if isinstance(obj, (BSplineCurve, BSplineSurface)) and q in ("point", "derivative", "derivative-u", "derivative-v"):
+        if q != "point":
+            obj = obj.derivative() if isinstance(obj, BSplineCurve) else obj.derivative(0 if q[-1] == "u" else 1)
         v = obj(*point)
-        return list(v) if isinstance(v, tuple) else [v]
-    if kernel.quantity in ("derivative", "derivative-u", "derivative-v") and isinstance(
-        obj, (BSplineCurve, BSplineSurface)
-    ):
-        D = (
-            obj.derivative()
-            if isinstance(obj, BSplineCurve)
-            else obj.derivative(0 if kernel.quantity[-1] == "u" else 1)
-        )
-        v = D(*point)
         return list(v) if isinstance(v, tuple) else [v]
     idx = kernel.piecewise.piece_index(point)
     form = kernel.forms[idx]

@@ -29,7 +29,7 @@ from flint import fmpq
 
 from symgeom.bezier.form import BernsteinForm
 from symgeom.codegen.ir import Program
-from symgeom.codegen.strategies import scalar_program
+from symgeom.codegen.strategies import vector_program
 from symgeom.errors import InputError
 
 
@@ -98,18 +98,7 @@ def curvature_numerator(C: BernsteinForm, widths: Sequence[fmpq] = (fmpq(1),)) -
 # factored builders
 # ------------------------------------------------------------------------------------------------------------
 def _vector_nodes(prog: Program, obj: BernsteinForm, strategy: str, params, comps) -> list[int]:
-    net = obj.control_net()
-    k = obj.k
-    out = []
-    for c in range(obj.ncoords):
-
-        def grid(node, depth, c=c):
-            if depth == k:
-                return node[c]
-            return [grid(x, depth + 1) for x in node]
-
-        out.append(scalar_program(prog, grid(net, 0), k, strategy, params, comps))
-    return out
+    return vector_program(prog, obj.control_net(), obj.k, strategy, params, comps)
 
 
 def _factored_normal(prog, S, widths, params, comps, sub):
@@ -136,48 +125,32 @@ def _factored_curvature(prog, C, widths, params, comps, sub):
     return [prog.dot(w, w)]
 
 
+def _coordinates(pattern: str = "{}") -> Callable[[int, int], tuple[str, ...]]:
+    return lambda dim, k: tuple(pattern.format(c) for c in _coordinate_names(dim))
+
+
+def _derivative(direction: int) -> Callable[[BernsteinForm, Sequence[fmpq]], BernsteinForm]:
+    return lambda obj, widths: _d(obj, direction, widths)
+
+
+def _normal(obj: BernsteinForm, widths: Sequence[fmpq]) -> BernsteinForm:
+    return _d(obj, 0, widths).cross(_d(obj, 1, widths))
+
+
 QUANTITIES: dict[str, Quantity] = {
     q.name: q
     for q in [
-        Quantity(
-            "point",
-            "the curve or surface point",
-            None,
-            False,
-            lambda obj, widths: obj,
-            lambda dim, k: _coordinate_names(dim),
-        ),
-        Quantity(
-            "derivative",
-            "dC/dt",
-            1,
-            False,
-            lambda obj, widths: _d(obj, 0, widths),
-            lambda dim, k: tuple(f"d{c}/dt" for c in _coordinate_names(dim)),
-        ),
-        Quantity(
-            "derivative-u",
-            "dS/du",
-            2,
-            False,
-            lambda obj, widths: _d(obj, 0, widths),
-            lambda dim, k: tuple(f"d{c}/du" for c in _coordinate_names(dim)),
-        ),
-        Quantity(
-            "derivative-v",
-            "dS/dv",
-            2,
-            False,
-            lambda obj, widths: _d(obj, 1, widths),
-            lambda dim, k: tuple(f"d{c}/dv" for c in _coordinate_names(dim)),
-        ),
+        Quantity("point", "the curve or surface point", None, False, lambda obj, widths: obj, _coordinates()),
+        Quantity("derivative", "dC/dt", 1, False, _derivative(0), _coordinates("d{}/dt")),
+        Quantity("derivative-u", "dS/du", 2, False, _derivative(0), _coordinates("d{}/du")),
+        Quantity("derivative-v", "dS/dv", 2, False, _derivative(1), _coordinates("d{}/dv")),
         Quantity(
             "normal",
             "the unnormalized normal S_u x S_v",
             2,
             True,
-            lambda obj, widths: _d(obj, 0, widths).cross(_d(obj, 1, widths)),
-            lambda dim, k: ("nx", "ny", "nz"),
+            _normal,
+            lambda d, k: ("nx", "ny", "nz"),
             _factored_normal,
             (3,),
         ),

@@ -135,6 +135,14 @@ def scalar_program(prog: Program, grid: Any, k: int, strategy: str, params: Sequ
     raise InputError(f"unknown evaluation strategy {strategy!r}; use one of {', '.join(BASIC_STRATEGIES)}")
 
 
+def vector_program(prog: Program, net: Any, k: int, strategy: str, params: Sequence[int], comps: Sequence[int]):
+    """One node per coordinate of a nested net of points (depth k, then coordinates)."""
+    first = net
+    for _ in range(k):
+        first = first[0]
+    return [scalar_program(prog, _grid(net, k, c), k, strategy, params, comps) for c in range(len(first))]
+
+
 def net_program(
     prog: Program,
     net: Any,
@@ -146,15 +154,10 @@ def net_program(
 ) -> tuple[list[int], int | None]:
     """Output nodes (Cartesian coordinates) of a Bezier net of points (weight points if ``rational``) and the
     denominator node (None for polynomial nets)."""
-    first = net
-    for _ in range(k):
-        first = first[0]
-    nc = len(first)
-    values = [scalar_program(prog, _grid(net, k, c), k, strategy, params, comps) for c in range(nc)]
+    values = vector_program(prog, net, k, strategy, params, comps)
     if not rational:
         return values, None
-    W = values[0]
-    return [prog.div(x, W) for x in values[1:]], W
+    return [prog.div(x, values[0]) for x in values[1:]], values[0]
 
 
 def weight_grid(net: Any, k: int) -> Any:
@@ -170,5 +173,6 @@ __all__ = [
     "net_program",
     "powers",
     "scalar_program",
+    "vector_program",
     "weight_grid",
 ]

@@ -522,7 +522,14 @@ def parse_angle(text: str, what: str = "angle") -> Any:
     >>> parse_angle("2*pi/3")
     2*pi/3
     """
-    return parse_expression(text, variables=(), functions=FUNCTIONS_ANGLE, constants=("pi",), what=what)
+    import sympy
+
+    e = parse_expression(text, variables=(), functions=FUNCTIONS_ANGLE, constants=("pi",), what=what)
+    if e.has(sympy.zoo, sympy.oo, sympy.nan) or e.is_finite is False:
+        raise InputError(f"{what}: {_show(text)} is not a finite angle")
+    if e.is_real is not True:
+        raise InputError(f"{what}: {_show(text)} is not a real angle (radians)")
+    return e
 
 
 __all__ = [

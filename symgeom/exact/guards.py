@@ -48,6 +48,11 @@ class Limits:
     """Largest size, in bits, of the numbers an expression read from the input can produce."""
     max_input_terms: int = 1_000_000
     """Most terms (a bound from the parse) of an expression read from the input, once expanded."""
+    max_construction_degree: int = 24
+    """Largest degree of the curves and surfaces given to the constructions whose cost grows like a high power of
+    the degree (isotropic duals, canal curvature, blends along a curve of spheres)."""
+    max_construction_bits: int = 256
+    """Largest size, in bits, of the numbers in the data given to those constructions."""
     max_radicand_bits: int = 200
     """Largest numeric radicand of ``sqrt`` (square roots of numbers are factored into primes)."""
     max_nesting: int = 100

@@ -145,20 +145,27 @@ def loads_json(text: str | bytes, what: str = "JSON input") -> Any:
 def read_json(path: str | Path, what: str | None = None) -> Any:
     """Read a JSON file strictly and within the limits; ``what`` names it in messages (default: the path)."""
     what = what or str(path)
+    if "\x00" in str(path):
+        raise InputError(f"cannot read {what}: a file name has no NUL character")
     p = Path(path)
     try:
-        size = p.stat().st_size
-        if p.is_dir():
-            raise InputError(f"{what}: is a folder, not a JSON file")
-        if size > LIMITS.max_json_bytes:
-            raise ResourceLimitError(
-                f"{what}: {size} bytes, above the limit max_json_bytes = {LIMITS.max_json_bytes} "
-                "(--limit max_json_bytes=N raises it)"
-            )
+        is_dir, is_file, size = p.is_dir(), p.is_file(), p.stat().st_size
+    except OSError as err:
+        raise InputError(f"cannot read {what}: {err.strerror or err}") from None
+    if is_dir:
+        raise InputError(f"{what}: is a folder, not a JSON file")
+    if not is_file:
+        raise InputError(f"{what}: is not a regular file (a pipe or a device cannot be read safely)")
+    if size > LIMITS.max_json_bytes:
+        raise ResourceLimitError(
+            f"{what}: {size} bytes, above the limit max_json_bytes = {LIMITS.max_json_bytes} "
+            "(--limit max_json_bytes=N raises it)"
+        )
+    try:
         with p.open("rb") as f:
             data = f.read(LIMITS.max_json_bytes + 1)
-    except (OSError, ValueError) as err:  # ValueError: a NUL byte in the name
-        raise InputError(f"cannot read {what}: {getattr(err, 'strerror', None) or err}") from None
+    except OSError as err:
+        raise InputError(f"cannot read {what}: {err.strerror or err}") from None
     return loads_json(data, what)
 
 

@@ -42,6 +42,16 @@ def dot(a: Sequence[Any], b: Sequence[Any]) -> Any:
     return shrink(acc)
 
 
+def dot3(a: Sequence[Any], b: Sequence[Any]) -> Any:
+    """The inner product of the first three coordinates: the spatial part of 4-vectors (x, y, z; r) of
+    Minkowski space R^{3,1} (Dahl 2014, sec. 1.1), and the ordinary dot product of 3-vectors.
+
+    >>> dot3((1, 2, 3, 10), (1, 1, 1, 10))
+    6
+    """
+    return shrink(a[0] * b[0] + a[1] * b[1] + a[2] * b[2])
+
+
 def cross(a: Sequence[Any], b: Sequence[Any]) -> list:
     """The cross product of two 3-vectors (exact results in their smallest field).
 
@@ -91,4 +101,4 @@ def norm2(a: Sequence[Any]) -> Any:
     return dot(a, a)
 
 
-__all__ = ["add", "cross", "dot", "norm2", "scale", "sign", "sub"]
+__all__ = ["add", "cross", "dot", "dot3", "norm2", "scale", "sign", "sub"]

@@ -33,17 +33,13 @@ from typing import Any
 from flint import fmpq, fmpq_poly
 
 from symgeom.errors import DegenerateConfigurationError, InputError, VerificationError
-from symgeom.exact.field import FieldElement, Scalar, exact
+from symgeom.exact.field import FieldElement, Scalar, exact, shrink
 from symgeom.isotropic.circles import IMCircle, from_spheres
 from symgeom.isotropic.cones import TangentCone, verify_tangency
 from symgeom.isotropic.duality import DualSurface, dual_surface, offset_surface, point_of_plane
 from symgeom.isotropic.polymap import PolyVector
 from symgeom.isotropic.spheres import IMSphere
 from symgeom.laguerre.surfaces import Cone, OrientedPlane
-
-
-def _s(x: Any) -> Scalar:
-    return x.shrink() if isinstance(x, FieldElement) else x
 
 
 def dual_circle(K: Cone) -> IMCircle:
@@ -83,7 +79,7 @@ def parameter_of(circle: IMCircle, point: Sequence[Any]) -> Any:
     if g.is_zero():
         raise DegenerateConfigurationError("the circle is a point")
     if g.degree() == 1:
-        return _s(-g[0] / g[1])
+        return shrink(-g[0] / g[1])
     # the point may sit at s = infinity: the leading coefficients are proportional to X
     lead = [p[deg] if p.degree() >= 0 else fmpq(0) for p in polys]
     if all(lead[i] * X[0] - lead[0] * X[i] == 0 for i in range(1, 4)) and any(c != 0 for c in lead):
@@ -114,7 +110,7 @@ def arc(
         den = vb[0] * vm[1] - vb[1] * vm[0]
         if den == 0:
             raise DegenerateConfigurationError("the middle point coincides with an end point")
-        k = _s(-(va[0] * vm[1] - va[1] * vm[0]) / den)
+        k = shrink(-(va[0] * vm[1] - va[1] * vm[0]) / den)
         if k == 0:
             raise DegenerateConfigurationError("the middle point coincides with an end point")
     u = exact(variable)
@@ -128,7 +124,7 @@ def arc(
         val = exact(0)
         for (e,), coef in d.items():
             val = val + coef * sig1**e * sig0 ** (n - e)
-        coords.append(_s(val))
+        coords.append(shrink(val))
     A = PolyVector.from_functions(coords, (variable,), homogeneous=True).primitive()
     w0 = A.at(0)[0]
     if w0 == 0:
@@ -147,15 +143,15 @@ def _bernstein2(A: PolyVector) -> list[list[Scalar]]:
         if any(k[0] > 2 for k in d):
             raise InputError("an arc of degree > 2")
         out[0].append(a0)
-        out[1].append(_s(a0 + a1 / 2))
-        out[2].append(_s(a0 + a1 + a2))
+        out[1].append(shrink(a0 + a1 / 2))
+        out[2].append(shrink(a0 + a1 + a2))
     return out
 
 
 def _scale_to(v: Sequence[Scalar], target: Sequence[Scalar]) -> Scalar:
     k = next(i for i, x in enumerate(v) if x != 0)
-    lam = _s(target[k] / v[k])
-    if any(_s(lam * a - b) != 0 for a, b in zip(v, target)):
+    lam = shrink(target[k] / v[k])
+    if any(shrink(lam * a - b) != 0 for a, b in zip(v, target)):
         raise DegenerateConfigurationError("the arcs do not share their corner point")
     return lam
 
@@ -283,12 +279,14 @@ def _edge_contact(F: PolyVector, dual: DualSurface, surface: Any, edge: str, at:
         P = point_of_plane(surface)
         Pv = [fmpq(1), *P]
         # the edge is the point P (so the dual's tangent plane along it is the plane of P, with its normal) ...
-        same = all(_s(Fm.element(Fm.coords[i]) * Pv[0] - Fm.element(Fm.coords[0]) * Pv[i]) == 0 for i in (1, 2, 3))
+        same = all(shrink(Fm.element(Fm.coords[i]) * Pv[0] - Fm.element(Fm.coords[0]) * Pv[i]) == 0 for i in (1, 2, 3))
         dual_plane = plane_of_point(P)
         oriented = dual_plane.normal == surface.normal and dual_plane.h == surface.h
         # ... and the dual points of the edge lie on the plane
         n, h = surface.normal, surface.h
-        val = _s(sum((n[i] * Gm.element(Gm.coords[i + 1]) for i in range(3)), exact(0)) - h * Gm.element(Gm.coords[0]))
+        val = shrink(
+            sum((n[i] * Gm.element(Gm.coords[i + 1]) for i in range(3)), exact(0)) - h * Gm.element(Gm.coords[0])
+        )
         curve = PolyVector(Gm.field, (_other(edge),), Gm.coords).primitive()
         return Contact(
             surface,
@@ -324,7 +322,7 @@ def ruled_blend(K1: Cone, K2: Cone, arc1: tuple | None = None, arc2: tuple | Non
     v = exact("v")
     coords = []
     for a, b in zip(A1.coords, A2.coords):
-        coords.append(_s((1 - v) * A1.element(a) + v * A2.element(b)))
+        coords.append(shrink((1 - v) * A1.element(a) + v * A2.element(b)))
     F = PolyVector.from_functions(coords, ("u", "v"), homogeneous=True).primitive()
     d = dual_surface(F)
     blend = PNBlend(F, d, construction="ruled surface between the i-M circles of the two cones")
@@ -343,7 +341,7 @@ def _rename(C: PolyVector, name: str) -> PolyVector:
         val = exact(0)
         for (e,), coef in d.items():
             val = val + coef * exact(name) ** e
-        coords.append(_s(val))
+        coords.append(shrink(val))
     return PolyVector.from_functions(coords, (name,), homogeneous=True).primitive()
 
 
@@ -357,7 +355,7 @@ def _common_point(c1: IMCircle, c2: IMCircle) -> tuple[Scalar, ...]:
     pts = []
     for y in ns:
         if y[0] != 0:
-            pts.append(tuple(_s(y[i] / y[0]) for i in (1, 2, 3)))
+            pts.append(tuple(shrink(y[i] / y[0]) for i in (1, 2, 3)))
     if len(ns) == 1 and pts:
         return pts[0]
     raise DegenerateConfigurationError(
@@ -372,19 +370,19 @@ def _edge_arc(c: IMCircle, Phat: list, q: Sequence[Any], corner: list) -> list[l
     arc is reweighted by v -> k v / (1 - v + k v) when the needed k is rational, else only scaled."""
     w = corner[0]
     if c.kind == "line":
-        A = [_s(w * x) for x in Phat]
-        return [A, [_s((a + b) / 2) for a, b in zip(A, corner)], list(corner)]
+        A = [shrink(w * x) for x in Phat]
+        return [A, [shrink((a + b) / 2) for a, b in zip(A, corner)], list(corner)]
     b = _bernstein2(arc(c, Phat[1:], q, variable="v"))
     lam = _scale_to(b[2], corner)
-    b = [[_s(lam * x) for x in pnt] for pnt in b]
+    b = [[shrink(lam * x) for x in pnt] for pnt in b]
     # reweighting (b0, k b1, k^2 b2) / k^2 keeps the corner and multiplies the weight at P by 1/k^2
-    ratio = _s(b[0][0] / w)  # want 1: k^2 = ratio
+    ratio = shrink(b[0][0] / w)  # want 1: k^2 = ratio
     if ratio != 1 and not isinstance(ratio, FieldElement) and ratio > 0:
         from symgeom.exact.field import sqrt_of
 
         k, _ = sqrt_of(ratio)
         if not isinstance(k, FieldElement):
-            b = [[_s(x / (k * k)) for x in b[0]], [_s(x / k) for x in b[1]], b[2]]
+            b = [[shrink(x / (k * k)) for x in b[0]], [shrink(x / k) for x in b[1]], b[2]]
     return b
 
 
@@ -424,17 +422,17 @@ def corner_blend(
             )
     # the collapsed edge: weights of the arc of c(K0) scaled to the two corners (equal to them when both side arcs
     # are lines or could be reweighted exactly: then the patch is the cone over c(K0) with vertex P near v = 0)
-    w0, w2 = _s(a1[0][0] / a0[0][0]), _s(a2[0][0] / a0[2][0])
+    w0, w2 = shrink(a1[0][0] / a0[0][0]), shrink(a2[0][0] / a0[2][0])
     N = [[None] * 3 for _ in range(3)]
     for j in range(3):
         N[0][j] = a1[j]
         N[2][j] = a2[j]
     for i in range(3):
         N[i][2] = a0[i]
-    w1 = _s(a0[1][0] * (w0 + w2) / 2)
-    N[1][0] = [_s(w1 * x) for x in Phat]
+    w1 = shrink(a0[1][0] * (w0 + w2) / 2)
+    N[1][0] = [shrink(w1 * x) for x in Phat]
     N[1][1] = [
-        _s(
+        shrink(
             (N[0][1][k] + N[2][1][k] + N[1][0][k] + N[1][2][k]) / 2
             - (N[0][0][k] + N[0][2][k] + N[2][0][k] + N[2][2][k]) / 4
         )

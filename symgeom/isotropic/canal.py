@@ -19,12 +19,11 @@ asymptote, as a transverse or conjugate diameter of a hyperbola, along the axis 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any
 
 from flint import fmpq
 
 from symgeom.errors import VerificationError
-from symgeom.exact.field import FieldElement, Scalar, exact
+from symgeom.exact.field import Scalar, exact, shrink
 from symgeom.isotropic.circles import classify_curve
 from symgeom.isotropic.families import CircleFamily, Sign, exact_sign
 from symgeom.isotropic.linalg import coefficient_rows, nullspace, rank
@@ -32,10 +31,6 @@ from symgeom.isotropic.polymap import PolyVector, poly_of
 from symgeom.isotropic.quadric import Quadric
 from symgeom.isotropic.spheres import IMSphere
 from symgeom.laguerre.minkowski import minkowski_product
-
-
-def _s(x: Any) -> Scalar:
-    return x.shrink() if isinstance(x, FieldElement) else x
 
 
 @dataclass
@@ -109,7 +104,7 @@ def tangent_sphere_family(Q: Quadric, family: CircleFamily) -> SphereFamily | No
         return None
     lam, mu = ns[0]
     el = lambda p: Cv.element(p)  # noqa: E731
-    hyp = tuple(_s(lam * el(x) + mu * el(y)) for x, y in zip(hs, gs))
+    hyp = tuple(shrink(lam * el(x) + mu * el(y)) for x, y in zip(hs, gs))
     if hyp[3] == 0:
         return None  # tangent along the members to a vertical cylinder or plane: not a sphere
     S = IMSphere.from_hyperplane(hyp)
@@ -153,7 +148,7 @@ def _points(curve: PolyVector, count: int) -> list[tuple[Scalar, ...]]:
         t = fmpq((k * 7) % 23 - 11, 1 + k % 5)
         h = curve.at(t)
         if h[0] != 0:
-            p = tuple(_s(x / h[0]) for x in h[1:])
+            p = tuple(shrink(x / h[0]) for x in h[1:])
             if p not in out:
                 out.append(p)
         k += 1
@@ -161,7 +156,7 @@ def _points(curve: PolyVector, count: int) -> list[tuple[Scalar, ...]]:
 
 
 def _mink(a, b) -> Scalar:
-    return _s(minkowski_product(a, b))
+    return shrink(minkowski_product(a, b))
 
 
 def conic_class(curve: PolyVector, sign: Sign = exact_sign) -> ConicClass:
@@ -176,17 +171,17 @@ def conic_class(curve: PolyVector, sign: Sign = exact_sign) -> ConicClass:
         return ConicClass(r - 1, "-", "not planar", None, None, "a curve spanning more than a plane", None)
     P = _points(curve, 8)
     P0 = P[0]
-    v1 = [_s(a - b) for a, b in zip(P[1], P0)]
+    v1 = [shrink(a - b) for a, b in zip(P[1], P0)]
     v2 = None
     for Pk in P[2:]:
-        cand = [_s(a - b) for a, b in zip(Pk, P0)]
+        cand = [shrink(a - b) for a, b in zip(Pk, P0)]
         if rank([v1, cand]) == 2:
             v2 = cand
             break
     assert v2 is not None
     G = [[_mink(v1, v1), _mink(v1, v2)], [_mink(v2, v1), _mink(v2, v2)]]
-    det = _s(G[0][0] * G[1][1] - G[0][1] ** 2)
-    tr = _s(G[0][0] + G[1][1])
+    det = shrink(G[0][0] * G[1][1] - G[0][1] ** 2)
+    tr = shrink(G[0][0] + G[1][1])
     sd, st = sign(det), sign(tr)
     if sd > 0:
         sig = "(++)" if st > 0 else "(--)"
@@ -199,31 +194,31 @@ def conic_class(curve: PolyVector, sign: Sign = exact_sign) -> ConicClass:
     idx = None
     for i in range(4):
         for j in range(i + 1, 4):
-            if _s(v1[i] * v2[j] - v1[j] * v2[i]) != 0:
+            if shrink(v1[i] * v2[j] - v1[j] * v2[i]) != 0:
                 idx = (i, j)
                 break
         if idx:
             break
     i, j = idx
-    det2 = _s(v1[i] * v2[j] - v1[j] * v2[i])
+    det2 = shrink(v1[i] * v2[j] - v1[j] * v2[i])
     for Pk in P:
-        d = [_s(a - b) for a, b in zip(Pk, P0)]
-        a = _s((d[i] * v2[j] - d[j] * v2[i]) / det2)
-        b = _s((v1[i] * d[j] - v1[j] * d[i]) / det2)
+        d = [shrink(a - b) for a, b in zip(Pk, P0)]
+        a = shrink((d[i] * v2[j] - d[j] * v2[i]) / det2)
+        b = shrink((v1[i] * d[j] - v1[j] * d[i]) / det2)
         coords.append((a, b))
     mat = [[a * a, a * b, b * b, a, b, fmpq(1)] for a, b in coords]
     kern = nullspace(mat, 6)
     if len(kern) != 1:  # pragma: no cover - a conic through 8 points in general position
         raise VerificationError("internal: the points do not determine one conic")
     A_, B_, C_ = kern[0][0], kern[0][1], kern[0][2]
-    disc = _s(B_ * B_ - 4 * A_ * C_)
+    disc = shrink(B_ * B_ - 4 * A_ * C_)
     conic = "ellipse" if sign(disc) < 0 else "hyperbola" if sign(disc) > 0 else "parabola"
-    q = lambda al, be: _s(A_ * al * al + B_ * al * be + C_ * be * be)  # noqa: E731
+    q = lambda al, be: shrink(A_ * al * al + B_ * al * be + C_ * be * be)  # noqa: E731
     null = None
     pe = None
     if sig in ("(+0)", "(-0)"):
         # null direction n = alpha v1 + beta v2 with G n = 0
-        n = (_s(-G[0][1]), G[0][0]) if (G[0][0] != 0 or G[0][1] != 0) else (_s(-G[1][1]), G[0][1])
+        n = (shrink(-G[0][1]), G[0][0]) if (G[0][0] != 0 or G[0][1] != 0) else (shrink(-G[1][1]), G[0][1])
         qn = q(*n)
         if conic == "parabola":
             null = "axis" if qn == 0 else "not the axis"
@@ -234,16 +229,16 @@ def conic_class(curve: PolyVector, sign: Sign = exact_sign) -> ConicClass:
                 # centre (a_c, b_c); the diameter through it in direction n meets the conic iff q(n) and
                 # the value -f at the centre have the same sign
                 D_, E_, F_ = kern[0][3], kern[0][4], kern[0][5]
-                den = _s(4 * A_ * C_ - B_ * B_)
-                ac = _s((B_ * E_ - 2 * C_ * D_) / den)
-                bc = _s((B_ * D_ - 2 * A_ * E_) / den)
-                fc = _s(A_ * ac * ac + B_ * ac * bc + C_ * bc * bc + D_ * ac + E_ * bc + F_)
+                den = shrink(4 * A_ * C_ - B_ * B_)
+                ac = shrink((B_ * E_ - 2 * C_ * D_) / den)
+                bc = shrink((B_ * D_ - 2 * A_ * E_) / den)
+                fc = shrink(A_ * ac * ac + B_ * ac * bc + C_ * bc * bc + D_ * ac + E_ * bc + F_)
                 null = "transverse" if sign(qn) * sign(fc) < 0 else "conjugate"
         else:
             null = "a diameter"
     else:
         # PE circle: the conic's quadratic part is proportional to the metric on the plane
-        pe = _s(A_ * 2 * G[0][1] - B_ * G[0][0]) == 0 and _s(C_ * G[0][0] - A_ * G[1][1]) == 0
+        pe = shrink(A_ * 2 * G[0][1] - B_ * G[0][0]) == 0 and shrink(C_ * G[0][0] - A_ * G[1][1]) == 0
     label = f"{sig} {conic}" + (f", null direction {null}" if null else "") + (", a PE circle" if pe else "")
     symbol = None
     if sig == "(+0)" and conic == "parabola":

@@ -30,19 +30,14 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
-from flint import fmpq
-
 from symgeom.errors import DegenerateConfigurationError, FieldError, InputError, NotRationalError, VerificationError
-from symgeom.exact.field import FieldElement, Scalar, exact, sqrt_of
+from symgeom.exact.field import Scalar, exact, shrink, sqrt_of, to_sympy
+from symgeom.exact.grammar import number_to_string
+from symgeom.exact.vectors import dot, norm2
 from symgeom.exact.vectors import sign as sign_of
 from symgeom.isotropic.forms import CanonicalForm, form
-from symgeom.isotropic.quadric import Quadric, inertia, matrix_rank
+from symgeom.isotropic.quadric import Quadric, binary_form, inertia, matrix_rank
 from symgeom.isotropic.space import IsotropicIsometry
-
-
-def _s(x: Any) -> Scalar:
-    return x.shrink() if isinstance(x, FieldElement) else x
-
 
 # ------------------------------------------------------------------------------------------------------------
 # steps
@@ -64,36 +59,26 @@ class PrincipalAxes:
             raise InputError("PrincipalAxes acts exactly only on quadrics without x, y-linear and xz, yz terms")
         a, b, c = M[1][1], M[1][2], M[2][2]
         cc, ss, cs = (1 + self.cos2) / 2, (1 - self.cos2) / 2, self.sin2 / 2
-        a2 = _s(a * cc + 2 * b * cs + c * ss)
-        b2 = _s((c - a) * cs + b * self.cos2)
-        c2 = _s(a * ss - 2 * b * cs + c * cc)
+        a2 = shrink(a * cc + 2 * b * cs + c * ss)
+        b2 = shrink((c - a) * cs + b * self.cos2)
+        c2 = shrink(a * ss - 2 * b * cs + c * cc)
         N = [list(r) for r in M]
         N[1][1], N[1][2], N[2][1], N[2][2] = a2, b2, b2, c2
         return Quadric(N)
 
-    def cos_sin(self) -> tuple[Scalar, Scalar] | None:
-        """Exact (cos theta, sin theta) if they lie in a field symgeom holds (cos 2 theta rational)."""
+    def as_isometry(self) -> IsotropicIsometry | None:
+        """The exact rotation if cos theta, sin theta lie in a field symgeom holds (cos 2 theta rational)."""
         try:
-            c, _ = sqrt_of(_s((1 + self.cos2) / 2))
-            s, _ = sqrt_of(_s((1 - self.cos2) / 2))
+            c, _ = sqrt_of(shrink((1 + self.cos2) / 2))
+            s, _ = sqrt_of(shrink((1 - self.cos2) / 2))
         except Exception:
             return None
-        if sign_of(self.sin2) < 0:
-            s = -s
-        return _s(c), _s(s)
-
-    def as_isometry(self) -> IsotropicIsometry | None:
-        cs = self.cos_sin()
-        if cs is None:
-            return None
-        c, s = cs
+        c, s = shrink(c), shrink(-s if sign_of(self.sin2) < 0 else s)
         # the new coordinates are R^T w with R = rotation by theta
         return IsotropicIsometry(rotation=((c, s), (-s, c)))
 
     def sympy_matrix(self):
         import sympy
-
-        from symgeom.exact.field import to_sympy
 
         C, S = to_sympy(self.cos2), to_sympy(self.sin2)
         c = sympy.sqrt((1 + C) / 2)
@@ -113,15 +98,8 @@ class NestedScaling:
         if any(M[i][3] != 0 for i in (0, 1, 2)):
             raise InputError("NestedScaling acts exactly only on quadrics without xz, yz and z terms")
         N = [list(r) for r in M]
-        N[3][3] = _s(M[3][3] / self.c2)
+        N[3][3] = shrink(M[3][3] / self.c2)
         return Quadric(N)
-
-    def sympy_value(self):
-        import sympy
-
-        from symgeom.exact.field import to_sympy
-
-        return sympy.sqrt(to_sympy(self.c2))
 
 
 @dataclass
@@ -136,30 +114,23 @@ class Step:
     def apply(self, Q: Quadric) -> Quadric:
         if self.isometry is not None:
             return Q.transform(self.isometry)
-        if self.scaling is not None:
-            return self.scaling.transform(Q)
-        assert self.rotation is not None
-        return self.rotation.transform(Q)
+        return (self.scaling or self.rotation).transform(Q)
 
     def to_json(self) -> dict:
+        import sympy
+
         d: dict[str, Any] = {"step": self.what}
         if self.isometry is not None:
             d["isometry"] = self.isometry.to_json()
         elif self.scaling is not None:
-            import sympy
-
             d["vertical_scaling"] = {
-                "c": sympy.sstr(self.scaling.sympy_value()),
+                "c": sympy.sstr(sympy.sqrt(to_sympy(self.scaling.c2))),
                 "note": "z -> c z; c is a nested radical, outside symgeom's exact fields",
             }
         else:
-            import sympy
-
-            from symgeom.exact.grammar import number_to_string as ns
-
             d["rotation"] = {
-                "cos_2theta": ns(self.rotation.cos2),
-                "sin_2theta": ns(self.rotation.sin2),
+                "cos_2theta": number_to_string(self.rotation.cos2),
+                "sin_2theta": number_to_string(self.rotation.sin2),
                 "matrix_xy": [[sympy.sstr(x) for x in row] for row in self.rotation.sympy_matrix().tolist()],
                 "note": "(x, y) -> matrix_xy (x, y); cos theta is a nested radical, outside symgeom's exact fields",
             }
@@ -187,8 +158,7 @@ class Classification:
     special: list[str] = field(default_factory=list)
 
     def to_json(self) -> dict:
-        from symgeom.exact.grammar import number_to_string as ns
-
+        ns = number_to_string
         return {
             "input": str(self.quadric),
             "form": self.form.to_json(),
@@ -227,49 +197,32 @@ def real_surface_type(Q: Quadric, sign: Callable[[Scalar], int] = sign_of) -> st
     return "surface"
 
 
-def _inertia2(A, sign) -> tuple[int, int]:
-    p, n, _ = inertia(A, sign)
-    return p, n
-
-
 def leaf_of(Q: Quadric, sign: Callable[[Scalar], int] = sign_of) -> tuple:
     """The invariant leaf of the decision tree (see the module docstring)."""
     A, b, g = Q.A, Q.b, Q.gamma
     if sign(g) != 0:
-        S = [[_s(A[i][j] - b[i] * b[j] / g) for j in range(2)] for i in range(2)]
-        p, n = _inertia2(S, sign)
         sg = sign(g)
+        p, m = inertia([[shrink(A[i][j] - b[i] * b[j] / g) for j in range(2)] for i in range(2)], sign)[:2]
         if sg < 0:
-            p, n = n, p
-        rk = p + n
-        Q1 = _normal_case_I_prefix(Q, sign)[0]
-        if rk == 2:
-            c0 = _centre_constant(Q1)
-            return ("I", 2, (p, n), sign(c0) * sg)
-        if rk == 1:
-            lam_sign = 1 if p else -1
+            p, m = m, p
+        Q1 = _case_I(Q, sign).Q
+        if p + m == 2:
+            return ("I", 2, (p, m), sign(Q1((*_centre(Q1), 0))) * sg)
+        if p + m == 1:
             has_lin, fsign = _rank1_linear(Q1, sign)
-            if has_lin:
-                return ("I", 1, lam_sign, "linear")
-            return ("I", 1, lam_sign, fsign * sg)
-        lin = Q1.linear
-        if lin[0] != 0 or lin[1] != 0:
+            return ("I", 1, 1 if p else -1, "linear" if has_lin else fsign * sg)
+        if Q1.linear[0] != 0 or Q1.linear[1] != 0:
             return ("I", 0, "linear")
         return ("I", 0, sign(Q1.constant) * sg)
     if b[0] != 0 or b[1] != 0:
-        d = (_s(-b[1]), b[0])
-        alpha = _s(A[0][0] * d[0] ** 2 + 2 * A[0][1] * d[0] * d[1] + A[1][1] * d[1] ** 2)
-        if alpha != 0:
-            Qn = _normal_case_II(Q, sign)[0]
-            # y^2 + x z + c = 0 after normalization: d = -c
-            return ("II", "alpha", -sign(Qn.constant))
-        Qn, _, kind = _normal_case_II(Q, sign)
+        n, kind = _case_II(Q, sign)
+        if binary_form(A, (shrink(-b[1]), b[0])) != 0:
+            return ("II", "alpha", -sign(n.Q.constant))  # y^2 + x z + c = 0 after normalization: d = -c
         return ("II", "no-alpha", kind)
-    lin = Q.linear
-    if lin[2] != 0:
-        p, n = _inertia2(A, sign)
-        if p + n == 2:
-            return ("III", "z", "definite" if p * n == 0 else "indefinite")
+    if Q.linear[2] != 0:
+        p, m = inertia(A, sign)[:2]
+        if p + m == 2:
+            return ("III", "z", "definite" if p * m == 0 else "indefinite")
         return ("III", "z", "rank 1")
     return ("III", "no-z", _conic_type(Q, sign))
 
@@ -277,8 +230,7 @@ def leaf_of(Q: Quadric, sign: Callable[[Scalar], int] = sign_of) -> tuple:
 def _conic_type(Q: Quadric, sign) -> str:
     M3 = [[Q.M[i][j] for j in (0, 1, 2)] for i in (0, 1, 2)]
     r3 = matrix_rank(M3)
-    A = Q.A
-    p, n = _inertia2(A, sign)
+    p, n = inertia(Q.A, sign)[:2]
     if p + n == 2:
         if r3 == 3:
             P3, N3, _ = inertia(M3, sign)
@@ -294,212 +246,183 @@ def _conic_type(Q: Quadric, sign) -> str:
     return "a double line"
 
 
-# ------------------------------------------------------------------------------------------------------------
-# normalization helpers (each returns the transformed quadric and the steps)
-# ------------------------------------------------------------------------------------------------------------
-
-
-def _apply(Q: Quadric, steps: list[Step], what: str, g: IsotropicIsometry) -> Quadric:
-    if g.is_identity():
-        return Q
-    steps.append(Step(what, isometry=g))
-    return Q.transform(g)
-
-
-def _normal_case_I_prefix(Q: Quadric, sign) -> tuple[Quadric, list[Step]]:
-    """Shear away b, complete the square in z: Q = w^T S w + e . w + gamma z^2 + f."""
-    steps: list[Step] = []
-    g = Q.gamma
-    b = Q.b
-    Q1 = _apply(
-        Q,
-        steps,
-        "vertical shear removing the xz, yz terms",
-        IsotropicIsometry.vertical_shear(_s(b[0] / g), _s(b[1] / g)),
-    )
-    ez = Q1.linear[2]
-    Q2 = _apply(
-        Q1,
-        steps,
-        "vertical translation completing the square in z",
-        IsotropicIsometry.translation_by(0, 0, _s(ez / (2 * g))),
-    )
-    return Q2, steps
-
-
-def _centre_constant(Q: Quadric) -> Scalar:
-    """Q at the centre of a quadric with invertible 2 x 2 block and no xz, yz, z terms."""
-    c = _centre(Q)
-    return Q((c[0], c[1], 0))
-
-
 def _centre(Q: Quadric) -> tuple[Scalar, Scalar]:
+    """The centre (x0, y0) of the top view, 2 A w + e = 0 (the 2 x 2 block invertible)."""
     A, e = Q.A, Q.linear
-    det = _s(A[0][0] * A[1][1] - A[0][1] * A[1][0])
-    # 2 A w + e = 0
-    x0 = _s(-(A[1][1] * e[0] - A[0][1] * e[1]) / (2 * det))
-    y0 = _s(-(-A[1][0] * e[0] + A[0][0] * e[1]) / (2 * det))
+    det = shrink(A[0][0] * A[1][1] - A[0][1] * A[1][0])
+    x0 = shrink(-(A[1][1] * e[0] - A[0][1] * e[1]) / (2 * det))
+    y0 = shrink(-(-A[1][0] * e[0] + A[0][0] * e[1]) / (2 * det))
     return x0, y0
+
+
+def _row(A) -> tuple[Scalar, Scalar]:
+    """A nonzero row of a rank-1 2 x 2 block."""
+    return (A[0][0], A[0][1]) if (A[0][0] != 0 or A[0][1] != 0) else (A[1][0], A[1][1])
 
 
 def _rank1_linear(Q: Quadric, sign) -> tuple[bool, int]:
     """For a rank-1 2 x 2 block: is there a linear term along the kernel; else the sign of the constant after
     completing the square."""
-    A, e = Q.A, Q.linear
-    v = (A[0][0], A[0][1]) if (A[0][0] != 0 or A[0][1] != 0) else (A[1][0], A[1][1])
-    k = (_s(-v[1]), v[0])  # kernel direction
-    along = _s(e[0] * k[0] + e[1] * k[1])
-    if along != 0:
+    A, e = Q.A, Q.linear[:2]
+    v = _row(A)
+    if dot(e, (shrink(-v[1]), v[0])) != 0:
         return True, 0
-    lam = _s(A[0][0] + A[1][1])
-    vv = _s(v[0] ** 2 + v[1] ** 2)
-    ev = _s(e[0] * v[0] + e[1] * v[1])
+    lam, vv, ev = shrink(A[0][0] + A[1][1]), norm2(v), dot(e, v)
     # Q = lam (v.w)^2/|v|^2 + (e.v/|v|^2)(v.w) + f: constant after completing = f - (e.v)^2/(4 lam |v|^2)
-    f = _s(Q.constant - ev * ev / (4 * lam * vv))
-    return False, sign(f)
+    return False, sign(shrink(Q.constant - ev * ev / (4 * lam * vv)))
 
 
-def _rotation_taking(direction: tuple[Scalar, Scalar], steps: list[Step], Q: Quadric, what: str) -> Quadric:
-    """Rotate about z so that the horizontal direction becomes the positive x axis (a radical
-    sqrt(d_x^2 + d_y^2) is adjoined when needed)."""
-    dx, dy = direction
-    n, _ = sqrt_of(_s(dx * dx + dy * dy))
-    c, s = _s(dx / n), _s(dy / n)
-    # new coordinates (x', y') = R^T (x, y), R's first column the unit direction
-    return _apply(Q, steps, what, IsotropicIsometry(rotation=((c, s), (-s, c))))
+def _abs(x: Scalar, sign) -> Scalar:
+    return shrink(x if sign(x) >= 0 else -x)
 
 
-def _principal_axes(Q: Quadric, steps: list[Step], first: Callable[[Scalar, Scalar], bool], sign) -> Quadric:
-    """Rotate the 2 x 2 block (no x, y-linear and xz, yz terms) to diag(l1, l2) with ``first(l1, l2)`` true."""
-    A = Q.A
-    a, b, c = A[0][0], A[0][1], A[1][1]
-    if b == 0:
-        if first(a, c):
-            return Q
-        return _apply(
-            Q, steps, "quarter turn exchanging the x and y axes", IsotropicIsometry(rotation=((0, 1), (-1, 0)))
-        )
-    D = _s((a - c) ** 2 + 4 * b * b)
-    r, _ = sqrt_of(D)
-    mu_p, mu_m = _s((a + c + r) / 2), _s((a + c - r) / 2)
-    eps = 1 if first(mu_p, mu_m) else -1
-    C, S = _s(eps * (a - c) / r), _s(eps * 2 * b / r)
-    rot = PrincipalAxes(C, S)
-    g = rot.as_isometry()
-    if g is not None:
-        return _apply(Q, steps, "rotation about z to the principal axes of the top view", g)
-    steps.append(Step("rotation about z to the principal axes of the top view (nested radical)", rotation=rot))
-    return rot.transform(Q)
-
-
-def _scale_z_to(Q: Quadric, steps: list[Step], target: Scalar, sign) -> Quadric:
-    """Vertical scaling (and reflection if needed) making the z^2 coefficient target * (current scale)... :
-    multiply z by c with c^2 = gamma / target."""
-    g = Q.gamma
-    c2 = _s(g / target)
-    if sign(c2) <= 0:  # pragma: no cover - callers pass targets of the right sign
-        raise VerificationError("internal: vertical scaling to a target of the wrong sign")
-    try:
-        c, _ = sqrt_of(c2)
-    except NotRationalError:
-        st = Step("vertical scaling (nested radical)", scaling=NestedScaling(c2))
-        steps.append(st)
-        return st.apply(Q)
-    # Q(x, y, z) with z = z'/c: gamma z^2 = (gamma / c^2) z'^2 = target z'^2
-    return _apply(Q, steps, "vertical scaling", IsotropicIsometry(scale=_s(c)))
+def _semi_axes(Q: Quadric, sy: int) -> dict[str, Scalar]:
+    """A2, B2 of x^2/A2 + sy y^2/B2 + ... (the coefficient of x^2 positive)."""
+    return {"A2": shrink(1 / Q.A[0][0]), "B2": shrink(sy / Q.A[1][1])}
 
 
 # ------------------------------------------------------------------------------------------------------------
-# the normalization per case
+# the normalization
 # ------------------------------------------------------------------------------------------------------------
 
 
-def _normal_case_II(Q: Quadric, sign) -> tuple[Quadric, list[Step], str]:
-    steps: list[Step] = []
-    b = Q.b
-    Q1 = _rotation_taking((b[0], b[1]), steps, Q, "rotation taking b to the x axis")
-    beta = Q1.b[0]
-    A = Q1.A
+_TO_VERTEX = ("translation in x removing the constant", "reflection in the plane x = 0")
+
+
+class _Normalizer:
+    """A quadric on its way to its canonical form: the current equation ``Q`` and the steps taken so far."""
+
+    def __init__(self, Q: Quadric, sign: Callable[[Scalar], int]):
+        self.Q, self.sign, self.steps = Q, sign, []
+
+    def apply(self, what: str, g: IsotropicIsometry) -> Quadric:
+        if not g.is_identity():
+            self.steps.append(Step(what, isometry=g))
+            self.Q = self.Q.transform(g)
+        return self.Q
+
+    def translate(self, what: str, x: Any = 0, y: Any = 0, z: Any = 0) -> Quadric:
+        return self.apply(what, IsotropicIsometry.translation_by(shrink(x), shrink(y), shrink(z)))
+
+    def shear(self, what: str, a: Any, b: Any) -> Quadric:
+        return self.apply(what, IsotropicIsometry.vertical_shear(shrink(a), shrink(b)))
+
+    def scale_z(self, what: str, c: Any) -> Quadric:
+        return self.apply(what, IsotropicIsometry(scale=shrink(c)))
+
+    def quarter_turn(self, what: str) -> Quadric:
+        return self.apply(what, IsotropicIsometry(rotation=((0, 1), (-1, 0))))
+
+    def scale(self, mu: Any) -> Quadric:
+        """Multiply the equation by mu (not a step: the verification finds the total factor)."""
+        self.Q = self.Q.scale(shrink(mu))
+        return self.Q
+
+    def to_vertex(self, k: Scalar, what: tuple[str, str] = _TO_VERTEX) -> None:
+        """With e_x != 0: translate in x removing the constant, then reflect in x = 0 unless -e_x / k > 0."""
+        ex = self.Q.linear[0]
+        self.translate(what[0], x=self.Q.constant / ex)
+        if self.sign(shrink(-ex / k)) < 0:
+            self.apply(what[1], IsotropicIsometry.reflection_in_vertical_plane((1, 0)))
+
+    def rotate_to(self, direction: tuple[Scalar, Scalar], what: str) -> Quadric:
+        """Rotate about z so that the horizontal direction becomes the positive x axis (a radical
+        sqrt(d_x^2 + d_y^2) is adjoined when needed)."""
+        dx, dy = direction
+        n, _ = sqrt_of(shrink(dx * dx + dy * dy))
+        c, s = shrink(dx / n), shrink(dy / n)
+        # new coordinates (x', y') = R^T (x, y), R's first column the unit direction
+        return self.apply(what, IsotropicIsometry(rotation=((c, s), (-s, c))))
+
+    def principal_axes(self, first: Callable[[Scalar, Scalar], bool]) -> Quadric:
+        """Rotate the 2 x 2 block (no x, y-linear and xz, yz terms) to diag(l1, l2) with ``first(l1, l2)`` true."""
+        A = self.Q.A
+        a, b, c = A[0][0], A[0][1], A[1][1]
+        if b == 0:
+            return self.Q if first(a, c) else self.quarter_turn("quarter turn exchanging the x and y axes")
+        r, _ = sqrt_of(shrink((a - c) ** 2 + 4 * b * b))
+        eps = 1 if first(shrink((a + c + r) / 2), shrink((a + c - r) / 2)) else -1
+        rot = PrincipalAxes(shrink(eps * (a - c) / r), shrink(eps * 2 * b / r))
+        what, g = "rotation about z to the principal axes of the top view", rot.as_isometry()
+        if g is not None:
+            return self.apply(what, g)
+        self.steps.append(Step(what + " (nested radical)", rotation=rot))
+        self.Q = rot.transform(self.Q)
+        return self.Q
+
+    def scale_z_to(self, target: int) -> Quadric:
+        """Vertical scaling (with a reflection if needed) making the z^2 coefficient ``target``: z -> c z with
+        c^2 = gamma / target."""
+        c2 = shrink(self.Q.gamma / target)
+        if self.sign(c2) <= 0:  # pragma: no cover - callers pass targets of the right sign
+            raise VerificationError("internal: vertical scaling to a target of the wrong sign")
+        try:
+            c, _ = sqrt_of(c2)
+        except NotRationalError:
+            self.steps.append(Step("vertical scaling (nested radical)", scaling=NestedScaling(c2)))
+            self.Q = self.steps[-1].apply(self.Q)
+            return self.Q
+        # Q(x, y, z) with z = z'/c: gamma z^2 = (gamma / c^2) z'^2 = target z'^2
+        return self.scale_z("vertical scaling", c)
+
+
+def _case_I(Q: Quadric, sign) -> _Normalizer:
+    """Shear away b, complete the square in z: Q = w^T S w + e . w + gamma z^2 + f."""
+    n = _Normalizer(Q, sign)
+    g, b = Q.gamma, Q.b
+    n.shear("vertical shear removing the xz, yz terms", b[0] / g, b[1] / g)
+    n.translate("vertical translation completing the square in z", z=n.Q.linear[2] / (2 * g))
+    return n
+
+
+def _case_II(Q: Quadric, sign) -> tuple[_Normalizer, str]:
+    n = _Normalizer(Q, sign)
+    beta = n.rotate_to((Q.b[0], Q.b[1]), "rotation taking b to the x axis").b[0]
+    A = n.Q.A
     # z' = z + A11/(2 beta) x + A12/beta y
-    Q2 = _apply(
-        Q1,
-        steps,
-        "vertical shear removing the x^2 and xy terms",
-        IsotropicIsometry.vertical_shear(_s(A[0][0] / (2 * beta)), _s(A[0][1] / beta)),
-    )
-    alpha = Q2.A[1][1]
-    e = Q2.linear
+    n.shear("vertical shear removing the x^2 and xy terms", A[0][0] / (2 * beta), A[0][1] / beta)
+    alpha, e = n.Q.A[1][1], n.Q.linear
     if alpha != 0:
-        Q3 = _apply(
-            Q2,
-            steps,
-            "translation to the centre",
-            IsotropicIsometry.translation_by(_s(e[2] / (2 * beta)), _s(e[1] / (2 * alpha)), _s(e[0] / (2 * beta))),
-        )
-        Q4 = _apply(
-            Q3,
-            steps,
-            "vertical scaling (with a reflection if negative) normalizing x z",
-            IsotropicIsometry(scale=_s(2 * beta / alpha)),
-        )
-        return Q4.scale(_s(1 / alpha)), steps, "alpha"
-    Q3 = _apply(
-        Q2,
-        steps,
-        "translation removing the x and z terms",
-        IsotropicIsometry.translation_by(_s(e[2] / (2 * beta)), 0, _s(e[0] / (2 * beta))),
-    )
-    ey, f = Q3.linear[1], Q3.constant
+        n.translate("translation to the centre", e[2] / (2 * beta), e[1] / (2 * alpha), e[0] / (2 * beta))
+        n.scale_z("vertical scaling (with a reflection if negative) normalizing x z", 2 * beta / alpha)
+        n.scale(1 / alpha)
+        return n, "alpha"
+    n.translate("translation removing the x and z terms", e[2] / (2 * beta), 0, e[0] / (2 * beta))
+    ey, f = n.Q.linear[1], n.Q.constant
     if ey != 0:
-        Q4 = _apply(
-            Q3, steps, "translation in y removing the constant", IsotropicIsometry.translation_by(0, _s(f / ey), 0)
-        )
-        Q5 = _apply(Q4, steps, "vertical scaling normalizing x z = y", IsotropicIsometry(scale=_s(-2 * beta / ey)))
-        return Q5.scale(_s(-1 / ey)), steps, "linear"
+        n.translate("translation in y removing the constant", y=f / ey)
+        n.scale_z("vertical scaling normalizing x z = y", -2 * beta / ey)
+        n.scale(-1 / ey)
+        return n, "linear"
     if f == 0:
-        return Q3, steps, "zero"
-    Q4 = _apply(Q3, steps, "vertical scaling normalizing x z = 1", IsotropicIsometry(scale=_s(-2 * beta / f)))
-    return Q4.scale(_s(-1 / f)), steps, "const"
+        return n, "zero"
+    n.scale_z("vertical scaling normalizing x z = 1", -2 * beta / f)
+    n.scale(-1 / f)
+    return n, "const"
 
 
 def classify(quadric: Any) -> Classification:
     """The canonical form of a quadric with exact numeric coefficients (see the module docstring). Raises
     :class:`DegenerateConfigurationError` for reducible, empty or degenerate quadrics (with the reason) and
-    :class:`FieldError` for symbolic coefficients whose signs are unknown."""
+    :class:`FieldError` for symbolic coefficients whose signs are unknown.
+
+    >>> r = classify("x**2 + y**2 + 2*x*z + 2*z**2 - 1")  # sheared
+    >>> r.form.key, {k: str(v) for k, v in r.parameters.items()}, [s.what for s in r.steps]
+    ('ellipsoid', {'A2': '2', 'B2': '1'}, ['vertical shear removing the xz, yz terms', 'vertical scaling'])
+    """
     Q = quadric if isinstance(quadric, Quadric) else Quadric.parse(quadric)
     if Q.parameters:
         raise FieldError(
             f"the quadric has symbolic parameters {Q.parameters}; the class depends on their signs -- substitute "
             "numbers first"
         )
-    sign = sign_of
-    kind = real_surface_type(Q, sign)
+    kind = real_surface_type(Q, sign_of)
     if kind != "surface":
         raise DegenerateConfigurationError(f"{Q} = 0 is not a real irreducible quadric surface: {kind}")
-    leaf = leaf_of(Q, sign)
-    steps: list[Step] = []
-    params: dict[str, Scalar] = {}
-    if leaf[0] == "I":
-        _qc, steps, key, params = _normalize_I(Q, leaf, sign)
-    elif leaf[0] == "II":
-        Qn, steps, kind2 = _normal_case_II(Q, sign)
-        if kind2 == "alpha":
-            dval = _s(-Qn.constant)
-            if dval == 0:
-                key = "semi-vertical-cone"
-                _qc = Qn
-            else:
-                key = "semi-vertical-one-sheet-hyperboloid" if sign(dval) > 0 else "semi-vertical-two-sheet-hyperboloid"
-                params = {"d": _s(abs(dval)) if not isinstance(dval, FieldElement) else _s(dval * sign(dval))}
-                _qc = Qn
-        elif kind2 == "linear":
-            key, _qc = "semi-vertical-hyperbolic-paraboloid", Qn
-        else:
-            key, _qc = "semi-vertical-hyperbolic-cylinder", Qn
-    else:
-        _qc, steps, key, params = _normalize_III(Q, leaf, sign)
+    leaf = leaf_of(Q, sign_of)
+    steps, key, params = {"I": _normalize_I, "II": _normalize_II, "III": _normalize_III}[leaf[0]](Q, leaf, sign_of)
     F = form(key)
-    canonical = F.quadric({k: v for k, v in params.items()})
+    canonical = F.quadric(params)
     # verify: canonical = mu * (Q transformed by the steps)
     T = Q
     for st in steps:
@@ -519,164 +442,110 @@ def classify(quadric: Any) -> Classification:
 
 
 def _normalize_I(Q: Quadric, leaf: tuple, sign):
-    Q1, steps = _normal_case_I_prefix(Q, sign)
-    g = Q1.gamma
-    rk = leaf[1]
+    n = _case_I(Q, sign)
+    g, rk = n.Q.gamma, leaf[1]
     if rk == 2:
-        cx, cy = _centre(Q1)
-        Q2 = _apply(
-            Q1, steps, "horizontal translation to the centre", IsotropicIsometry.translation_by(_s(-cx), _s(-cy), 0)
-        )
-        c0 = Q2.constant
-        (p, n), s0 = leaf[2], leaf[3]
+        cx, cy = _centre(n.Q)
+        c0 = n.translate("horizontal translation to the centre", -cx, -cy).constant
+        (p, m), s0 = leaf[2], leaf[3]
         # divide so that gamma -> +1 relative; work with mu_i = lambda_i / gamma
-        if (p, n) == (2, 0):  # ellipsoid: x^2/A2 + y^2/B2 + z^2 = 1, A2 >= B2 : x gets the smaller mu
-            Q3 = _principal_axes(Q2, steps, lambda l1, l2: sign(_s((l2 - l1) / g)) >= 0, sign)
-            Q4 = Q3.scale(_s(-1 / c0))
-            Q5 = _scale_z_to(Q4, steps, fmpq(1), sign)
-            return Q5, steps, "ellipsoid", {"A2": _s(1 / Q5.A[0][0]), "B2": _s(1 / Q5.A[1][1])}
-        if (p, n) == (0, 2):  # vertical forms: mu_i < 0
-            Q3 = _principal_axes(Q2, steps, lambda l1, l2: sign(_s((l1 - l2) / g)) >= 0, sign)
+        if (p, m) == (2, 0):  # ellipsoid: x^2/A2 + y^2/B2 + z^2 = 1, A2 >= B2 : x gets the smaller mu
+            n.principal_axes(lambda l1, l2: sign(shrink((l2 - l1) / g)) >= 0)
+            n.scale(-1 / c0)
+            return n.steps, "ellipsoid", _semi_axes(n.scale_z_to(1), 1)
+        if (p, m) == (0, 2):  # vertical forms: mu_i < 0
+            n.principal_axes(lambda l1, l2: sign(shrink((l1 - l2) / g)) >= 0)
             if s0 == 0:
-                Q4 = Q3.scale(_s(1 / (Q3.A[0][0])))
-                Q5 = _scale_z_to(Q4, steps, fmpq(-1), sign)
-                return Q5, steps, "vertical-cone", {"B2": _s(1 / Q5.A[1][1])}
-            Q4 = Q3.scale(_s(-s0 / c0))  # constant -> -s0: -1 (one sheet) for c0/gamma > 0
-            Q5 = _scale_z_to(Q4, steps, fmpq(-1), sign)
+                n.scale(1 / n.Q.A[0][0])
+                return n.steps, "vertical-cone", {"B2": shrink(1 / n.scale_z_to(-1).A[1][1])}
+            n.scale(-s0 / c0)  # constant -> -s0: -1 (one sheet) for c0/gamma > 0
+            Q5 = n.scale_z_to(-1)
             key = "vertical-one-sheet-hyperboloid" if Q5.constant == -1 else "vertical-two-sheet-hyperboloid"
-            return Q5, steps, key, {"A2": _s(1 / Q5.A[0][0]), "B2": _s(1 / Q5.A[1][1])}
+            return n.steps, key, _semi_axes(Q5, 1)
         # mixed: x gets the mu with the sign of gamma
-        Q3 = _principal_axes(Q2, steps, lambda l1, l2: sign(_s(l1 / g)) > 0, sign)
+        n.principal_axes(lambda l1, l2: sign(shrink(l1 / g)) > 0)
         if s0 == 0:
-            Q4 = Q3.scale(_s(1 / Q3.A[0][0]))
-            Q5 = _scale_z_to(Q4, steps, fmpq(1), sign)
-            return Q5, steps, "horizontal-cone", {"B2": _s(-1 / Q5.A[1][1])}
-        Q4 = Q3.scale(_s(s0 / c0))  # constant -> s0: -1 (one sheet) for c0/gamma < 0
-        Q5 = _scale_z_to(Q4, steps, fmpq(1), sign)
+            n.scale(1 / n.Q.A[0][0])
+            return n.steps, "horizontal-cone", {"B2": shrink(-1 / n.scale_z_to(1).A[1][1])}
+        n.scale(s0 / c0)  # constant -> s0: -1 (one sheet) for c0/gamma < 0
+        Q5 = n.scale_z_to(1)
         key = "horizontal-one-sheet-hyperboloid" if Q5.constant == -1 else "horizontal-two-sheet-hyperboloid"
-        return Q5, steps, key, {"A2": _s(1 / Q5.A[0][0]), "B2": _s(-1 / Q5.A[1][1])}
+        return n.steps, key, _semi_axes(Q5, -1)
     if rk == 1:
-        A = Q1.A
-        v = (A[0][0], A[0][1]) if (A[0][0] != 0 or A[0][1] != 0) else (A[1][0], A[1][1])
-        Q2 = _rotation_taking((_s(-v[1]), v[0]), steps, Q1, "rotation taking the kernel of the top view to x")
-        lam = Q2.A[1][1]
-        ey = Q2.linear[1]
-        Q3 = _apply(
-            Q2,
-            steps,
-            "translation in y completing the square",
-            IsotropicIsometry.translation_by(0, _s(ey / (2 * lam)), 0),
-        )
-        ex = Q3.linear[0]
-        if ex != 0:
-            Q4 = _apply(
-                Q3,
-                steps,
-                "translation in x removing the constant",
-                IsotropicIsometry.translation_by(_s(Q3.constant / ex), 0, 0),
-            )
-            if sign(_s(-ex / lam)) < 0:
-                Q4 = _apply(
-                    Q4,
-                    steps,
-                    "reflection in the plane x = 0",
-                    IsotropicIsometry.reflection_in_vertical_plane((1, 0), 0),
-                )
-            Q5 = Q4.scale(_s(1 / lam))
-            elliptic = sign(_s(g / lam)) > 0
-            Q6 = _scale_z_to(Q5, steps, fmpq(1) if elliptic else fmpq(-1), sign)
+        v = _row(n.Q.A)
+        lam = n.rotate_to((shrink(-v[1]), v[0]), "rotation taking the kernel of the top view to x").A[1][1]
+        n.translate("translation in y completing the square", y=n.Q.linear[1] / (2 * lam))
+        if n.Q.linear[0] != 0:
+            n.to_vertex(lam)
+            n.scale(1 / lam)
+            elliptic = sign(shrink(g / lam)) > 0
+            Q6 = n.scale_z_to(1 if elliptic else -1)
             key = "horizontal-elliptic-paraboloid" if elliptic else "horizontal-hyperbolic-paraboloid"
-            return Q6, steps, key, {"p": _s(-Q6.linear[0] / 2)}
-        f = Q3.constant
-        Q4 = Q3.scale(_s(-1 / f))
+            return n.steps, key, {"p": shrink(-Q6.linear[0] / 2)}
+        Q4 = n.scale(-1 / n.Q.constant)
         # now (lam/-f) y^2 + (g/-f) z^2 - 1
-        cy, cz = Q4.A[1][1], Q4.gamma
-        if sign(cy) > 0 and sign(cz) > 0:
-            Q5 = _scale_z_to(Q4, steps, fmpq(1), sign)
-            return Q5, steps, "horizontal-elliptic-cylinder", {"B2": _s(1 / Q5.A[1][1])}
-        if sign(cy) > 0:
-            Q5 = _scale_z_to(Q4, steps, fmpq(-1), sign)
-            return Q5, steps, "upright-hyperbolic-cylinder", {"B2": _s(1 / Q5.A[1][1])}
-        Q5 = _scale_z_to(Q4, steps, fmpq(1), sign)
-        return Q5, steps, "horizontal-hyperbolic-cylinder", {"B2": _s(-1 / Q5.A[1][1])}
+        if sign(Q4.A[1][1]) > 0:
+            elliptic = sign(Q4.gamma) > 0
+            key = "horizontal-elliptic-cylinder" if elliptic else "upright-hyperbolic-cylinder"
+            return n.steps, key, {"B2": shrink(1 / n.scale_z_to(1 if elliptic else -1).A[1][1])}
+        return n.steps, "horizontal-hyperbolic-cylinder", {"B2": shrink(-1 / n.scale_z_to(1).A[1][1])}
     # rank 0: gamma z^2 + e . w + f
-    e = Q1.linear
-    Q2 = _rotation_taking((e[0], e[1]), steps, Q1, "rotation taking the linear term to x")
-    ex = Q2.linear[0]
-    Q3 = _apply(
-        Q2,
-        steps,
-        "translation in x removing the constant",
-        IsotropicIsometry.translation_by(_s(Q2.constant / ex), 0, 0),
-    )
-    if sign(_s(-ex / g)) < 0:
-        Q3 = _apply(Q3, steps, "reflection in the plane x = 0", IsotropicIsometry.reflection_in_vertical_plane((1, 0)))
-    Q4 = Q3.scale(_s(-1 / Q3.linear[0]))
-    Q5 = _scale_z_to(Q4, steps, fmpq(1), sign)
-    return Q5, steps, "horizontal-parabolic-cylinder", {}
+    e = n.Q.linear
+    n.rotate_to((e[0], e[1]), "rotation taking the linear term to x")
+    n.to_vertex(g)
+    n.scale(-1 / n.Q.linear[0])
+    n.scale_z_to(1)
+    return n.steps, "horizontal-parabolic-cylinder", {}
+
+
+def _normalize_II(Q: Quadric, leaf: tuple, sign):
+    n, kind = _case_II(Q, sign)
+    if kind != "alpha":
+        return n.steps, "semi-vertical-hyperbolic-" + ("paraboloid" if kind == "linear" else "cylinder"), {}
+    d = shrink(-n.Q.constant)
+    if d == 0:
+        return n.steps, "semi-vertical-cone", {}
+    key = "semi-vertical-one-sheet-hyperboloid" if sign(d) > 0 else "semi-vertical-two-sheet-hyperboloid"
+    return n.steps, key, {"d": _abs(d, sign)}
 
 
 def _normalize_III(Q: Quadric, leaf: tuple, sign):
-    steps: list[Step] = []
+    n = _Normalizer(Q, sign)
     e = Q.linear
     if leaf[1] == "z":
         ez = e[2]
-        Q1 = _apply(
-            Q,
-            steps,
+        n.apply(
             "vertical shear and translation absorbing the x, y-linear terms and the constant",
-            IsotropicIsometry(shear=(_s(e[0] / ez), _s(e[1] / ez)), lift=_s(Q.constant / ez)),
+            IsotropicIsometry(shear=(shrink(e[0] / ez), shrink(e[1] / ez)), lift=shrink(Q.constant / ez)),
         )
         if leaf[2] == "rank 1":
-            A = Q1.A
-            v = (A[0][0], A[0][1]) if (A[0][0] != 0 or A[0][1] != 0) else (A[1][0], A[1][1])
-            Q2 = _rotation_taking(v, steps, Q1, "rotation taking the top-view axis to x")
-            lam = Q2.A[0][0]
-            Q3 = _apply(Q2, steps, "vertical scaling normalizing z = x^2", IsotropicIsometry(scale=_s(-ez / lam)))
-            return Q3.scale(_s(1 / lam)), steps, "upright-parabolic-cylinder", {}
-        Q2 = _principal_axes(Q1, steps, lambda l1, l2: sign(_s(abs_(l1, sign) - abs_(l2, sign))) >= 0, sign)
+            lam = n.rotate_to(_row(n.Q.A), "rotation taking the top-view axis to x").A[0][0]
+            n.scale_z("vertical scaling normalizing z = x^2", -ez / lam)
+            n.scale(1 / lam)
+            return n.steps, "upright-parabolic-cylinder", {}
+        Q2 = n.principal_axes(lambda l1, l2: sign(shrink(_abs(l1, sign) - _abs(l2, sign))) >= 0)
         lam1, lam2 = Q2.A[0][0], Q2.A[1][1]
-        Q3 = _apply(
-            Q2,
-            steps,
-            "vertical scaling (with a reflection if negative) normalizing z = x^2 + ...",
-            IsotropicIsometry(scale=_s(-ez / lam1)),
-        )
-        Q4 = Q3.scale(_s(1 / lam1))
-        a = _s(lam2 / lam1)
+        n.scale_z("vertical scaling (with a reflection if negative) normalizing z = x^2 + ...", -ez / lam1)
+        n.scale(1 / lam1)
+        a = shrink(lam2 / lam1)
         if sign(a) > 0:
-            return Q4, steps, "vertical-elliptic-paraboloid", {"a": a}
-        return Q4, steps, "vertical-hyperbolic-paraboloid", {"a": _s(-a)}
+            return n.steps, "vertical-elliptic-paraboloid", {"a": a}
+        return n.steps, "vertical-hyperbolic-paraboloid", {"a": shrink(-a)}
     conic = leaf[2]
     if conic == "parabola":
-        A = Q.A
-        v = (A[0][0], A[0][1]) if (A[0][0] != 0 or A[0][1] != 0) else (A[1][0], A[1][1])
-        Q1 = _rotation_taking(v, steps, Q, "rotation taking the top-view axis direction to x")
+        n.rotate_to(_row(Q.A), "rotation taking the top-view axis direction to x")
         # now lam x^2 + ex x + ey y + f: make it y^2 = 2 p x by a quarter turn
-        Q1 = _apply(Q1, steps, "quarter turn", IsotropicIsometry(rotation=((0, 1), (-1, 0))))
-        lam = Q1.A[1][1]
-        ey = Q1.linear[1]
-        Q2 = _apply(Q1, steps, "translation in y", IsotropicIsometry.translation_by(0, _s(ey / (2 * lam)), 0))
-        ex = Q2.linear[0]
-        Q3 = _apply(Q2, steps, "translation in x", IsotropicIsometry.translation_by(_s(Q2.constant / ex), 0, 0))
-        if sign(_s(-ex / lam)) < 0:
-            Q3 = _apply(Q3, steps, "reflection in x = 0", IsotropicIsometry.reflection_in_vertical_plane((1, 0)))
-        Q4 = Q3.scale(_s(1 / lam))
-        return Q4, steps, "vertical-parabolic-cylinder", {"p": _s(-Q4.linear[0] / 2)}
+        lam = n.quarter_turn("quarter turn").A[1][1]
+        n.translate("translation in y", y=n.Q.linear[1] / (2 * lam))
+        n.to_vertex(lam, ("translation in x", "reflection in x = 0"))
+        return n.steps, "vertical-parabolic-cylinder", {"p": shrink(-n.scale(1 / lam).linear[0] / 2)}
     cx, cy = _centre(Q)
-    Q1 = _apply(Q, steps, "translation to the centre", IsotropicIsometry.translation_by(_s(-cx), _s(-cy), 0))
-    c0 = Q1.constant
+    c0 = n.translate("translation to the centre", -cx, -cy).constant
     if conic == "ellipse":
-        Q2 = _principal_axes(Q1, steps, lambda l1, l2: sign(_s((l2 - l1) / -c0)) >= 0, sign)
-        Q3 = Q2.scale(_s(-1 / c0))
-        return Q3, steps, "vertical-elliptic-cylinder", {"A2": _s(1 / Q3.A[0][0]), "B2": _s(1 / Q3.A[1][1])}
-    Q2 = _principal_axes(Q1, steps, lambda l1, l2: sign(_s(l1 / -c0)) > 0, sign)
-    Q3 = Q2.scale(_s(-1 / c0))
-    return Q3, steps, "vertical-hyperbolic-cylinder", {"A2": _s(1 / Q3.A[0][0]), "B2": _s(-1 / Q3.A[1][1])}
-
-
-def abs_(x: Scalar, sign) -> Scalar:
-    return _s(x if sign(x) >= 0 else -x)
+        n.principal_axes(lambda l1, l2: sign(shrink((l2 - l1) / -c0)) >= 0)
+        return n.steps, "vertical-elliptic-cylinder", _semi_axes(n.scale(-1 / c0), 1)
+    n.principal_axes(lambda l1, l2: sign(shrink(l1 / -c0)) > 0)
+    return n.steps, "vertical-hyperbolic-cylinder", _semi_axes(n.scale(-1 / c0), -1)
 
 
 # ------------------------------------------------------------------------------------------------------------

@@ -32,23 +32,14 @@ from typing import Any
 from flint import fmpq
 
 from symgeom.errors import DegenerateConfigurationError, FieldError, InputError, NotRationalError, VerificationError
-from symgeom.exact.field import FieldElement, Scalar, exact, sqrt_of
+from symgeom.exact.vectors import sign as sign_of
+from symgeom.exact.field import FieldElement, Scalar, exact, shrink, sqrt_of
 from symgeom.isotropic.circles import classify_curve
-from symgeom.isotropic.linalg import nullspace
+from symgeom.isotropic.linalg import echelon, nullspace
 from symgeom.isotropic.polymap import PolyVector, polynomial_of
 from symgeom.isotropic.quadric import Quadric, inertia, matrix_rank
 
 Sign = Callable[[Scalar], int]
-
-
-def _s(x: Any) -> Scalar:
-    return x.shrink() if isinstance(x, FieldElement) else x
-
-
-def exact_sign(x: Scalar) -> int:
-    if isinstance(x, FieldElement):
-        return x.sign()
-    return (x > 0) - (x < 0)
 
 
 def sample_sign(values: dict[str, Any]) -> Sign:
@@ -59,8 +50,8 @@ def sample_sign(values: dict[str, Any]) -> Sign:
     def sign(x: Scalar) -> int:
         if isinstance(x, FieldElement) and x.free_params:
             y = x.subs({k: v for k, v in vals.items() if k in x.field.params})
-            return exact_sign(_s(y))
-        return exact_sign(x)
+            return sign_of(shrink(y))
+        return sign_of(x)
 
     return sign
 
@@ -129,15 +120,15 @@ class CircleFamily:
 def ldl(M: list[list[Scalar]]) -> list[tuple[Scalar, list[Scalar]]]:
     """Q(v) = sum_k d_k (L_k . v)^2 for the symmetric matrix M (Lagrange's reduction; the L_k independent)."""
     n = len(M)
-    A = [[_s(x) for x in row] for row in M]
+    A = [[shrink(x) for x in row] for row in M]
     out: list[tuple[Scalar, list[Scalar]]] = []
     while True:
         i = next((k for k in range(n) if A[k][k] != 0), None)
         if i is not None:
             d = A[i][i]
             row = list(A[i])
-            L = [_s(x / d) for x in row]
-            A = [[_s(A[a][b] - row[a] * row[b] / d) for b in range(n)] for a in range(n)]
+            L = [shrink(x / d) for x in row]
+            A = [[shrink(A[a][b] - row[a] * row[b] / d) for b in range(n)] for a in range(n)]
             out.append((d, L))
             continue
         pair = next(((a, b) for a in range(n) for b in range(a + 1, n) if A[a][b] != 0), None)
@@ -146,16 +137,18 @@ def ldl(M: list[list[Scalar]]) -> list[tuple[Scalar, list[Scalar]]]:
         a, b = pair
         m = A[a][b]
         ra, rb = list(A[a]), list(A[b])
-        out.append((_s(1 / (2 * m)), [_s(x + y) for x, y in zip(ra, rb)]))
-        out.append((_s(-1 / (2 * m)), [_s(x - y) for x, y in zip(ra, rb)]))
-        A = [[_s(A[p][q] - (ra[p] * rb[q] + rb[p] * ra[q]) / m) for q in range(n)] for p in range(n)]
+        out.append((shrink(1 / (2 * m)), [shrink(x + y) for x, y in zip(ra, rb)]))
+        out.append((shrink(-1 / (2 * m)), [shrink(x - y) for x, y in zip(ra, rb)]))
+        A = [[shrink(A[p][q] - (ra[p] * rb[q] + rb[p] * ra[q]) / m) for q in range(n)] for p in range(n)]
+
+
+def _identity(n: int) -> list[list[Scalar]]:
+    return [[fmpq(1) if i == j else fmpq(0) for j in range(n)] for i in range(n)]
 
 
 def _inverse(T: list[list[Scalar]]) -> list[list[Scalar]]:
     n = len(T)
-    from symgeom.isotropic.linalg import echelon
-
-    aug = [list(T[i]) + [fmpq(1) if i == j else fmpq(0) for j in range(n)] for i in range(n)]
+    aug = [list(T[i]) + row for i, row in enumerate(_identity(n))]
     R, piv = echelon(aug)
     if piv[:n] != list(range(n)):
         raise DegenerateConfigurationError("singular change of coordinates")
@@ -163,63 +156,50 @@ def _inverse(T: list[list[Scalar]]) -> list[list[Scalar]]:
 
 
 def _poly_from_forms(Tinv: list[list[Scalar]], e: list[Any]) -> PolyVector:
-    coords = [_s(sum((Tinv[k][j] * e[j] for j in range(4)), fmpq(0))) for k in range(4)]
+    coords = [shrink(sum((Tinv[k][j] * e[j] for j in range(4)), fmpq(0))) for k in range(4)]
     return PolyVector.from_functions(coords, ("s", "t"), homogeneous=True).primitive()
 
 
-def ruling_families(Q: Quadric, sign: Sign = exact_sign) -> list[CircleFamily]:
+def _factors(M: list[list[Scalar]], sign: Sign) -> list[tuple[Scalar, list[Scalar], list[Scalar]]]:
+    """Pair the positive and negative squares of :func:`ldl`: p L^2 + n L'^2 = p U_1 U_2 with U = L -+ rho L',
+    rho = sqrt(-n / p); returns (p, U_1, U_2) per pair and (p, L, None) for the unpaired positive squares."""
+    dec = ldl(M)
+    P, N = [(d, L) for d, L in dec if sign(d) > 0], [(d, L) for d, L in dec if sign(d) < 0]
+    out = []
+    for k, (p, Lp) in enumerate(P):
+        if k >= len(N):
+            out.append((p, Lp, None))
+            continue
+        rho, _ = sqrt_of(shrink(-N[k][0] / p))
+        Ln = N[k][1]
+        out.append((p, [shrink(a - rho * b) for a, b in zip(Lp, Ln)], [shrink(a + rho * b) for a, b in zip(Lp, Ln)]))
+    return out
+
+
+def ruling_families(Q: Quadric, sign: Sign = sign_of) -> list[CircleFamily]:
     """The families of non-isotropic lines on Q (see the module docstring)."""
     M = Q.M
     r = matrix_rank(M)
     pos, neg, _ = inertia(M, sign)
+    s, t = exact("s"), exact("t")
     if r == 4 and (pos, neg) == (2, 2):
-        dec = ldl(M)
-        P = [(d, L) for d, L in dec if sign(d) > 0]
-        N = [(d, L) for d, L in dec if sign(d) < 0]
-        U = []
-        for (p, Lp), (nn, Ln) in zip(P, N):
-            rho, _ = sqrt_of(_s(-nn / p))
-            U.append((p, [_s(a - rho * b) for a, b in zip(Lp, Ln)], [_s(a + rho * b) for a, b in zip(Lp, Ln)]))
-        (p1, U1, U2), (p2, U3, U4) = U
-        V1 = [_s(-p2 / p1 * x) for x in U3]
-        V2 = U4
-        Tinv = _inverse([U1, U2, V1, V2])
-        s, t = exact("s"), exact("t")
+        (p1, U1, U2), (p2, U3, U4) = _factors(M, sign)
+        Tinv = _inverse([U1, U2, [shrink(-p2 / p1 * x) for x in U3], U4])
         fams = []
         for label, e in (("first regulus", [t * s, 1, s, t]), ("second regulus", [s * t, 1, t, s])):
-            F = _poly_from_forms(Tinv, e)
-            fams.append(CircleFamily("line", 1, f"rulings of the {label}", F))
-        both = _poly_from_forms(Tinv, [s * t, 1, t, s])
+            fams.append(CircleFamily("line", 1, f"rulings of the {label}", _poly_from_forms(Tinv, e)))
         for f in fams:
-            f.data["joint_parametrization"] = both
+            f.data["joint_parametrization"] = fams[1].parametrization
         return fams
     if r == 3 and (pos, neg) in ((2, 1), (1, 2)):
-        Mm = M if (pos, neg) == (2, 1) else [[_s(-x) for x in row] for row in M]
+        Mm = M if (pos, neg) == (2, 1) else [[shrink(-x) for x in row] for row in M]
         kernel = nullspace(Mm, 4)[0]
         if kernel[0] == 0 and kernel[1] == 0 and kernel[2] == 0:
             return []  # a cylinder with vertical rulings: isotropic lines are not i-M circles
-        dec = ldl(Mm)
-        P = [(d, L) for d, L in dec if sign(d) > 0]
-        N = [(d, L) for d, L in dec if sign(d) < 0]
-        (p1, L1), (p2, L2) = P
-        (n1, Ln) = N[0]
-        rho, _ = sqrt_of(_s(-n1 / p1))
-        U1 = [_s(a - rho * b) for a, b in zip(L1, Ln)]
-        U2 = [_s(a + rho * b) for a, b in zip(L1, Ln)]
-        k = _s(-p2 / p1)
-        rows = [U1, U2, L2]
-        W = None
-        for j in range(4):
-            cand = [fmpq(1) if i == j else fmpq(0) for i in range(4)]
-            if matrix_rank([*rows, cand]) == 4:
-                W = cand
-                break
-        assert W is not None
-        Tinv = _inverse([U1, U2, L2, W])
-        s, t = exact("s"), exact("t")
-        F = _poly_from_forms(Tinv, [t * t, k, t, s])
-        kind = "cone" if kernel[0] != 0 else "cylinder"
-        return [CircleFamily("line", 1, f"rulings of the {kind}", F)]
+        (p1, U1, U2), (p2, L2, _) = _factors(Mm, sign)
+        W = next(e for e in _identity(4) if matrix_rank([U1, U2, L2, e]) == 4)
+        F = _poly_from_forms(_inverse([U1, U2, L2, W]), [t * t, shrink(-p2 / p1), t, s])
+        return [CircleFamily("line", 1, f"rulings of the {'cone' if kernel[0] != 0 else 'cylinder'}", F)]
     return []
 
 
@@ -231,21 +211,21 @@ def ruling_families(Q: Quadric, sign: Sign = exact_sign) -> list[CircleFamily]:
 def _section(Q: Quadric, p: Scalar, q: Scalar) -> tuple[Scalar, Scalar, Scalar, Scalar, Scalar, Scalar]:
     """Q(x, y, p x + q y + r) = lam_x x^2 + lam_xy x y + lam_y y^2 + e_x(r) x + e_y(r) y + c(r)."""
     x, y, r = exact("x"), exact("y"), exact("r")
-    expr = Q((x, y, p * x + q * y + r))
-    poly, F = polynomial_of(expr, ("x", "y"))
-    vec = PolyVector(F, ("x", "y"), [poly])
-    d, _ = vec.split(poly)
-    g = lambda key: d.get(key, fmpq(0))  # noqa: E731
-    return g((2, 0)), g((1, 1)), g((0, 2)), g((1, 0)), g((0, 1)), g((0, 0))
+    d = _coefficients(Q((x, y, p * x + q * y + r)), ("x", "y"))
+    return tuple(d.get(k, fmpq(0)) for k in ((2, 0), (1, 1), (0, 2), (1, 0), (0, 1), (0, 0)))
+
+
+def _coefficients(x: Scalar, variables: tuple[str, ...]) -> dict[tuple[int, ...], Scalar]:
+    """The polynomial x as {exponents in ``variables``: coefficient}."""
+    poly, F = polynomial_of(x, variables)
+    return PolyVector(F, variables, [poly]).split(poly)[0]
 
 
 def _coeffs_in_r(x: Scalar) -> tuple[Scalar, Scalar, Scalar]:
     """(alpha, beta, delta) of a polynomial alpha r^2 + beta r + delta in r."""
     if not isinstance(x, FieldElement) or "r" not in x.free_params:
         return fmpq(0), fmpq(0), x
-    poly, F = polynomial_of(x, ("r",))
-    vec = PolyVector(F, ("r",), [poly])
-    d, _ = vec.split(poly)
+    d = _coefficients(x, ("r",))
     if any(k[0] > 2 for k in d):
         raise VerificationError("internal: the top-view radius^2 is not quadratic in r")
     return d.get((2,), fmpq(0)), d.get((1,), fmpq(0)), d.get((0,), fmpq(0))
@@ -257,15 +237,15 @@ def _has_positive(alpha: Scalar, beta: Scalar, delta: Scalar, sign: Sign) -> boo
         return True
     if sa == 0:
         return sign(beta) != 0 or sign(delta) > 0
-    return sign(_s(beta * beta - 4 * alpha * delta)) > 0
+    return sign(shrink(beta * beta - 4 * alpha * delta)) > 0
 
 
 def _conic_point(alpha, beta, delta, sign: Sign):
     """A point (r0, rho0) of rho^2 = alpha r^2 + beta r + delta with rho0 > 0, preferring rational rho0."""
-    R = lambda r: _s(alpha * r * r + beta * r + delta)  # noqa: E731
+    R = lambda r: shrink(alpha * r * r + beta * r + delta)  # noqa: E731
     cands = [fmpq(0)]
     if alpha != 0:
-        cands.append(_s(-beta / (2 * alpha)))
+        cands.append(shrink(-beta / (2 * alpha)))
     for den in (1, 2, 3, 4, 5, 6):
         for num in range(-12, 13):
             cands.append(fmpq(num, den))
@@ -295,16 +275,16 @@ def _conic_parametrization(alpha, beta, delta, sign: Sign):
         rho, _ = sqrt_of(delta)
         return t, rho
     if alpha == 0:
-        return _s((t * t - delta) / beta), t
-    disc = _s(beta * beta - 4 * alpha * delta)
+        return shrink((t * t - delta) / beta), t
+    disc = shrink(beta * beta - 4 * alpha * delta)
     if disc == 0:
         ra, _ = sqrt_of(alpha)
-        r1 = _s(-beta / (2 * alpha))
-        return t, _s(ra * (t - r1))
+        r1 = shrink(-beta / (2 * alpha))
+        return t, shrink(ra * (t - r1))
     r0, rho0 = _conic_point(alpha, beta, delta, sign)
-    d1 = _s(2 * alpha * r0 + beta)
-    u = _s((2 * rho0 * t - d1) / (alpha - t * t))
-    return _s(r0 + u), _s(rho0 + t * u)
+    d1 = shrink(2 * alpha * r0 + beta)
+    u = shrink((2 * rho0 * t - d1) / (alpha - t * t))
+    return shrink(r0 + u), shrink(rho0 + t * u)
 
 
 def _eigen(S, sign: Sign):
@@ -313,7 +293,7 @@ def _eigen(S, sign: Sign):
     a, b, c = S[0][0], S[0][1], S[1][1]
     if b == 0:
         return [(a, (fmpq(1), fmpq(0))), (c, (fmpq(0), fmpq(1)))]
-    D = _s((a - c) ** 2 + 4 * b * b)
+    D = shrink((a - c) ** 2 + 4 * b * b)
     try:
         r, _ = sqrt_of(D)
     except NotRationalError:
@@ -321,43 +301,41 @@ def _eigen(S, sign: Sign):
             "the eigenvalues of the top-view block need a nested radical; use the canonical form"
         ) from None
     out = []
-    for mu in (_s((a + c + r) / 2), _s((a + c - r) / 2)):
-        out.append((mu, (b, _s(mu - a))))
+    for mu in (shrink((a + c + r) / 2), shrink((a + c - r) / 2)):
+        out.append((mu, (b, shrink(mu - a))))
     return out
 
 
-def ellipse_families(Q: Quadric, sign: Sign = exact_sign) -> list[CircleFamily]:
+def ellipse_families(Q: Quadric, sign: Sign = sign_of) -> list[CircleFamily]:
     A, b, g = Q.A, Q.b, Q.gamma
     directions: list[tuple[Scalar, Scalar, Scalar]] = []
     if sign(g) != 0:
-        S = [[_s(A[i][j] - b[i] * b[j] / g) for j in range(2)] for i in range(2)]
+        S = [[shrink(A[i][j] - b[i] * b[j] / g) for j in range(2)] for i in range(2)]
         if S[0][1] == 0 and S[0][0] == S[1][1]:
             if S[0][0] != 0:
-                directions.append((_s(-b[0] / g), _s(-b[1] / g), S[0][0]))
+                directions.append((shrink(-b[0] / g), shrink(-b[1] / g), S[0][0]))
         else:
             (m1, v1), (m2, v2) = _eigen(S, sign)
             for (mj, _vj), (mi, vi) in (((m1, v1), (m2, v2)), ((m2, v2), (m1, v1))):
-                k = _s((mj - mi) / g)
+                k = shrink((mj - mi) / g)
                 if sign(k) > 0 and mj != 0:
-                    nv = _s(vi[0] ** 2 + vi[1] ** 2)
+                    nv = shrink(vi[0] ** 2 + vi[1] ** 2)
                     try:
-                        root, _ = sqrt_of(_s(k / nv))
+                        root, _ = sqrt_of(shrink(k / nv))
                     except NotRationalError:
                         raise FieldError(
                             "the circle directions need a nested radical; use the canonical form"
                         ) from None
                     for eps in (1, -1):
-                        P = (_s(eps * root * vi[0]), _s(eps * root * vi[1]))
-                        directions.append((_s(P[0] - b[0] / g), _s(P[1] - b[1] / g), mj))
+                        P = (shrink(eps * root * vi[0]), shrink(eps * root * vi[1]))
+                        directions.append((shrink(P[0] - b[0] / g), shrink(P[1] - b[1] / g), mj))
     elif b[0] != 0 or b[1] != 0:
         # A11 + 2 b1 p = lam, A22 + 2 b2 q = lam, A12 + b1 q + b2 p = 0
         rows = [
-            [2 * b[0], fmpq(0), fmpq(-1), _s(-A[0][0])],
-            [fmpq(0), 2 * b[1], fmpq(-1), _s(-A[1][1])],
-            [b[1], b[0], fmpq(0), _s(-A[0][1])],
+            [2 * b[0], fmpq(0), fmpq(-1), shrink(-A[0][0])],
+            [fmpq(0), 2 * b[1], fmpq(-1), shrink(-A[1][1])],
+            [b[1], b[0], fmpq(0), shrink(-A[0][1])],
         ]
-        from symgeom.isotropic.linalg import echelon
-
         R, piv = echelon(rows)
         if piv == [0, 1, 2]:
             p, q, lam = R[0][3], R[1][3], R[2][3]
@@ -370,8 +348,8 @@ def ellipse_families(Q: Quadric, sign: Sign = exact_sign) -> list[CircleFamily]:
         l1, lxy, l2, ex, ey, c = _section(Q, p, q)
         if lxy != 0 or l1 != l2:  # pragma: no cover - solved for exactly this
             raise VerificationError("internal: the section's top view is not a circle")
-        cx, cy = _s(-ex / (2 * l1)), _s(-ey / (2 * l1))
-        rad2 = _s(cx * cx + cy * cy - c / l1)
+        cx, cy = shrink(-ex / (2 * l1)), shrink(-ey / (2 * l1))
+        rad2 = shrink(cx * cx + cy * cy - c / l1)
         al, be, de = _coeffs_in_r(rad2)
         if not _has_positive(al, be, de, sign):
             continue
@@ -401,7 +379,7 @@ def ellipse_families(Q: Quadric, sign: Sign = exact_sign) -> list[CircleFamily]:
 def _subs_r(x: Scalar, rt: Scalar) -> Scalar:
     """x(r) with r replaced by the rational function r(t) (x polynomial in r)."""
     al, be, de = _coeffs_in_r(x) if isinstance(x, FieldElement) and "r" in x.free_params else (0, 0, x)
-    return _s(al * rt * rt + be * rt + de)
+    return shrink(al * rt * rt + be * rt + de)
 
 
 # ------------------------------------------------------------------------------------------------------------
@@ -409,7 +387,7 @@ def _subs_r(x: Scalar, rt: Scalar) -> Scalar:
 # ------------------------------------------------------------------------------------------------------------
 
 
-def parabola_families(Q: Quadric, sign: Sign = exact_sign) -> list[CircleFamily]:
+def parabola_families(Q: Quadric, sign: Sign = sign_of) -> list[CircleFamily]:
     A, b, g = Q.A, Q.b, Q.gamma
     if g != 0:
         return []
@@ -417,17 +395,17 @@ def parabola_families(Q: Quadric, sign: Sign = exact_sign) -> list[CircleFamily]
     e, f = Q.linear, Q.constant
 
     def quad(d):
-        return _s(A[0][0] * d[0] ** 2 + 2 * A[0][1] * d[0] * d[1] + A[1][1] * d[1] ** 2)
+        return shrink(A[0][0] * d[0] ** 2 + 2 * A[0][1] * d[0] * d[1] + A[1][1] * d[1] ** 2)
 
     if b[0] != 0 or b[1] != 0:
-        d = (_s(-b[1]), b[0])
+        d = (shrink(-b[1]), b[0])
         if quad(d) == 0:
             return []
-        nb = _s(b[0] ** 2 + b[1] ** 2)
-        x = _s(t * b[0] / nb + s * d[0])
-        y = _s(t * b[1] / nb + s * d[1])
-        num = _s(A[0][0] * x * x + 2 * A[0][1] * x * y + A[1][1] * y * y + e[0] * x + e[1] * y + f)
-        z = _s(-num / (2 * t + e[2]))
+        nb = shrink(b[0] ** 2 + b[1] ** 2)
+        x = shrink(t * b[0] / nb + s * d[0])
+        y = shrink(t * b[1] / nb + s * d[1])
+        num = shrink(A[0][0] * x * x + 2 * A[0][1] * x * y + A[1][1] * y * y + e[0] * x + e[1] * y + f)
+        z = shrink(-num / (2 * t + e[2]))
         F = PolyVector.from_functions([x, y, z], ("s", "t")).primitive()
         return [CircleFamily("parabola", 1, "sections by the vertical planes b . (x, y) = t", F, {"direction": d})]
     if e[2] == 0:
@@ -435,9 +413,9 @@ def parabola_families(Q: Quadric, sign: Sign = exact_sign) -> list[CircleFamily]
     cands = [(1, 0), (0, 1), (1, 1), (1, -1), (1, 2), (2, 1)]
     good = [tuple(fmpq(c) for c in d) for d in cands if quad(tuple(fmpq(c) for c in d)) != 0]
     d1, d2 = good[0], good[1]
-    x = _s(t * d1[0] + s * d2[0])
-    y = _s(t * d1[1] + s * d2[1])
-    z = _s(-(A[0][0] * x * x + 2 * A[0][1] * x * y + A[1][1] * y * y + e[0] * x + e[1] * y + f) / e[2])
+    x = shrink(t * d1[0] + s * d2[0])
+    y = shrink(t * d1[1] + s * d2[1])
+    z = shrink(-(A[0][0] * x * x + 2 * A[0][1] * x * y + A[1][1] * y * y + e[0] * x + e[1] * y + f) / e[2])
     F = PolyVector.from_functions([x, y, z], ("s", "t")).primitive()
     return [
         CircleFamily(
@@ -486,7 +464,7 @@ class Families:
         }
 
 
-def im_circle_families(Q: Any, sign: Sign = exact_sign, verify: bool = True) -> Families:
+def im_circle_families(Q: Any, sign: Sign = sign_of, verify: bool = True) -> Families:
     """All families of i-M circles on Q (see the module docstring); each verified exactly unless told not to."""
     Qq = Q if isinstance(Q, Quadric) else Quadric.parse(Q)
     A = Qq.A
@@ -504,7 +482,6 @@ __all__ = [
     "CircleFamily",
     "Families",
     "ellipse_families",
-    "exact_sign",
     "im_circle_families",
     "ldl",
     "parabola_families",

@@ -14,29 +14,23 @@ circular cone, paraboloid of revolution) -- special parameter values inside one 
 classes. Names: the thesis's names where the seed attests them (TOC, figure captions, sec. 1.2.1), otherwise
 descriptive; ``name_status`` says which ('attested', 'decided' -- chosen between attested names by evidence
 recorded in ``dahl2014.sec5.names`` --, or 'not in seed').
+
+>>> F = form("vertical-cone")
+>>> F.number, F.parameters, F.dual_lift, str(F.quadric({"B2": "1/4"}))
+(4, ('B2',), 1, 'x**2 + 4*y**2 - z**2')
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
+import operator
+import re
 from dataclasses import dataclass, field
-from typing import Any
 
 from symgeom.errors import InputError
-from symgeom.exact.field import exact
+from symgeom.exact.field import FieldElement, exact
 from symgeom.isotropic.quadric import Quadric
 
-
-def _q(expr: str, **params: Any) -> Quadric:
-    e = expr
-    s = exact(e)
-    if params:
-        from symgeom.exact.field import FieldElement
-
-        if isinstance(s, FieldElement):
-            vals = {k: exact(v) for k, v in params.items()}
-            s = s.subs(vals)
-    return Quadric.parse(s)
+_RELATIONS = {"<": operator.lt, "<=": operator.le, ">": operator.gt, ">=": operator.ge}
 
 
 @dataclass(frozen=True)
@@ -57,7 +51,15 @@ class CanonicalForm:
     isotropic: bool = False
     dual_lift: int = 0
     notes: str = ""
-    _check: Callable[[dict], bool] | None = None
+
+    def in_domain(self, values: dict) -> bool:
+        """Do the exact ``values`` satisfy the relations of ``domain`` ('A2 >= B2 > 0', 'A2 > 0, B2 > 0', ...)?"""
+        for chain in self.domain.split(" (")[0].split(", "):
+            words = chain.split()
+            terms = [values[w] if w in values else int(w) for w in words[::2]]
+            if not all(_RELATIONS[r](a, b) for r, a, b in zip(words[1::2], terms, terms[1:])):
+                return False
+        return True
 
     def quadric(self, values: dict | None = None) -> Quadric:
         """The canonical quadric at parameter values (default: the sample values); symbolic if a value is a
@@ -69,10 +71,13 @@ class CanonicalForm:
         extra = [p for p in vals if p not in self.parameters]
         if extra:
             raise InputError(f"{self.key} has no parameters {extra}; its parameters are {self.parameters}")
-        if self._check is not None and all(not isinstance(v, str) or _is_number(v) for v in vals.values()):
-            if not self._check({k: exact(v) for k, v in vals.items()}):
+        if self.parameters and all(not isinstance(v, str) or _is_number(v) for v in vals.values()):
+            if not self.in_domain({k: exact(v) for k, v in vals.items()}):
                 raise InputError(f"{self.key}: the values {vals} are outside the domain {self.domain}")
-        return _q(self.equation, **vals)
+        s = exact(self.equation)
+        if vals and isinstance(s, FieldElement):
+            s = s.subs({k: exact(v) for k, v in vals.items()})
+        return Quadric.parse(s)
 
     def symbolic(self) -> Quadric:
         return Quadric.parse(self.equation)
@@ -105,340 +110,155 @@ def _is_number(v: str) -> bool:
         return False
 
 
-def _pos(*names):
-    return lambda v: all(v[n] > 0 for n in names)
+def _f(name: str, equation: str, domain: str, values=(), special=None, **kw) -> dict:
+    """One form: the key is the name with dashes ('sheeted' -> 'sheet'), the parameters are the symbols of the
+    equation other than x, y, z in order, ``values`` and ``special`` give values in that order; the group is the
+    name's last word; cones (their vertex at the origin, where the dual degenerates to a conic) have their duals
+    taken with the vertex lifted to (0, 0, 1)."""
+    params = tuple(dict.fromkeys(re.findall(r"\b(?![xyz]\b)[A-Za-z]\w*", equation)))
+    group = name.split()[-1] + "s"
+    return {
+        "key": name.replace("sheeted", "sheet").replace(" ", "-"),
+        "name": name,
+        "name_status": "attested",
+        "group": group,
+        "equation": equation,
+        "parameters": params,
+        "domain": domain,
+        "sample": dict(zip(params, values)),
+        "special": tuple((n, dict(zip(params, v))) for n, v in (special or {}).items()),
+        "dual_lift": int(group == "cones"),
+        **kw,
+    }
 
 
-FORMS: tuple[CanonicalForm, ...] = (
-    CanonicalForm(
-        1,
-        "ellipsoid",
-        "ellipsoid",
-        "attested",
-        "ellipsoids",
-        "I",
-        "x**2/A2 + y**2/B2 + z**2 - 1",
-        ("A2", "B2"),
-        "A2 >= B2 > 0 (semi-axes A, B of the top view)",
-        {"A2": 25, "B2": 9},
-        (("sphere", {"A2": 1, "B2": 1}),),
-        _check=lambda v: v["A2"] >= v["B2"] > 0,
-        notes="A2 = B2 is the sphere x^2 + y^2 + z^2 = A^2 up to vertical scaling",
+def _numbered(**cases: tuple[dict, ...]) -> tuple[CanonicalForm, ...]:
+    """The forms of the cases I, II, III, numbered 1, 2, ... in this order."""
+    rows = [(case, row) for case, rs in cases.items() for row in rs]
+    return tuple(CanonicalForm(number=i, case=case, **row) for i, (case, row) in enumerate(rows, 1))
+
+
+_VERTICAL = {"name_status": "not in seed", "isotropic": True, "notes": "isotropic: every ruling is vertical; no dual"}
+FORMS: tuple[CanonicalForm, ...] = _numbered(
+    I=(
+        _f(
+            "ellipsoid",
+            "x**2/A2 + y**2/B2 + z**2 - 1",
+            "A2 >= B2 > 0 (semi-axes A, B of the top view)",
+            (25, 9),
+            {"sphere": (1, 1)},
+            notes="A2 = B2 is the sphere x^2 + y^2 + z^2 = A^2 up to vertical scaling",
+        ),
+        _f(
+            "vertical one-sheet hyperboloid",
+            "x**2/A2 + y**2/B2 - z**2 - 1",
+            "A2 >= B2 > 0",
+            (25, 9),
+            {"rotational (a = 1)": (1, 1)},
+        ),
+        _f(
+            "vertical two-sheet hyperboloid",
+            "x**2/A2 + y**2/B2 - z**2 + 1",
+            "A2 >= B2 > 0",
+            (25, 9),
+            {"rotational (a = 1)": (1, 1)},
+        ),
+        _f(
+            "vertical cone",
+            "x**2 + y**2/B2 - z**2",
+            "0 < B2 <= 1 (the vertical scaling normalizes the x semi-axis to 1)",
+            ("9/25",),
+            {"vertical circular cone": (1,)},
+            notes="vertex at the origin; its dual is degenerate there (a conic), so duals are taken after lifting the "
+            "vertex to (0, 0, 1)",
+        ),
+        _f("horizontal one-sheeted hyperboloid", "x**2/A2 - y**2/B2 + z**2 - 1", "A2 > 0, B2 > 0 (axis y)", (9, 16)),
+        _f("horizontal two-sheeted hyperboloid", "x**2/A2 - y**2/B2 + z**2 + 1", "A2 > 0, B2 > 0 (axis y)", (9, 16)),
+        _f(
+            "horizontal cone",
+            "x**2 - y**2/B2 + z**2",
+            "B2 > 0 (axis y)",
+            ("9/16",),
+            notes="vertex at the origin; duals are taken with the vertex lifted to (0, 0, 1)",
+        ),
+        _f("horizontal elliptic paraboloid", "y**2 + z**2 - 2*p*x", "p > 0 (axis x)", (1,)),
+        _f("horizontal hyperbolic paraboloid", "y**2 - z**2 - 2*p*x", "p > 0 (axis x)", (1,)),
+        _f("horizontal elliptic cylinder", "y**2/B2 + z**2 - 1", "B2 > 0 (rulings parallel to x)", (4,)),
+        _f(
+            "upright hyperbolic cylinder",
+            "y**2/B2 - z**2 - 1",
+            "B2 > 0 (rulings parallel to x, transverse axis y horizontal)",
+            (4,),
+            name_status="decided",
+            notes="the two sheets are upright walls; limit of the horizontal two-sheeted hyperboloid",
+        ),
+        _f(
+            "horizontal hyperbolic cylinder",
+            "z**2 - y**2/B2 - 1",
+            "B2 > 0 (rulings parallel to x, transverse axis vertical)",
+            (4,),
+            name_status="decided",
+            notes="the two sheets lie above and below the plane z = 0",
+        ),
+        _f(
+            "horizontal parabolic cylinder",
+            "z**2 - x",
+            "no parameter (the vertical scaling absorbs it; rulings parallel to y)",
+        ),
     ),
-    CanonicalForm(
-        2,
-        "vertical-one-sheet-hyperboloid",
-        "vertical one-sheet hyperboloid",
-        "attested",
-        "hyperboloids",
-        "I",
-        "x**2/A2 + y**2/B2 - z**2 - 1",
-        ("A2", "B2"),
-        "A2 >= B2 > 0",
-        {"A2": 25, "B2": 9},
-        (("rotational (a = 1)", {"A2": 1, "B2": 1}),),
-        _check=lambda v: v["A2"] >= v["B2"] > 0,
+    II=(
+        _f(
+            "semi-vertical one-sheeted hyperboloid",
+            "y**2 + x*z - d",
+            "d > 0",
+            (1,),
+            notes="contains the two vertical lines x = 0, y = +-sqrt(d)",
+        ),
+        _f("semi-vertical two-sheeted hyperboloid", "y**2 + x*z + d", "d > 0", (1,)),
+        _f(
+            "semi-vertical cone",
+            "y**2 + x*z",
+            "no parameter",
+            name_status="not in seed",
+            notes="contains the vertical ruling x = y = 0; vertex at the origin, duals taken with the vertex lifted to "
+            "(0, 0, 1)",
+        ),
+        _f(
+            "semi-vertical hyperbolic paraboloid",
+            "x*z - y",
+            "no parameter",
+            name_status="not in seed",
+            notes="not named anywhere in the seed; contains the vertical line x = y = 0",
+        ),
+        _f("semi-vertical hyperbolic cylinder", "x*z - 1", "no parameter (rulings parallel to y)"),
     ),
-    CanonicalForm(
-        3,
-        "vertical-two-sheet-hyperboloid",
-        "vertical two-sheet hyperboloid",
-        "attested",
-        "hyperboloids",
-        "I",
-        "x**2/A2 + y**2/B2 - z**2 + 1",
-        ("A2", "B2"),
-        "A2 >= B2 > 0",
-        {"A2": 25, "B2": 9},
-        (("rotational (a = 1)", {"A2": 1, "B2": 1}),),
-        _check=lambda v: v["A2"] >= v["B2"] > 0,
-    ),
-    CanonicalForm(
-        4,
-        "vertical-cone",
-        "vertical cone",
-        "attested",
-        "cones",
-        "I",
-        "x**2 + y**2/B2 - z**2",
-        ("B2",),
-        "0 < B2 <= 1 (the vertical scaling normalizes the x semi-axis to 1)",
-        {"B2": "9/25"},
-        (("vertical circular cone", {"B2": 1}),),
-        dual_lift=1,
-        _check=lambda v: 0 < v["B2"] <= 1,
-        notes="vertex at the origin; its dual is degenerate there (a conic), so duals are taken after "
-        "lifting the vertex to (0, 0, 1)",
-    ),
-    CanonicalForm(
-        5,
-        "horizontal-one-sheet-hyperboloid",
-        "horizontal one-sheeted hyperboloid",
-        "attested",
-        "hyperboloids",
-        "I",
-        "x**2/A2 - y**2/B2 + z**2 - 1",
-        ("A2", "B2"),
-        "A2 > 0, B2 > 0 (axis y)",
-        {"A2": 9, "B2": 16},
-        _check=_pos("A2", "B2"),
-    ),
-    CanonicalForm(
-        6,
-        "horizontal-two-sheet-hyperboloid",
-        "horizontal two-sheeted hyperboloid",
-        "attested",
-        "hyperboloids",
-        "I",
-        "x**2/A2 - y**2/B2 + z**2 + 1",
-        ("A2", "B2"),
-        "A2 > 0, B2 > 0 (axis y)",
-        {"A2": 9, "B2": 16},
-        _check=_pos("A2", "B2"),
-    ),
-    CanonicalForm(
-        7,
-        "horizontal-cone",
-        "horizontal cone",
-        "attested",
-        "cones",
-        "I",
-        "x**2 - y**2/B2 + z**2",
-        ("B2",),
-        "B2 > 0 (axis y)",
-        {"B2": "9/16"},
-        dual_lift=1,
-        _check=_pos("B2"),
-        notes="vertex at the origin; duals are taken with the vertex lifted to (0, 0, 1)",
-    ),
-    CanonicalForm(
-        8,
-        "horizontal-elliptic-paraboloid",
-        "horizontal elliptic paraboloid",
-        "attested",
-        "paraboloids",
-        "I",
-        "y**2 + z**2 - 2*p*x",
-        ("p",),
-        "p > 0 (axis x)",
-        {"p": 1},
-        _check=_pos("p"),
-    ),
-    CanonicalForm(
-        9,
-        "horizontal-hyperbolic-paraboloid",
-        "horizontal hyperbolic paraboloid",
-        "attested",
-        "paraboloids",
-        "I",
-        "y**2 - z**2 - 2*p*x",
-        ("p",),
-        "p > 0 (axis x)",
-        {"p": 1},
-        _check=_pos("p"),
-    ),
-    CanonicalForm(
-        10,
-        "horizontal-elliptic-cylinder",
-        "horizontal elliptic cylinder",
-        "attested",
-        "cylinders",
-        "I",
-        "y**2/B2 + z**2 - 1",
-        ("B2",),
-        "B2 > 0 (rulings parallel to x)",
-        {"B2": 4},
-        _check=_pos("B2"),
-    ),
-    CanonicalForm(
-        11,
-        "upright-hyperbolic-cylinder",
-        "upright hyperbolic cylinder",
-        "decided",
-        "cylinders",
-        "I",
-        "y**2/B2 - z**2 - 1",
-        ("B2",),
-        "B2 > 0 (rulings parallel to x, transverse axis y horizontal)",
-        {"B2": 4},
-        _check=_pos("B2"),
-        notes="the two sheets are upright walls; limit of the horizontal two-sheeted hyperboloid",
-    ),
-    CanonicalForm(
-        12,
-        "horizontal-hyperbolic-cylinder",
-        "horizontal hyperbolic cylinder",
-        "decided",
-        "cylinders",
-        "I",
-        "z**2 - y**2/B2 - 1",
-        ("B2",),
-        "B2 > 0 (rulings parallel to x, transverse axis vertical)",
-        {"B2": 4},
-        _check=_pos("B2"),
-        notes="the two sheets lie above and below the plane z = 0",
-    ),
-    CanonicalForm(
-        13,
-        "horizontal-parabolic-cylinder",
-        "horizontal parabolic cylinder",
-        "attested",
-        "cylinders",
-        "I",
-        "z**2 - x",
-        (),
-        "no parameter (the vertical scaling absorbs it; rulings parallel to y)",
-    ),
-    CanonicalForm(
-        14,
-        "semi-vertical-one-sheet-hyperboloid",
-        "semi-vertical one-sheeted hyperboloid",
-        "attested",
-        "hyperboloids",
-        "II",
-        "y**2 + x*z - d",
-        ("d",),
-        "d > 0",
-        {"d": 1},
-        _check=_pos("d"),
-        notes="contains the two vertical lines x = 0, y = +-sqrt(d)",
-    ),
-    CanonicalForm(
-        15,
-        "semi-vertical-two-sheet-hyperboloid",
-        "semi-vertical two-sheeted hyperboloid",
-        "attested",
-        "hyperboloids",
-        "II",
-        "y**2 + x*z + d",
-        ("d",),
-        "d > 0",
-        {"d": 1},
-        _check=_pos("d"),
-    ),
-    CanonicalForm(
-        16,
-        "semi-vertical-cone",
-        "semi-vertical cone",
-        "not in seed",
-        "cones",
-        "II",
-        "y**2 + x*z",
-        (),
-        "no parameter",
-        dual_lift=1,
-        notes="contains the vertical ruling x = y = 0; vertex at the origin, "
-        "duals taken with the vertex lifted to (0, 0, 1)",
-    ),
-    CanonicalForm(
-        17,
-        "semi-vertical-hyperbolic-paraboloid",
-        "semi-vertical hyperbolic paraboloid",
-        "not in seed",
-        "paraboloids",
-        "II",
-        "x*z - y",
-        (),
-        "no parameter",
-        notes="not named anywhere in the seed; contains the vertical line x = y = 0",
-    ),
-    CanonicalForm(
-        18,
-        "semi-vertical-hyperbolic-cylinder",
-        "semi-vertical hyperbolic cylinder",
-        "attested",
-        "cylinders",
-        "II",
-        "x*z - 1",
-        (),
-        "no parameter (rulings parallel to y)",
-    ),
-    CanonicalForm(
-        19,
-        "vertical-elliptic-paraboloid",
-        "vertical elliptic paraboloid",
-        "attested",
-        "paraboloids",
-        "III",
-        "x**2 + a*y**2 - z",
-        ("a",),
-        "0 < a <= 1",
-        {"a": "1/2"},
-        (("paraboloid of revolution (an i-M sphere)", {"a": 1}),),
-        _check=lambda v: 0 < v["a"] <= 1,
-    ),
-    CanonicalForm(
-        20,
-        "vertical-hyperbolic-paraboloid",
-        "vertical hyperbolic paraboloid",
-        "attested",
-        "paraboloids",
-        "III",
-        "x**2 - a*y**2 - z",
-        ("a",),
-        "0 < a <= 1 (a and 1/a are isometric)",
-        {"a": "1/2"},
-        _check=lambda v: 0 < v["a"] <= 1,
-    ),
-    CanonicalForm(
-        21,
-        "upright-parabolic-cylinder",
-        "upright parabolic cylinder",
-        "attested",
-        "cylinders",
-        "III",
-        "x**2 - z",
-        (),
-        "no parameter (rulings parallel to y)",
-    ),
-    CanonicalForm(
-        22,
-        "vertical-elliptic-cylinder",
-        "vertical elliptic cylinder",
-        "not in seed",
-        "cylinders",
-        "III",
-        "x**2/A2 + y**2/B2 - 1",
-        ("A2", "B2"),
-        "A2 >= B2 > 0",
-        {"A2": 4, "B2": 1},
-        (("vertical circular cylinder", {"A2": 1, "B2": 1}),),
-        isotropic=True,
-        _check=lambda v: v["A2"] >= v["B2"] > 0,
-        notes="isotropic: every ruling is vertical; no dual",
-    ),
-    CanonicalForm(
-        23,
-        "vertical-hyperbolic-cylinder",
-        "vertical hyperbolic cylinder",
-        "not in seed",
-        "cylinders",
-        "III",
-        "x**2/A2 - y**2/B2 - 1",
-        ("A2", "B2"),
-        "A2 > 0, B2 > 0",
-        {"A2": 4, "B2": 1},
-        isotropic=True,
-        _check=_pos("A2", "B2"),
-        notes="isotropic: every ruling is vertical; no dual",
-    ),
-    CanonicalForm(
-        24,
-        "vertical-parabolic-cylinder",
-        "vertical parabolic cylinder",
-        "not in seed",
-        "cylinders",
-        "III",
-        "y**2 - 2*p*x",
-        ("p",),
-        "p > 0",
-        {"p": 1},
-        isotropic=True,
-        _check=_pos("p"),
-        notes="isotropic: every ruling is vertical; no dual",
+    III=(
+        _f(
+            "vertical elliptic paraboloid",
+            "x**2 + a*y**2 - z",
+            "0 < a <= 1",
+            ("1/2",),
+            {"paraboloid of revolution (an i-M sphere)": (1,)},
+        ),
+        _f(
+            "vertical hyperbolic paraboloid",
+            "x**2 - a*y**2 - z",
+            "0 < a <= 1 (a and 1/a are isometric)",
+            ("1/2",),
+        ),
+        _f("upright parabolic cylinder", "x**2 - z", "no parameter (rulings parallel to y)"),
+        _f(
+            "vertical elliptic cylinder",
+            "x**2/A2 + y**2/B2 - 1",
+            "A2 >= B2 > 0",
+            (4, 1),
+            {"vertical circular cylinder": (1, 1)},
+            **_VERTICAL,
+        ),
+        _f("vertical hyperbolic cylinder", "x**2/A2 - y**2/B2 - 1", "A2 > 0, B2 > 0", (4, 1), **_VERTICAL),
+        _f("vertical parabolic cylinder", "y**2 - 2*p*x", "p > 0", (1,), **_VERTICAL),
     ),
 )
-
 BY_KEY = {f.key: f for f in FORMS}
 BY_NUMBER = {f.number: f for f in FORMS}
 

@@ -44,16 +44,12 @@ def echelon(rows: Sequence[Sequence[Any]]) -> tuple[list[list[Scalar]], list[int
         for i in range(len(A)):
             if i != r and A[i][c] != 0:
                 f = A[i][c]
-                A[i] = [_sh(a - f * b) for a, b in zip(A[i], A[r])]
+                A[i] = [shrink(a - f * b) for a, b in zip(A[i], A[r])]
         piv.append(c)
         r += 1
         if r == len(A):
             break
     return A[:r], piv
-
-
-def _sh(x: Any) -> Scalar:
-    return x.shrink() if isinstance(x, FieldElement) else x
 
 
 def rank(rows: Sequence[Sequence[Any]]) -> int:
@@ -70,7 +66,7 @@ def nullspace(rows: Sequence[Sequence[Any]], ncols: int | None = None) -> list[l
         v: list[Scalar] = [fmpq(0)] * n
         v[f] = fmpq(1)
         for i, p in enumerate(piv):
-            v[p] = _sh(-R[i][f])
+            v[p] = shrink(-R[i][f])
         basis.append(v)
     return basis
 

@@ -29,16 +29,12 @@ from typing import Any
 from flint import fmpq, fmpq_mpoly
 
 from symgeom.errors import DegenerateConfigurationError, InputError, VerificationError
-from symgeom.exact.field import FieldElement, Scalar, exact
-from symgeom.isotropic.polymap import PolyVector, apply_matrix, field_with, polynomial_of
+from symgeom.exact.field import FieldElement, Scalar, exact, shrink
+from symgeom.isotropic.polymap import PolyVector, _move, apply_matrix, field_with, poly_of, polynomial_of
 from symgeom.isotropic.quadric import mat_mul
 
 J = [[0, 0, 0, 0, -1], [0, 1, 0, 0, 0], [0, 0, 1, 0, 0], [0, 0, 0, 0, 0], [-1, 0, 0, 0, 0]]
 """The matrix of the Blaschke form x_1^2 + x_2^2 - 2 x_0 x_inf on (x_0, x_1, x_2, x_3, x_inf)."""
-
-
-def _s(x: Any) -> Scalar:
-    return x.shrink() if isinstance(x, FieldElement) else x
 
 
 def _ident(n: int = 5) -> list[list[Scalar]]:
@@ -63,7 +59,7 @@ class IMTransformation:
         a, b, c = (exact(v) for v in (t1, t2, t3))
         B = _ident()
         B[1][0], B[2][0], B[3][0] = a, b, c
-        B[4][0], B[4][1], B[4][2] = _s((a * a + b * b) / 2), a, b
+        B[4][0], B[4][1], B[4][2] = shrink((a * a + b * b) / 2), a, b
         return cls(B, f"translation by ({a}, {b}, {c})")
 
     @classmethod
@@ -74,7 +70,7 @@ class IMTransformation:
         B = _ident()
         for i in (1, 2, 3):
             B[i][i] = lm
-        B[4][4] = _s(lm * lm)
+        B[4][4] = shrink(lm * lm)
         return cls(B, f"uniform scaling by {lm}")
 
     @classmethod
@@ -106,7 +102,7 @@ class IMTransformation:
     def add_paraboloid(cls, k: Any) -> IMTransformation:
         """z -> z + k (x^2 + y^2): an i-M map that is not an isometry (x_3 -> x_3 + 2 k x_inf)."""
         B = _ident()
-        B[3][4] = _s(2 * exact(k))
+        B[3][4] = shrink(2 * exact(k))
         return cls(B, f"z -> z + {k} (x^2 + y^2)")
 
     @classmethod
@@ -123,10 +119,10 @@ class IMTransformation:
         """c with beta^T J beta = c J (None if beta does not preserve B)."""
         Bt = [list(r) for r in zip(*self.beta)]
         P = mat_mul(Bt, mat_mul(J, self.beta))
-        c = _s(P[1][1])
+        c = shrink(P[1][1])
         for i in range(5):
             for j in range(5):
-                if _s(P[i][j] - c * J[i][j]) != 0:
+                if shrink(P[i][j] - c * J[i][j]) != 0:
                     return None
         return c if c != 0 else None
 
@@ -149,17 +145,17 @@ def explicit_map(name: str, x: Sequence[Any], **kw: Any) -> tuple[Scalar, ...]:
     a, b, c = (exact(v) for v in x)
     if name == "translation":
         t = kw["t"]
-        return tuple(_s(u + exact(v)) for u, v in zip((a, b, c), t))
+        return tuple(shrink(u + exact(v)) for u, v in zip((a, b, c), t))
     if name == "scaling":
         lam = exact(kw["lam"])
-        return (_s(lam * a), _s(lam * b), _s(lam * c))
+        return (shrink(lam * a), shrink(lam * b), shrink(lam * c))
     if name == "inversion":
         r = a * a + b * b
-        return (_s(a / r), _s(b / r), _s(c / r))
+        return (shrink(a / r), shrink(b / r), shrink(c / r))
     if name == "vertical_reflection":
-        return (a, b, _s(-c))
+        return (a, b, shrink(-c))
     if name == "add_paraboloid":
-        return (a, b, _s(c + exact(kw["k"]) * (a * a + b * b)))
+        return (a, b, shrink(c + exact(kw["k"]) * (a * a + b * b)))
     raise InputError(f"unknown generator {name}")
 
 
@@ -179,34 +175,39 @@ def check_diagram(mu: IMTransformation, name: str, **kw: Any) -> bool:
 
 
 HVARS = ("x0", "x1", "x2", "x3")
+XYZ = ("x", "y", "z")
+
+
+def _degrees(poly: fmpq_mpoly, names: Sequence[str]) -> list[int]:
+    """The total degree in x, y, z of every term of a polynomial with variables ``names``."""
+    ix = [names.index(v) for v in XYZ]
+    return [sum(int(m[i]) for i in ix) for m in poly.monoms()]
 
 
 def homogenize(W: Any) -> tuple[fmpq_mpoly, int, Any]:
     """The homogeneous form of a polynomial in x, y, z as a polynomial in x0..x3 (and its degree)."""
-    poly, F = polynomial_of(W, ("x", "y", "z"))
+    poly, F = polynomial_of(W, XYZ)
     names = F.ctx.names()
-    ix = [names.index(v) for v in ("x", "y", "z")]
-    d = max(sum(int(m[i]) for i in ix) for m in poly.monoms())
-    K = field_with(HVARS, *[])
-    K = K.join(F) if set(F.params) - {"x", "y", "z"} else K
+    d = max(_degrees(poly, names))
+    K = field_with(HVARS)
+    K = K.join(F) if set(F.params) - set(XYZ) else K
     kn = K.ctx.names()
-    out = {}
-    for mono, c in zip(poly.monoms(), poly.coeffs()):
+    out, to_h = {}, dict(zip(XYZ, HVARS[1:]))
+    for mono, c, deg in zip(poly.monoms(), poly.coeffs(), _degrees(poly, names)):
         e = [0] * len(kn)
-        deg = 0
-        for v, i in zip(("x1", "x2", "x3"), ix):
-            e[kn.index(v)] = int(mono[i])
-            deg += int(mono[i])
         e[kn.index("x0")] = d - deg
         for j, n in enumerate(names):
-            if n not in ("x", "y", "z") and mono[j]:
-                e[kn.index(n)] = int(mono[j])
+            e[kn.index(to_h.get(n, n))] = int(mono[j])
         out[tuple(e)] = out.get(tuple(e), 0) + c
     return K.ctx.from_dict(out), d, K
 
 
 def im_type(W: Any) -> tuple[int, int]:
-    """The i-M type (d, c) of the surface W = 0 (W a polynomial in x, y, z)."""
+    """The i-M type (d, c) of the surface W = 0 (W a polynomial in x, y, z).
+
+    >>> im_type("x**2 + y**2 - z"), im_type("(x**2 + y**2)**2 + x**3 + z**3 + 1")
+    ((2, 1), (4, 1))
+    """
     H, d, K = homogenize(W)
     names = K.ctx.names()
     i0 = names.index("x0")
@@ -215,25 +216,25 @@ def im_type(W: Any) -> tuple[int, int]:
     # the x0^j coefficients W_{d-j}
     coeffs: dict[int, fmpq_mpoly] = {}
     for mono, c in zip(H.monoms(), H.coeffs()):
-        j = int(mono[i0])
         e = list(mono)
         e[i0] = 0
-        coeffs[j] = coeffs.get(j, K.ctx.constant(0)) + K.ctx.from_dict({tuple(e): c})
-    c = 0
-    while True:
-        cand = c + 1
-        ok = True
-        for j in range(cand):
-            Wj = coeffs.get(j, K.ctx.constant(0))
-            if Wj.is_zero():
-                continue
-            _q, r = divmod(Wj, rho ** (cand - j))
-            if not r.is_zero():
-                ok = False
-                break
-        if not ok or cand > d:
-            return d, c
-        c = cand
+        coeffs[int(mono[i0])] = coeffs.get(int(mono[i0]), K.ctx.constant(0)) + K.ctx.from_dict({tuple(e): c})
+    zero, c = K.ctx.constant(0), 0
+    while c < d and all(divmod(coeffs.get(j, zero), rho ** (c + 1 - j))[1].is_zero() for j in range(c + 1)):
+        c += 1
+    return d, c
+
+
+def _along(W: Any, G: PolyVector) -> tuple[PolyVector, fmpq_mpoly, int]:
+    """The homogeneous form of W composed with the map G = (G_0, ..., G_3), with G over the joint field and the
+    degree of W."""
+    H, d, K = homogenize(W)
+    L = K.join(G.field)
+    Gv = G.embed(L)
+    names, images = L.ctx.names(), list(L.ctx.gens())
+    for v, c in zip(HVARS, Gv.coords):
+        images[names.index(v)] = c
+    return Gv, _move(H, L).compose(*images, ctx=L.ctx), d
 
 
 def im_degree_by_intersection(W: Any, circle=None) -> int:
@@ -242,16 +243,7 @@ def im_degree_by_intersection(W: Any, circle=None) -> int:
     radius 5/3 (dahl_isotropic.md sec. 4.2)."""
     from symgeom.isotropic.circles import ellipse
 
-    C = circle or ellipse(("1/2", "-3/4"), "25/9", ("2/3", "-1/5", "1/7")).curve
-    H, d, K = homogenize(W)
-    L = K.join(C.field)
-    Cv = C.embed(L)
-    names = L.ctx.names()
-    images = list(L.ctx.gens())
-    Hv = _move(H, L)
-    for v, c in zip(HVARS, Cv.coords):
-        images[names.index(v)] = c
-    P = Hv.compose(*images, ctx=L.ctx)
+    Cv, P, d = _along(W, circle or ellipse(("1/2", "-3/4"), "25/9", ("2/3", "-1/5", "1/7")).curve)
     if P.is_zero():
         raise DegenerateConfigurationError("the i-M circle lies on the surface")
     w = Cv.coords[0]  # 1 + s^2 (times a constant): both absolute points of the circle
@@ -262,14 +254,7 @@ def im_degree_by_intersection(W: Any, circle=None) -> int:
             break
         P = q
         k += 1
-    total = 2 * d  # P has degree 2d as a binary form in s
-    return total - 2 * k
-
-
-def _move(p, K):
-    from symgeom.isotropic.polymap import _move as mv
-
-    return mv(p, K)
+    return 2 * d - 2 * k  # P has degree 2d as a binary form in s
 
 
 def invert_surface(W: Any, p: Sequence[Any]) -> Scalar:
@@ -277,66 +262,44 @@ def invert_surface(W: Any, p: Sequence[Any]) -> Scalar:
     denominators cleared and the factors (x - p_x)^2 + (y - p_y)^2 (the vertical line through p, which inv_p
     sends to infinity) removed."""
     px, py, pz = (exact(v) for v in p)
-    x, y, z = exact("x"), exact("y"), exact("z")
+    x, y, z = (exact(v) for v in XYZ)
     rho = (x - px) ** 2 + (y - py) ** 2
-    img = (px + (x - px) / rho, py + (y - py) / rho, pz + (z - pz) / rho)
-    Wv = exact(W) if not isinstance(W, FieldElement) else W
-    sub = _substitute_xyz(Wv, img)
-    poly, F = polynomial_of(_numerator(sub), ("x", "y", "z"))
-    names = F.ctx.names()
-    g = F.ctx.gens()
-    r = (g[names.index("x")] - _c(px, F)) ** 2 + (g[names.index("y")] - _c(py, F)) ** 2
+    sub = _substitute_xyz(exact(W), (px + (x - px) / rho, py + (y - py) / rho, pz + (z - pz) / rho))
+    if isinstance(sub, FieldElement):
+        sub = shrink(sub.field.from_polynomials(sub.num, sub.field.ctx.constant(1)))
+    poly, F = polynomial_of(sub, XYZ)
+    names, g = F.ctx.names(), F.ctx.gens()
+    c = [n / d.leading_coefficient() for n, d in (poly_of(px, F), poly_of(py, F))]
+    r = (g[names.index("x")] - c[0]) ** 2 + (g[names.index("y")] - c[1]) ** 2
     while True:
         q, rem = divmod(poly, r)
         if not rem.is_zero():
             break
         poly = q
-    out = F.from_polynomials(poly, F.ctx.constant(1))
-    return _s(out)
-
-
-def _c(v: Scalar, F):
-    from symgeom.isotropic.polymap import poly_of
-
-    n, d = poly_of(v, F)
-    return n / d.leading_coefficient()
-
-
-def _numerator(x: Scalar) -> Scalar:
-    if isinstance(x, FieldElement):
-        return _s(x.field.from_polynomials(x.num, x.field.ctx.constant(1)))
-    return x
+    return shrink(F.from_polynomials(poly, F.ctx.constant(1)))
 
 
 def _substitute_xyz(W: Scalar, img: Sequence[Scalar]) -> Scalar:
     """W(img) for a polynomial W in x, y, z and exact rational functions img."""
-    poly, F = polynomial_of(W, ("x", "y", "z"))
+    poly, F = polynomial_of(W, XYZ)
     names = F.ctx.names()
     total: Scalar = fmpq(0)
     for mono, c in zip(poly.monoms(), poly.coeffs()):
         term: Scalar = c
-        for v, e in zip(("x", "y", "z"), (mono[names.index("x")], mono[names.index("y")], mono[names.index("z")])):
-            if e:
-                term = term * img["xyz".index(v)] ** int(e)
-        rest = {n: int(mono[j]) for j, n in enumerate(names) if n not in ("x", "y", "z") and mono[j]}
-        for n, e in rest.items():
-            term = term * exact(n) ** e
+        for j, n in enumerate(names):
+            if mono[j]:
+                term = term * (img[XYZ.index(n)] if n in XYZ else exact(n)) ** int(mono[j])
         total = total + term
-    return _s(total)
+    return shrink(total)
 
 
 def multiplicity_at(W: Any, p: Sequence[Any]) -> int:
     """The multiplicity of the point p on W = 0 (the order of the lowest nonzero homogeneous part at p)."""
-    x, y, z = exact("x"), exact("y"), exact("z")
-    shifted = _substitute_xyz(
-        exact(W) if not isinstance(W, FieldElement) else W, (x + exact(p[0]), y + exact(p[1]), z + exact(p[2]))
-    )
+    shifted = _substitute_xyz(exact(W), [exact(v) + exact(q) for v, q in zip(XYZ, p)])
     if not isinstance(shifted, FieldElement):
         return 0 if shifted != 0 else -1
-    poly, F = polynomial_of(shifted, ("x", "y", "z"))
-    names = F.ctx.names()
-    ix = [names.index(v) for v in ("x", "y", "z")]
-    return min(sum(int(m[i]) for i in ix) for m in poly.monoms())
+    poly, F = polynomial_of(shifted, XYZ)
+    return min(_degrees(poly, F.ctx.names()))
 
 
 def predicted_inversion_type(d: int, c: int, m: int) -> tuple[int, int]:
@@ -351,7 +314,7 @@ def isotropic_cyclide(a: Any, L: Sequence[Any], Q: Any) -> Scalar:
     aa = exact(a)
     l0, l1, l2, l3 = (exact(v) for v in L)
     r = x * x + y * y
-    return _s(aa * r * r + (l0 + l1 * x + l2 * y + l3 * z) * r + exact(Q))
+    return shrink(aa * r * r + (l0 + l1 * x + l2 * y + l3 * z) * r + exact(Q))
 
 
 def cyclide_families(quadric, p: Sequence[Any]):
@@ -366,26 +329,14 @@ def cyclide_families(quadric, p: Sequence[Any]):
     out = []
     for fam in im_circle_families(quadric).families:
         G = mu.apply(fam.parametrization)
-        on = _vanishes_on(W, G)
-        if not on:
+        Gv, P, _ = _along(W, G)
+        if not Gv.reduce(P).is_zero():
             raise VerificationError("an image family does not lie on the cyclide")
         test = classify_curve(PolyVector(G.field, ("s",), G.coords))
         if test.circle is None:
             raise VerificationError(f"an image member is not an i-M circle: {test.reason}")
         out.append((fam, G, test.circle.kind))
     return W, out
-
-
-def _vanishes_on(W: Scalar, G: PolyVector) -> bool:
-    H, _d, K = homogenize(W)
-    L = K.join(G.field)
-    Gv = G.embed(L)
-    names = L.ctx.names()
-    images = list(L.ctx.gens())
-    Hv = _move(H, L)
-    for v, c in zip(HVARS, Gv.coords):
-        images[names.index(v)] = c
-    return Gv.reduce(Hv.compose(*images, ctx=L.ctx)).is_zero()
 
 
 __all__ = [

@@ -20,7 +20,7 @@ from typing import Any
 from flint import fmpq, fmpq_mpoly
 
 from symgeom.errors import InputError
-from symgeom.exact.field import Field, FieldElement, Scalar, exact, reduce_radicals
+from symgeom.exact.field import Field, FieldElement, Scalar, exact, reduce_radicals, shrink
 from symgeom.exact.guards import check_degrees, mpoly_degrees
 
 
@@ -256,18 +256,18 @@ class PolyVector:
             from symgeom.errors import DegenerateConfigurationError
 
             raise DegenerateConfigurationError(f"the point at {params} is at infinity (weight 0)")
-        return tuple(_shrink(x / h[0]) for x in h[1:])
+        return tuple(shrink(x / h[0]) for x in h[1:])
 
     def element(self, p: fmpq_mpoly) -> Scalar:
         """A polynomial of the context as an exact scalar (a FieldElement in the variables)."""
-        return _shrink(self.field.from_polynomials(p, self.field.ctx.constant(1)))
+        return shrink(self.field.from_polynomials(p, self.field.ctx.constant(1)))
 
     def affine(self) -> list[Scalar]:
         """The affine coordinates ``P_i / P_0`` as exact rational functions (FieldElements)."""
         w = self.element(self.coords[0])
         if w == 0:
             raise InputError("the weight coordinate is identically zero")
-        return [_shrink(self.element(c) / w) for c in self.coords[1:]]
+        return [shrink(self.element(c) / w) for c in self.coords[1:]]
 
     def proportional(self, other: PolyVector) -> bool:
         """Do both vectors define the same projective point for every parameter value?"""
@@ -306,7 +306,7 @@ class PolyVector:
         out = {}
         for key, terms in groups.items():
             poly = rest.ctx.from_dict({k: v for k, v in terms.items() if v != 0})
-            out[key] = _shrink(rest.from_polynomials(poly, rest.ctx.constant(1)))
+            out[key] = shrink(rest.from_polynomials(poly, rest.ctx.constant(1)))
         return out, rest
 
     def to_bezier(self, rational: bool = True):
@@ -385,10 +385,6 @@ def _subs_any(p: fmpq_mpoly, vals: Mapping[str, Scalar], F: Field) -> fmpq_mpoly
             raise InputError("substituting a value with a parameter denominator is not supported here")
         gens[names.index(k)] = n / d.leading_coefficient()
     return reduce_radicals(F, q.compose(*gens, ctx=F.ctx))
-
-
-def _shrink(x: Scalar) -> Scalar:
-    return x.shrink() if isinstance(x, FieldElement) else x
 
 
 def det3(rows: Sequence[Sequence[fmpq_mpoly]], vec: PolyVector) -> fmpq_mpoly:

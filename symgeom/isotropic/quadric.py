@@ -19,7 +19,7 @@ from typing import Any
 from flint import fmpq
 
 from symgeom.errors import InputError
-from symgeom.exact.field import FieldElement, Scalar, exact, to_sympy
+from symgeom.exact.field import FieldElement, Scalar, exact, shrink, to_sympy
 from symgeom.exact.vectors import sign as sign_of
 from symgeom.isotropic.polymap import PolyVector, field_with, poly_of, polynomial_of
 from symgeom.isotropic.space import IsotropicIsometry
@@ -27,13 +27,9 @@ from symgeom.isotropic.space import IsotropicIsometry
 VARS = ("x", "y", "z")
 
 
-def _s(x: Any) -> Scalar:
-    return x.shrink() if isinstance(x, FieldElement) else x
-
-
 def mat_mul(A: Sequence[Sequence[Scalar]], B: Sequence[Sequence[Scalar]]) -> list[list[Scalar]]:
     n, m, p = len(A), len(B), len(B[0])
-    return [[_s(sum((A[i][k] * B[k][j] for k in range(m)), fmpq(0))) for j in range(p)] for i in range(n)]
+    return [[shrink(sum((A[i][k] * B[k][j] for k in range(m)), fmpq(0))) for j in range(p)] for i in range(n)]
 
 
 def transpose(A: Sequence[Sequence[Scalar]]) -> list[list[Scalar]]:
@@ -56,7 +52,7 @@ class Quadric:
                     raise InputError("a quadric matrix must be symmetric")
         if all(m[i][j] == 0 for i in range(1, 4) for j in range(1, 4)):
             raise InputError("the quadratic part is zero: this is a plane or a constant, not a quadric")
-        self.M = [[_s(x) for x in row] for row in m]
+        self.M = [[shrink(x) for x in row] for row in m]
 
     # -- construction ------------------------------------------------------------------------------------
     @classmethod
@@ -109,7 +105,7 @@ class Quadric:
                     if k:
                         e[rest.ctx.names().index(n)] = k
                 d[tuple(e)] = c
-            return _s(rest.from_polynomials(rest.ctx.from_dict(d), rest.ctx.constant(1)))
+            return shrink(rest.from_polynomials(rest.ctx.from_dict(d), rest.ctx.constant(1)))
 
         half = fmpq(1, 2)
         c = coeff
@@ -136,7 +132,7 @@ class Quadric:
 
     @property
     def linear(self) -> list[Scalar]:
-        return [_s(2 * self.M[0][i]) for i in (1, 2, 3)]
+        return [shrink(2 * self.M[0][i]) for i in (1, 2, 3)]
 
     @property
     def constant(self) -> Scalar:
@@ -157,11 +153,11 @@ class Quadric:
     # -- evaluation --------------------------------------------------------------------------------------
     def __call__(self, p: Sequence[Any]) -> Scalar:
         v = [fmpq(1), *(exact(a) for a in p)]
-        return _s(sum((v[i] * self.M[i][j] * v[j] for i in range(4) for j in range(4)), fmpq(0)))
+        return shrink(sum((v[i] * self.M[i][j] * v[j] for i in range(4) for j in range(4)), fmpq(0)))
 
     def gradient(self, p: Sequence[Any]) -> list[Scalar]:
         v = [fmpq(1), *(exact(a) for a in p)]
-        return [_s(2 * sum((self.M[i][j] * v[j] for j in range(4)), fmpq(0))) for i in (1, 2, 3)]
+        return [shrink(2 * sum((self.M[i][j] * v[j] for j in range(4)), fmpq(0))) for i in (1, 2, 3)]
 
     def expression(self) -> Scalar:
         x, y, z = (exact(n) for n in VARS)
@@ -213,7 +209,7 @@ class Quadric:
         m = exact(mu)
         if m == 0:
             raise InputError("a quadric equation cannot be scaled by 0")
-        return Quadric([[_s(m * x) for x in r] for r in self.M])
+        return Quadric([[shrink(m * x) for x in r] for r in self.M])
 
     def proportional(self, other: Quadric) -> bool:
         """Do both define the same quadric (equations proportional)?"""
@@ -222,7 +218,7 @@ class Quadric:
         k = next(i for i, x in enumerate(a) if x != 0)
         if b[k] == 0:
             return False
-        return all(_s(x * b[k] - y * a[k]) == 0 for x, y in zip(a, b))
+        return all(shrink(x * b[k] - y * a[k]) == 0 for x, y in zip(a, b))
 
     def ratio(self, other: Quadric) -> Scalar:
         """mu with other = mu self (after checking proportionality)."""
@@ -231,14 +227,14 @@ class Quadric:
         a = [x for r in self.M for x in r]
         b = [x for r in other.M for x in r]
         k = next(i for i, x in enumerate(a) if x != 0)
-        return _s(b[k] / a[k])
+        return shrink(b[k] / a[k])
 
     def substitute(self, values: dict[str, Any]) -> Quadric:
         def sub(x):
             if not isinstance(x, FieldElement):
                 return x
             v = {k: val for k, val in values.items() if k in x.free_params}
-            return _s(x.subs(v)) if v else x
+            return shrink(x.subs(v)) if v else x
 
         return Quadric([[sub(x) for x in r] for r in self.M])
 
@@ -247,6 +243,11 @@ class Quadric:
 
     def __hash__(self) -> int:
         return hash(str(self))
+
+
+def binary_form(A: Sequence[Sequence[Scalar]], v: Sequence[Any]) -> Scalar:
+    """v^T A v for a symmetric 2 x 2 block A: A_11 v_1^2 + 2 A_12 v_1 v_2 + A_22 v_2^2."""
+    return shrink(A[0][0] * v[0] ** 2 + 2 * A[0][1] * v[0] * v[1] + A[1][1] * v[1] ** 2)
 
 
 def characteristic_polynomial(M: Sequence[Sequence[Scalar]]) -> list[Scalar]:
@@ -258,9 +259,9 @@ def characteristic_polynomial(M: Sequence[Sequence[Scalar]]) -> list[Scalar]:
     Mk = [[fmpq(0)] * n for _ in range(n)]
     c = fmpq(1)
     for k in range(1, n + 1):
-        Mk = [[_s(x + (c * ident[i][j])) for j, x in enumerate(row)] for i, row in enumerate(mat_mul(M, Mk))]
+        Mk = [[shrink(x + (c * ident[i][j])) for j, x in enumerate(row)] for i, row in enumerate(mat_mul(M, Mk))]
         AM = mat_mul(M, Mk)
-        c = _s(-sum((AM[i][i] for i in range(n)), fmpq(0)) / k)
+        c = shrink(-sum((AM[i][i] for i in range(n)), fmpq(0)) / k)
         coeffs[n - k] = c
     return coeffs
 
@@ -290,4 +291,4 @@ def matrix_rank(M: Sequence[Sequence[Scalar]]) -> int:
     return rank(M)
 
 
-__all__ = ["Quadric", "characteristic_polynomial", "inertia", "mat_mul", "matrix_rank", "transpose"]
+__all__ = ["Quadric", "binary_form", "characteristic_polynomial", "inertia", "mat_mul", "matrix_rank", "transpose"]

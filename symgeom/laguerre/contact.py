@@ -21,6 +21,8 @@ from typing import Any
 from symgeom.bezier import BezierCurve
 from symgeom.bezier.form import BernsteinForm
 from symgeom.errors import InputError
+from symgeom.exact.vectors import dot
+from symgeom.laguerre.minkowski import minkowski_norm_squared, minkowski_product
 from symgeom.laguerre.surfaces import Cone, NaturalQuadric, OrientedPlane, SphereSurface
 
 
@@ -55,7 +57,14 @@ def from_homogeneous(w: Any, parts: Sequence[Any]) -> BernsteinForm:
 def touching_curve(f: BezierCurve, surface: NaturalQuadric) -> BezierCurve:
     """The touching curve of the curve of spheres ``f`` (dimension 4) with a natural quadric: a rational
     space curve, assuming every sphere f(t) is in oriented contact with the surface (checked separately by
-    :func:`contact_residual`)."""
+    :func:`contact_residual`).
+
+    >>> from symgeom.bezier import BezierCurve
+    >>> f = BezierCurve([[0, 0, 1, 1], [2, 0, 1, 1]])          # unit balls rolling on the plane z = 0
+    >>> P = OrientedPlane((0, 0, 1), 0)
+    >>> contact_residual(f, P).is_zero(), touching_curve(f, P).points
+    (True, [[1, 0, 0, 0], [1, 2, 0, 0]])
+    """
     if f.dimension != 4:
         raise InputError("a curve of spheres has dimension 4: (x1, x2, x3; r)")
     w, Q = homogeneous_parts(f)
@@ -72,9 +81,7 @@ def touching_curve(f: BezierCurve, surface: NaturalQuadric) -> BezierCurve:
         p0 = surface.p0.vector
         d = surface.direction
         D = surface.norm2
-        # s = <Q - w p0, d>
-        s = Q[0] * d[0] + Q[1] * d[1] + Q[2] * d[2] - Q[3] * d[3]
-        s = s - w * (p0[0] * d[0] + p0[1] * d[1] + p0[2] * d[2] - p0[3] * d[3])
+        s = minkowski_product(Q, d) - w * minkowski_product(p0, d)  # <Q - w p0, d>
         P = [w * (D * p0[i]) + s * d[i] for i in range(4)]
         weight = w * (P[3] - Q[3] * D)
         parts = [P[3] * Q[i] - Q[3] * P[i] for i in range(3)]
@@ -87,19 +94,15 @@ def contact_residual(f: BezierCurve, surface: NaturalQuadric) -> BezierCurve:
     homogeneous coordinates (identically zero exactly when every f(t) is in oriented contact)."""
     w, Q = homogeneous_parts(f)
     if isinstance(surface, OrientedPlane):
-        n, h = surface.normal, surface.h
-        return Q[0] * n[0] + Q[1] * n[1] + Q[2] * n[2] - Q[3] - w * h
+        return dot(Q[:3], surface.normal) - Q[3] - w * surface.h
     if isinstance(surface, SphereSurface):
         S = surface.sphere.vector
-        X = [Q[i] - w * S[i] for i in range(4)]
-        return X[0] * X[0] + X[1] * X[1] + X[2] * X[2] - X[3] * X[3]
+        return minkowski_norm_squared([Q[i] - w * S[i] for i in range(4)])
     if isinstance(surface, Cone):
         p0 = surface.p0.vector
-        d = surface.direction
         X = [Q[i] - w * p0[i] for i in range(4)]
-        k = X[0] * d[0] + X[1] * d[1] + X[2] * d[2] - X[3] * d[3]
-        nx = X[0] * X[0] + X[1] * X[1] + X[2] * X[2] - X[3] * X[3]
-        return k * k - nx * surface.norm2
+        k = minkowski_product(X, surface.direction)
+        return k * k - minkowski_norm_squared(X) * surface.norm2
     raise InputError(f"no isotropic equation for {type(surface).__name__}")
 
 
@@ -111,19 +114,16 @@ def point_residual(curve: BernsteinForm, surface: NaturalQuadric) -> BernsteinFo
         raise InputError("points of R^3 have three coordinates")
     zero = X[0] * 0
     if isinstance(surface, OrientedPlane):
-        n, h = surface.normal, surface.h
-        return X[0] * n[0] + X[1] * n[1] + X[2] * n[2] - w * h
+        return dot(X, surface.normal) - w * surface.h
     if isinstance(surface, SphereSurface):
         c, r = surface.sphere.center, surface.sphere.radius
         Y = [X[i] - w * c[i] for i in range(3)]
-        return Y[0] * Y[0] + Y[1] * Y[1] + Y[2] * Y[2] - (w * w) * (r * r)
+        return dot(Y, Y) - (w * w) * (r * r)
     if isinstance(surface, Cone):
         p0 = surface.p0.vector
-        d = surface.direction
         Y = [X[i] - w * p0[i] for i in range(3)] + [zero - w * p0[3]]
-        k = Y[0] * d[0] + Y[1] * d[1] + Y[2] * d[2] - Y[3] * d[3]
-        nx = Y[0] * Y[0] + Y[1] * Y[1] + Y[2] * Y[2] - Y[3] * Y[3]
-        return k * k - nx * surface.norm2
+        k = minkowski_product(Y, surface.direction)
+        return k * k - minkowski_norm_squared(Y) * surface.norm2
     raise InputError(f"no implicit equation for {type(surface).__name__}")
 
 

@@ -1,24 +1,12 @@
 """Curves of oriented spheres f(t) = (s(t); r(t)) in R^{3,1} and their differential invariants, exactly
 (Dahl 2014, sec. 3.3 and 3.4.1, eq. (3.12)-(3.18), (3.25), (3.31)-(3.33)).
 
-Everything that is rational for a rational curve is kept as an exact rational function of the curve parameter
-(a :class:`~symgeom.exact.field.FieldElement` in the parameter ``t``, or a constant):
-
-* ``speed_squared`` ||f'||^2 = |s'|^2 - r'^2 (Minkowski; its sign is the causal character of the tangent);
-* the curvature vector K_f = kappa_m n_m = (||f'||^2 f'' - <f', f''> f') / ||f'||^4 ((3.17)-(3.18) without the
-  normalizations: rational and invariant under reparametrization);
-* ``minkowski_curvature_squared`` kappa_m^2 = ||K_f||^2 = (||f'||^2 ||f''||^2 - <f', f''>^2) / ||f'||^6 (its sign
-  tells whether kappa_m is real (n_m space-like) or imaginary (n_m time-like));
-* the spine: nu^2 = |s'|^2, kappa^2 = |s' x s''|^2 / nu^6, torsion tau = det(s', s'', s''') / |s' x s''|^2;
-* rho^2 = (r'/nu)^2 = sin^2 of the half angle of the tangent cone, Lambda_1^2 = (nu^2 - r'^2) nu^4 / |s' x s''|^2
-  and the *corrected* Lambda_2 = (r' (s' . s'') - r'' nu^2) / (nu^2 (nu^2 - r'^2)) of (3.25) (the printed numerator
-  r' r' - r'' nu should be r' nu' - r'' nu, nu' = (s' . s'')/nu);
-* kappa w = (r'' nu^2 - r' (s' . s''))/nu^4 with w the radius component of the principal-normal plane vector,
-  ddot f = nu' (t; rho) + nu^2 kappa (n; w), w = -kappa Lambda_1^2 Lambda_2 (dossier sec. 2.3.2).
-
-The quantities with square roots (t_m, n_m, kappa_m, the Euclidean Frenet frame, Lambda_1) are returned at a
-rational parameter value by :meth:`SphereCurve.minkowski_frenet` and :meth:`SphereCurve.frenet_frame` as exact
-elements of Q(square roots); ``.to_mpmath(dps)`` gives any number of digits.
+The rational invariants (||f'||^2, the curvature vector K_f = kappa_m n_m of (3.17)-(3.18) without the
+normalizations, kappa_m^2, nu^2, kappa^2, tau, rho^2, Lambda_1^2, Lambda_2) are exact rational functions of the
+parameter (:class:`~symgeom.exact.field.FieldElement`) or constants. Lambda_2 is the *corrected* (3.25): the printed
+numerator r' r' - r'' nu should be r' nu' - r'' nu, nu' = (s' . s'')/nu. The quantities with square roots (t_m, n_m,
+kappa_m, the Euclidean Frenet frame) are given at a rational parameter by :meth:`SphereCurve.minkowski_frenet` and
+:meth:`SphereCurve.frenet_frame`, exactly in Q(square roots).
 """
 
 from __future__ import annotations
@@ -31,10 +19,10 @@ from typing import Any
 from flint import fmpq
 
 from symgeom.errors import DegenerateConfigurationError, FieldError, InputError
-from symgeom.exact.field import FieldElement, Scalar, exact, shrink, sqrt_of
-from symgeom.exact.vectors import cross, dot, sign
-from symgeom.laguerre.minkowski import minkowski_product
-from symgeom.laguerre.regularity import derivative
+from symgeom.exact.field import Field, FieldElement, Scalar, exact, shrink, sqrt_of
+from symgeom.exact.vectors import cross, dot3, sign
+from symgeom.laguerre.minkowski import causal_type, minkowski_product
+from symgeom.laguerre.regularity import denominator, derivative
 
 
 def value_at(x: Any, var: str, t: Any) -> Scalar:
@@ -62,21 +50,11 @@ def _mpsqrt(x: Scalar, dps: int):
         return mpmath.sqrt(_mp(x, dps + 10))
 
 
-def causal_type(norm_squared: Scalar) -> str:
-    """'space-like', 'light-like' or 'time-like' for a Minkowski norm squared > 0, = 0, < 0 (sec. 1.1.2)."""
-    s = sign(norm_squared)
-    return "space-like" if s > 0 else "light-like" if s == 0 else "time-like"
-
-
 @dataclass
 class MinkowskiFrenet:
-    """The Minkowski Frenet quantities of f at one parameter value (3.14)-(3.18).
-
-    Everything is exact: ``curvature_vector`` (kappa_m n_m) and ``kappa_m_squared`` are rational at rational t;
-    ``t_m``, ``n_m`` and ``kappa_m`` live in Q(square roots) (None when undefined). ``kappa_m_kind`` is 'real'
-    (n_m space-like), 'imaginary' (n_m time-like: kappa_m = i |kappa_m|, <n_m, n_m> = -1), 'zero' (K_f = 0: n_m
-    undefined, the curve is inflected) or 'light-like normal' (K_f != 0 but ||K_f|| = 0: n_m cannot be
-    normalized)."""
+    """The Minkowski Frenet quantities of f at one parameter value (3.14)-(3.18), exactly: t_m, n_m and kappa_m in
+    Q(square roots) (None when undefined). ``kappa_m_kind``: 'real' (n_m space-like), 'imaginary' (n_m time-like,
+    kappa_m = i |kappa_m|), 'zero' (K_f = 0: inflected) or 'light-like normal' (||K_f|| = 0, K_f != 0)."""
 
     t: Scalar
     tangent: list
@@ -142,8 +120,6 @@ class SphereCurve:
     def from_bezier(cls, curve: Any, var: str = "t") -> SphereCurve:
         """The curve of a Bezier curve of dimension 4 (polynomial or rational with weights first), in its own
         Bernstein parameter on [0, 1]."""
-        from symgeom.exact.field import Field
-
         if getattr(curve, "dimension", None) != 4:
             raise InputError("a curve of spheres is a Bezier curve of dimension 4: (x, y, z; r)")
         mono = curve.to_monomial()
@@ -186,8 +162,6 @@ class SphereCurve:
     @cached_property
     def _denominators(self) -> list:
         """The denominators of s(t) and r(t) as polynomials in t (their roots are the poles)."""
-        from symgeom.laguerre.regularity import denominator
-
         return [denominator(x, self.var) for x in self.f]
 
     def check_finite_at(self, t: Any) -> None:
@@ -207,9 +181,7 @@ class SphereCurve:
 
     def at(self, t: Any) -> list:
         """f(t), exactly."""
-        tt = exact(t)
-        self.check_finite_at(tt)
-        return [value_at(x, self.var, tt) for x in self.f]
+        return self._at(self.f, t)
 
     def _at(self, xs, t):
         tt = exact(t)
@@ -223,9 +195,7 @@ class SphereCurve:
         return shrink(minkowski_product(self.d1, self.d1))
 
     def speed_squared_at(self, t: Any):
-        tt = exact(t)
-        self.check_finite_at(tt)
-        return value_at(self.speed_squared, self.var, tt)
+        return self.value("speed_squared", t)
 
     def tangent_type(self, t: Any) -> str:
         """Causal character of f'(t) (sec. 1.1.2; the curve must be space-like for a real envelope)."""
@@ -296,7 +266,7 @@ class SphereCurve:
     @cached_property
     def nu_squared(self):
         """nu^2 = |s'|^2."""
-        return dot(self.d1, self.d1)
+        return dot3(self.d1, self.d1)
 
     @cached_property
     def spine_cross(self) -> list:
@@ -306,7 +276,7 @@ class SphereCurve:
     @cached_property
     def spine_cross_squared(self):
         """|s' x s''|^2 (zero exactly where the spine has no Frenet frame)."""
-        return dot(self.spine_cross, self.spine_cross)
+        return dot3(self.spine_cross, self.spine_cross)
 
     @cached_property
     def kappa_squared(self):
@@ -321,12 +291,12 @@ class SphereCurve:
         c2 = self.spine_cross_squared
         if c2 == 0:
             raise DegenerateConfigurationError("the spine is a straight line: it has no Frenet frame (Rem. 3.9)")
-        return shrink(dot(self.spine_cross, self.d3[:3]) / c2)
+        return shrink(dot3(self.spine_cross, self.d3[:3]) / c2)
 
     @cached_property
     def spine_dot(self):
         """s' . s'' (= nu nu')."""
-        return dot(self.d1[:3], self.d2[:3])
+        return dot3(self.d1[:3], self.d2[:3])
 
     @cached_property
     def rho_squared(self):
@@ -345,14 +315,19 @@ class SphereCurve:
         return shrink((v2 - self.d1[3] * self.d1[3]) * v2 * v2 / c2)
 
     @cached_property
+    def L(self):
+        """L = r' (s' . s'') - r'' |s'|^2 (= ||f'||^2 nu^2 Lambda_2): the numerator of Lambda_2, of (3.28) in rational
+        form and of the regularity tests (3.45), Thm 3.25."""
+        return shrink(self.d1[3] * self.spine_dot - self.d2[3] * self.nu_squared)
+
+    @cached_property
     def lambda2(self):
-        """Lambda_2 of (3.25), corrected: (r' nu' - r'' nu) / ((1 - rho^2) nu^3)
-        = (r' (s' . s'') - r'' |s'|^2) / (|s'|^2 (|s'|^2 - r'^2)), rational."""
+        """Lambda_2 of (3.25), corrected: (r' nu' - r'' nu) / ((1 - rho^2) nu^3) = L / (|s'|^2 (|s'|^2 - r'^2))."""
         v2 = self.nu_squared
         a = shrink(v2 - self.d1[3] * self.d1[3])
         if a == 0:
             raise DegenerateConfigurationError("Lambda_2 is undefined where ||f'||^2 = 0")
-        return shrink((self.d1[3] * self.spine_dot - self.d2[3] * v2) / (v2 * a))
+        return shrink(self.L / (v2 * a))
 
     def lambda2_printed_at(self, t: Any, dps: int = 30):
         """Lambda_2 as printed in (3.25), (r' r' - r'' nu) / ((1 - rho^2) nu^3), at ``t`` (mpmath, for the erratum)."""
@@ -365,21 +340,11 @@ class SphereCurve:
             nu = mpmath.sqrt(_mp(value_at(self.nu_squared, self.var, tt), dps + 10))
             return (r1 * r1 - r2 * nu) / ((1 - (r1 / nu) ** 2) * nu**3)
 
-    @cached_property
-    def kappa_w(self):
-        """kappa w = (r'' nu^2 - r' (s' . s'')) / nu^4: f'' = nu' (t; rho) + nu^2 kappa (n; w), w = -kappa
-        Lambda_1^2 Lambda_2 (the radius slope of the vector (n; w) of span(t_m, n_m), proof of Thm 3.15)."""
-        v2 = self.nu_squared
-        return shrink((self.d2[3] * v2 - self.d1[3] * self.spine_dot) / (v2 * v2))
-
     def value(self, name: str, t: Any):
         """The exact value of the rational invariant ``name`` (an attribute of this class) at ``t``."""
         tt = exact(t)
         self.check_finite_at(tt)
         return value_at(getattr(self, name), self.var, tt)
-
-    def lambda1_squared_at(self, t: Any):
-        return self.value("lambda1_squared", t)
 
     def lambda2_at(self, t: Any):
         return self.value("lambda2", t)
@@ -391,17 +356,17 @@ class SphereCurve:
         self.check_finite_at(tt)
         d1 = self._at(self.d1[:3], tt)
         d2 = self._at(self.d2[:3], tt)
-        v2 = dot(d1, d1)
+        v2 = dot3(d1, d1)
         if v2 == 0:
             raise DegenerateConfigurationError(f"s'({tt}) = 0: the spine is singular there")
         c = cross(d1, d2)
-        c2 = dot(c, c)
+        c2 = dot3(c, c)
         if c2 == 0:
             raise DegenerateConfigurationError(f"s' x s'' = 0 at t = {tt}: the Frenet frame is not defined (Rem. 3.9)")
         d3 = self._at(self.d3[:3], tt)
-        tau = shrink(dot(c, d3) / c2)
+        tau = shrink(dot3(c, d3) / c2)
         k2 = shrink(c2 / (v2 * v2 * v2))
-        P = [shrink(v2 * x - dot(d1, d2) * y) for x, y in zip(d2, d1)]  # |P| = nu |s' x s''|
+        P = [shrink(v2 * x - dot3(d1, d2) * y) for x, y in zip(d2, d1)]  # |P| = nu |s' x s''|
         nu, _ = sqrt_of(v2)
         cn, _ = sqrt_of(c2)
         kap, _ = sqrt_of(k2)

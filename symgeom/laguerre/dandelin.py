@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 from symgeom.errors import DegenerateConfigurationError
 from symgeom.exact.field import Scalar, shrink
-from symgeom.exact.vectors import dot
+from symgeom.exact.vectors import dot3
 from symgeom.exact.vectors import sign as sign_of
 from symgeom.laguerre.minkowski import OrientedSphere
 from symgeom.laguerre.surfaces import Cone, OrientedPlane
@@ -42,8 +42,8 @@ def _on_line(cone: Cone, plane: OrientedPlane, sign: int) -> OrientedSphere | No
     n, h = plane.normal, plane.h
     c0, r0 = cone.p0.center, cone.p0.radius
     d = cone.direction
-    a = sign * (dot(n, c0) - h) - r0
-    b = sign * dot(n, d[:3]) - d[3]
+    a = sign * (dot3(n, c0) - h) - r0
+    b = sign * dot3(n, d[:3]) - d[3]
     if b == 0:
         if a == 0:
             raise DegenerateConfigurationError("every sphere of the cone touches the plane: the plane is tangent")
@@ -52,7 +52,12 @@ def _on_line(cone: Cone, plane: OrientedPlane, sign: int) -> OrientedSphere | No
 
 
 def focal_spheres(plane: OrientedPlane, cone: Cone) -> FocalSpheres:
-    """The focal spheres of the section of ``cone`` by ``plane`` and the type of the conic."""
+    """The focal spheres of the section of ``cone`` by ``plane`` and the type of the conic.
+
+    >>> fs = focal_spheres(OrientedPlane((0, 0, 1), 3), Cone((0, 0, 0, 1), (0, 0, 2, 2)))
+    >>> fs.conic, fs.minus, fs.plus
+    ('ellipse', OrientedSphere((0, 0, 4/3); 5/3), OrientedSphere((0, 0, 8); 5))
+    """
     minus = _on_line(cone, plane, -1)
     plus = _on_line(cone, plane, 1)
     if minus is None and plus is None:
@@ -61,8 +66,8 @@ def focal_spheres(plane: OrientedPlane, cone: Cone) -> FocalSpheres:
         return FocalSpheres(minus, plus, "parabola")
     if minus.radius == 0 or plus.radius == 0:
         raise DegenerateConfigurationError("the plane passes through the apex: the section is degenerate")
-    hm = dot(plane.normal, minus.center) - plane.h
-    hp = dot(plane.normal, plus.center) - plane.h
+    hm = dot3(plane.normal, minus.center) - plane.h
+    hp = dot3(plane.normal, plus.center) - plane.h
     s = sign_of(shrink(hm * hp))
     if s == 0:
         raise DegenerateConfigurationError("a focal sphere has its centre on the plane: degenerate section")
@@ -78,8 +83,4 @@ def foci(plane: OrientedPlane, spheres: FocalSpheres) -> dict[str, tuple]:
     return out
 
 
-def section_type_name(kind: str) -> str:
-    return {"ellipse": "elliptic", "hyperbola": "hyperbolic", "parabola": "parabolic"}[kind]
-
-
-__all__ = ["FocalSpheres", "Scalar", "focal_spheres", "foci", "section_type_name"]
+__all__ = ["FocalSpheres", "Scalar", "focal_spheres", "foci"]

@@ -20,7 +20,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
 
-from symgeom.errors import InputError
+from symgeom.errors import DegenerateConfigurationError, InputError
 from symgeom.exact.field import exact, shrink
 from symgeom.exact.vectors import sign
 
@@ -37,11 +37,19 @@ def minkowski_norm_squared(v: Sequence[Any]):
     return minkowski_product(v, v)
 
 
-def causal_character(v: Sequence[Any]) -> str:
-    """'space-like', 'light-like' or 'time-like' for ||v||^2 > 0, = 0, < 0 (Dahl 2014, sec. 1.1.2)."""
-    n = minkowski_norm_squared(v)
-    s = sign(n)
+def causal_type(norm_squared: Any) -> str:
+    """'space-like', 'light-like' or 'time-like' for a Minkowski norm squared > 0, = 0, < 0 (Dahl 2014, sec. 1.1.2).
+
+    >>> causal_type(-1), causal_character((1, 0, 0, 1))
+    ('time-like', 'light-like')
+    """
+    s = sign(norm_squared)
     return "space-like" if s > 0 else "light-like" if s == 0 else "time-like"
+
+
+def causal_character(v: Sequence[Any]) -> str:
+    """The causal type of the vector v: the sign of ||v||^2."""
+    return causal_type(minkowski_norm_squared(v))
 
 
 @dataclass(frozen=True)
@@ -106,13 +114,9 @@ class OrientedSphere:
         """The common point of two spheres in oriented contact: the radius-0 member of the parabolic pencil
         they span, (r_o p - r_p o) / (r_o - r_p) (Dahl 2014, eq. (2.6) with two spheres)."""
         if not self.in_oriented_contact(other):
-            from symgeom.errors import DegenerateConfigurationError
-
             raise DegenerateConfigurationError("the spheres are not in oriented contact")
         r0, r1 = self.radius, other.radius
         if r0 == r1:
-            from symgeom.errors import DegenerateConfigurationError
-
             raise DegenerateConfigurationError("equal spheres in contact have no single touching point")
         return tuple(shrink((r1 * a - r0 * b) / (r1 - r0)) for a, b in zip(self.center, other.center))
 
@@ -133,6 +137,7 @@ __all__ = [
     "OrientedSphere",
     "as_sphere",
     "causal_character",
+    "causal_type",
     "minkowski_norm_squared",
     "minkowski_product",
 ]

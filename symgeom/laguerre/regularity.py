@@ -26,8 +26,9 @@ from typing import Any
 from flint import fmpq, fmpq_poly
 
 from symgeom.errors import FieldError, InputError
-from symgeom.exact.field import Field, FieldElement, exact
-from symgeom.exact.realroots import positive_on
+from symgeom.exact.field import FieldElement, exact, shrink, sqrt_of
+from symgeom.exact.realroots import positive_on, real_root_count
+from symgeom.exact.vectors import cross, dot3
 
 
 def _univariate(x: Any, var: str) -> fmpq_poly:
@@ -47,6 +48,13 @@ def _univariate(x: Any, var: str) -> fmpq_poly:
     return fmpq_poly([coeffs.get(k, fmpq(0)) for k in range(n + 1)]) / x.den.leading_coefficient()
 
 
+def _num_den(x: FieldElement, var: str) -> tuple[fmpq_poly, fmpq_poly]:
+    """Numerator and denominator of a rational function of ``var`` alone, as fmpq_polys."""
+    F = x.field
+    one = F.ctx.constant(1)
+    return _univariate(F.from_polynomials(x.num, one), var), _univariate(F.from_polynomials(x.den, one), var)
+
+
 def derivative(x: Any, var: str):
     """d/d(var) of an exact rational function (a FieldElement, or a constant, whose derivative is 0)."""
     if not isinstance(x, FieldElement) or var not in x.field.params:
@@ -55,9 +63,6 @@ def derivative(x: Any, var: str):
     i = F.nrad + F.params.index(var)
     num = x.num.derivative(i) * x.den - x.num * x.den.derivative(i)
     return F.from_polynomials(num, x.den * x.den).shrink()
-
-
-_d = derivative
 
 
 def denominator(x: Any, var: str = "t") -> fmpq_poly:
@@ -76,12 +81,6 @@ def denominator(x: Any, var: str = "t") -> fmpq_poly:
         coeffs[k] = coeffs.get(k, fmpq(0)) + c
     n = max(coeffs)
     return fmpq_poly([coeffs.get(k, fmpq(0)) for k in range(n + 1)])
-
-
-def has_pole_at(x: Any, var: str, t: Any) -> bool:
-    """Exactly: is the rational function x of ``var`` undefined at the rational value t (a root of its
-    denominator)?"""
-    return denominator(x, var)(exact(t)) == 0
 
 
 def describe_root(root: Any, var: str = "t") -> str:
@@ -116,22 +115,23 @@ def curvature_squared(spine: Sequence[Any], var: str = "t"):
     s = [exact(x) for x in spine]
     if len(s) != 3:
         raise InputError("a spine is a space curve: three coordinate functions")
-    d1 = [_d(x, var) for x in s]
-    d2 = [_d(x, var) for x in d1]
-    cx = [d1[1] * d2[2] - d1[2] * d2[1], d1[2] * d2[0] - d1[0] * d2[2], d1[0] * d2[1] - d1[1] * d2[0]]
-    num = cx[0] * cx[0] + cx[1] * cx[1] + cx[2] * cx[2]
-    v2 = d1[0] * d1[0] + d1[1] * d1[1] + d1[2] * d1[2]
-    return num / (v2 * v2 * v2)
+    d1 = [derivative(x, var) for x in s]
+    d2 = [derivative(x, var) for x in d1]
+    cx = cross(d1, d2)
+    v2 = dot3(d1, d1)
+    return dot3(cx, cx) / (v2 * v2 * v2)
 
 
 def pipe_radius_is_regular(spine: Sequence[Any], radius: Any, var: str = "t", lo: Any = None, hi: Any = None) -> bool:
-    """Exact test of Thm 3.26 / (3.47): R^2 kappa(t)^2 < 1 for all t in (lo, hi) (None: unbounded)."""
+    """Exact test of Thm 3.26 / (3.47): R^2 kappa(t)^2 < 1 for all t in (lo, hi) (None: unbounded).
+
+    >>> [pipe_radius_is_regular(["t", "t**2/2", "0"], R) for R in ("1/2", "1")]   # the parabola has kappa(0) = 1
+    [True, False]
+    """
     k2 = curvature_squared(spine, var)
     R = exact(radius)
     if isinstance(k2, FieldElement):
-        F = k2.field
-        num = _univariate(F.from_polynomials(k2.num, F.ctx.constant(1)), var)
-        den = _univariate(F.from_polynomials(k2.den, F.ctx.constant(1)), var)
+        num, den = _num_den(k2, var)
     else:
         num, den = fmpq_poly([k2]), fmpq_poly([1])
     Rq = R if not isinstance(R, FieldElement) else R.to_rational()
@@ -144,11 +144,7 @@ def rational_positive_on(x: Any, var: str = "t", lo: Any = None, hi: Any = None)
     """Exactly: is the rational function x of ``var`` defined and > 0 on the open interval (lo, hi)?"""
     if not isinstance(x, FieldElement):
         return exact(x) > 0
-    F = x.field
-    num = _univariate(F.from_polynomials(x.num, F.ctx.constant(1)), var)
-    den = _univariate(F.from_polynomials(x.den, F.ctx.constant(1)), var)
-    from symgeom.exact.realroots import real_root_count
-
+    num, den = _num_den(x, var)
     if den.degree() > 0:
         lo_q = None if lo is None else exact(lo)
         hi_q = None if hi is None else exact(hi)
@@ -163,13 +159,8 @@ def rational_positive_on(x: Any, var: str = "t", lo: Any = None, hi: Any = None)
 def canal_regularity_function(curve: Any):
     """(nu^2 a + r L)^2 - r^2 a |s' x s''|^2 (module docstring): > 0 exactly where every point of the
     characteristic circle is a regular point of the envelope (given a = ||f'||^2 > 0)."""
-    from symgeom.exact.field import shrink
-
-    a = curve.speed_squared
-    v2 = curve.nu_squared
-    L = shrink(curve.d1[3] * curve.spine_dot - curve.d2[3] * v2)
-    r = curve.radius
-    return shrink((v2 * a + r * L) ** 2 - r * r * a * curve.spine_cross_squared)
+    a, v2, r = curve.speed_squared, curve.nu_squared, curve.radius
+    return shrink((v2 * a + r * curve.L) ** 2 - r * r * a * curve.spine_cross_squared)
 
 
 def canal_radius_is_regular(curve: Any, lo: Any = None, hi: Any = None) -> bool:
@@ -184,8 +175,6 @@ def canal_radius_is_regular(curve: Any, lo: Any = None, hi: Any = None) -> bool:
 def printed_condition_3_45_at(curve: Any, t: Any) -> bool:
     """The printed (3.45) at one parameter value: |r| (1 + |Lambda_1 Lambda_2|) < Lambda_1 (max over theta),
     decided exactly (Lambda_1 = sqrt(Lambda_1^2) in Q(sqrt))."""
-    from symgeom.exact.field import shrink, sqrt_of
-
     l1 = sqrt_of(curve.value("lambda1_squared", t))[0]
     l2 = curve.value("lambda2", t)
     r = curve.at(t)[3]
@@ -196,31 +185,7 @@ def printed_condition_3_45_at(curve: Any, t: Any) -> bool:
 def canal_is_developable(curve: Any) -> bool:
     """Thm 3.25, exactly: K = 0 identically iff the spine is straight (|s' x s''| = 0) and L = r' (s' . s'') - r''
     |s'|^2 = 0, i.e. r is an affine function of the arc length along the line: a cone or a cylinder."""
-    from symgeom.exact.field import shrink
-
-    L = shrink(curve.d1[3] * curve.spine_dot - curve.d2[3] * curve.nu_squared)
-    return curve.spine_cross_squared == 0 and L == 0
-
-
-def minimal_radius_of_curvature_estimate(
-    spine: Sequence[Any], var: str = "t", lo: float = -50.0, hi: float = 50.0, samples: int = 20001
-) -> float:
-    """A float estimate of min 1/kappa over [lo, hi] (for messages; the decision is exact elsewhere)."""
-    import numpy as np
-
-    k2 = curvature_squared(spine, var)
-    if not isinstance(k2, FieldElement):
-        return float("inf") if k2 == 0 else 1 / float(k2) ** 0.5
-    F: Field = k2.field
-    num = _univariate(F.from_polynomials(k2.num, F.ctx.constant(1)), var)
-    den = _univariate(F.from_polynomials(k2.den, F.ctx.constant(1)), var)
-    ts = np.linspace(lo, hi, samples)
-    nv = np.polyval([float(num[k]) for k in range(num.degree(), -1, -1)], ts)
-    dv = np.polyval([float(den[k]) for k in range(den.degree(), -1, -1)], ts)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        kap = np.sqrt(np.abs(nv / dv))
-    m = np.nanmax(kap)
-    return float("inf") if m == 0 else float(1 / m)
+    return curve.spine_cross_squared == 0 and curve.L == 0
 
 
 __all__ = [
@@ -231,8 +196,6 @@ __all__ = [
     "denominator",
     "derivative",
     "describe_root",
-    "has_pole_at",
-    "minimal_radius_of_curvature_estimate",
     "pipe_radius_is_regular",
     "poles_in",
     "printed_condition_3_45_at",

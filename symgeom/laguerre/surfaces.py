@@ -20,8 +20,8 @@ from collections.abc import Sequence
 from typing import Any
 
 from symgeom.errors import DegenerateConfigurationError, FieldError, InputError
-from symgeom.exact.field import FieldElement, exact, shrink
-from symgeom.exact.vectors import dot
+from symgeom.exact.field import exact, shrink
+from symgeom.exact.vectors import cross, dot3, sign
 from symgeom.laguerre.minkowski import (
     OrientedSphere,
     as_sphere,
@@ -32,9 +32,7 @@ from symgeom.laguerre.minkowski import (
 
 def _sign_or_none(x) -> int | None:
     try:
-        if isinstance(x, FieldElement):
-            return x.sign()
-        return (x > 0) - (x < 0)
+        return sign(x)
     except FieldError:
         return None
 
@@ -80,22 +78,22 @@ def _check_rotation(M: Sequence[Sequence[Any]]) -> list[list[Any]]:
             s = sum((m[k][i] * m[k][j] for k in range(3)), exact(0))
             if s != (1 if i == j else 0):
                 raise InputError("the matrix is not orthogonal (M^T M != I), exactly")
-    det = (
-        m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
-        - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
-        + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
-    )
-    if det != 1:
+    if dot3(m[0], cross(m[1], m[2])) != 1:
         raise InputError("the matrix has determinant -1: reflections reverse orientations; use a rotation")
     return m
 
 
 def _apply(m, t, p):
-    return tuple(shrink(sum((m[i][j] * p[j] for j in range(3)), exact(0)) + t[i]) for i in range(3))
+    return tuple(shrink(dot3(m[i], p) + t[i]) for i in range(3))
 
 
 class OrientedPlane(NaturalQuadric):
-    """The oriented plane ``n . x = h`` with exact unit normal n (the normal is its orientation)."""
+    """The oriented plane ``n . x = h`` with exact unit normal n (the normal is its orientation).
+
+    >>> P = OrientedPlane((0, 0, 1), 0)
+    >>> P.in_contact(OrientedSphere((1, 2, 3), 3)), P.touching_point(OrientedSphere((1, 2, 3), 3))
+    (True, (1, 2, 0))
+    """
 
     kind = "plane"
 
@@ -103,7 +101,7 @@ class OrientedPlane(NaturalQuadric):
         n = tuple(exact(x) for x in normal)
         if len(n) != 3:
             raise InputError("a plane normal has three coordinates")
-        nn = dot(n, n)
+        nn = dot3(n, n)
         if nn != 1:
             raise InputError(
                 f"the plane normal must be a unit vector exactly (n . n = {nn}); divide by its length, which "
@@ -118,7 +116,7 @@ class OrientedPlane(NaturalQuadric):
 
     def isotropic_value(self, x: Any):
         s = as_sphere(x)
-        return shrink(dot(self.normal, s.center) - s.radius - self.offset_value)
+        return shrink(dot3(self.normal, s.center) - s.radius - self.offset_value)
 
     def touching_point(self, x: Any) -> tuple:
         s = as_sphere(x)
@@ -136,7 +134,7 @@ class OrientedPlane(NaturalQuadric):
         m = _check_rotation(matrix)
         t = [exact(x) for x in translation]
         n2 = _apply(m, [0, 0, 0], self.normal)
-        return OrientedPlane(n2, shrink(self.offset_value + dot(n2, t)))
+        return OrientedPlane(n2, shrink(self.offset_value + dot3(n2, t)))
 
     def opposite(self) -> OrientedPlane:
         return OrientedPlane([-x for x in self.normal], -self.offset_value)

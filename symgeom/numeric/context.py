@@ -183,8 +183,9 @@ MAX_DIGITS = 200
 
 
 def smallest_tolerance(ctx: Any) -> float:
-    """The smallest distance tolerance a context can meet: 1e-14 in floats, 10**-(dps - 4) in mpmath."""
-    return 1e-14 if not ctx.is_mp() else 10.0 ** -(ctx.dps - 4)
+    """The smallest distance tolerance a context can meet in reasonable time: 1e-12 in floats (1e-14 marches for
+    minutes), 10**-(dps - 6) in mpmath."""
+    return 1e-12 if not ctx.is_mp() else 10.0 ** -(ctx.dps - 6)
 
 
 def context_for(precision: Any) -> FloatContext | MPContext:

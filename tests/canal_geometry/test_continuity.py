@@ -23,7 +23,7 @@ from symgeom.canal_geometry.functions import curve_functions
 from symgeom.errors import DegenerateConfigurationError, InputError
 from symgeom.exact.field import shrink
 from symgeom.laguerre import OrientedPlane
-from symgeom.laguerre.curves import SphereCurve, _value
+from symgeom.laguerre.curves import SphereCurve, value_at
 from symgeom.laguerre.minkowski import minkowski_product
 from symgeom.laguerre.regularity import curvature_squared
 
@@ -125,8 +125,8 @@ def test_osculating_pe_circle_and_cyclide(blends):
 def test_endpoint_curvature_3_48():
     C = BezierCurve([[1, 0, 0, 0], [2, 2, 0, 0], [3, 3, 3, 0], [1, 2, 1, 1]], rational=True)
     k2 = curvature_squared(curve_functions(C, "t"))
-    assert _value(k2, "t", fmpq(0)) == endpoint_curvature_squared(C, 0)
-    assert _value(k2, "t", fmpq(1)) == endpoint_curvature_squared(C, 1)
+    assert value_at(k2, "t", fmpq(0)) == endpoint_curvature_squared(C, 0)
+    assert value_at(k2, "t", fmpq(1)) == endpoint_curvature_squared(C, 1)
     with pytest.raises(InputError):
         endpoint_curvature_squared(BezierCurve([[0, 0], [1, 1], [2, 0]]))
 

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from symgeom.codegen.constants import to_double
-from symgeom.codegen.ir import Program
+from symgeom.codegen.ir import Piecewise, Program, selection_threshold
 
 
 def _words(text: str) -> frozenset[str]:
@@ -124,26 +124,8 @@ CPP_KEYWORDS = _words(
 
 def _cuda_names() -> frozenset[str]:
     """CUDA's qualifiers, built-in variables, vector types and device functions (besides the C library)."""
-    vectors = {
-        f"{t}{n}"
-        for t in (
-            "char",
-            "uchar",
-            "short",
-            "ushort",
-            "int",
-            "uint",
-            "long",
-            "ulong",
-            "longlong",
-            "ulonglong",
-            "float",
-            "double",
-            "half",
-            "bfloat",
-        )
-        for n in (1, 2, 3, 4)
-    }
+    kinds = _words("char uchar short ushort int uint long ulong longlong ulonglong float double half bfloat")
+    vectors = {f"{t}{n}" for t in kinds for n in (1, 2, 3, 4)}
     vectors |= {f"make_{v}" for v in vectors}
     return frozenset(vectors) | _words(
         """__global__ __device__ __host__ __shared__ __constant__ __managed__ __restrict__ __noinline__
@@ -206,15 +188,17 @@ def reserved_in(name: str) -> list[str]:
 
 @dataclass
 class Statement:
-    """One assignment ``target = expr`` (target ``t<i>``) or an output store."""
+    """One assignment ``target = expression`` to a temporary ``t<i>``."""
 
     target: str
     expression: str
-    node: int
 
 
 def temp_name(i: int) -> str:
     return f"t{i}"
+
+
+SYMBOLS = {"add": "+", "sub": "-", "mul": "*", "div": "/"}
 
 
 def print_program(
@@ -223,33 +207,79 @@ def print_program(
     inputs: tuple[str, ...],
 ) -> tuple[list[Statement], list[str]]:
     """(statements, output expressions) of a program: operands are temporaries, inputs or literals."""
-    names: dict[int, str] = {}
-    for i in range(len(prog.inputs)):
-        names[i] = inputs[i]
+    names = dict(enumerate(inputs))
     stmts: list[Statement] = []
 
     def operand(j: int) -> str:
         n = prog.nodes[j]
-        if n.op == "const":
-            d = to_double(n.value)
-            s = literal(d)
-            return f"({s})" if s.startswith("-") else s
-        return names[j]
+        if n.op != "const":
+            return names[j]
+        s = literal(to_double(n.value))
+        return f"({s})" if s.startswith("-") else s
 
-    symbols = {"add": "+", "sub": "-", "mul": "*", "div": "/"}
     for i, n in enumerate(prog.nodes):
         if n.op in ("input", "const"):
             continue
+        a = [operand(j) for j in n.args]
         if n.op == "neg":
-            expr = f"-{operand(n.args[0])}"
+            expr = f"-{a[0]}"
         elif n.op == "dot":
-            expr = " + ".join(f"{operand(n.args[j])} * {operand(n.args[j + 1])}" for j in range(0, len(n.args), 2))
+            expr = " + ".join(f"{x} * {y}" for x, y in zip(a[::2], a[1::2]))
         else:
-            expr = f"{operand(n.args[0])} {symbols[n.op]} {operand(n.args[1])}"
+            expr = f"{a[0]} {SYMBOLS[n.op]} {a[1]}"
         names[i] = temp_name(i)
-        stmts.append(Statement(names[i], expr, i))
-    outs = [operand(o) for o in prog.outputs]
-    return stmts, outs
+        stmts.append(Statement(names[i], expr))
+    return stmts, [operand(o) for o in prog.outputs]
+
+
+def piece_name(name: str, idx: tuple[int, ...]) -> str:
+    return f"{name}_piece_" + "_".join(str(i) for i in idx)
+
+
+def linear(idx: tuple[int, ...], shape: tuple[int, ...]) -> int:
+    """The row-major number of the piece ``idx`` in a grid of ``shape``."""
+    v = 0
+    for i, s in zip(idx, shape):
+        v = v * s + i
+    return v
+
+
+def piece_switch(pw: Piecewise, literal: Callable[[float], str], test: str, empty: str = "0"):
+    """What every template's piece selection prints: per input the sum of its threshold tests (``test`` formatted
+    with the input ``x`` and the literal ``b`` of a :func:`~symgeom.codegen.ir.selection_threshold`; ``empty``
+    without breakpoints), the piece number as an expression of ``i0, i1, ...``, and the (number, index) of every
+    piece in order."""
+    sums = [
+        " + ".join(test.format(x=x, b=literal(selection_threshold(b))) for b in bps) or empty.format(x=x)
+        for x, bps in zip(pw.inputs, pw.breakpoints)
+    ]
+    shape = pw.shape
+    number = " + ".join(f"i{d}" + "".join(f" * {s}" for s in shape[d + 1 :]) for d in range(len(shape)))
+    return sums, number, [(linear(idx, shape), idx) for idx in sorted(pw.pieces)]
+
+
+class Backend:
+    """What every backend has (see ``symgeom/codegen/backends/__init__.py``): the files are ``NAME.<extension>``,
+    the build hint is ``hint`` with the name filled in, and a compiled target builds its first file into a shared
+    library whose C-ABI batch function ``NAME`` the harness calls."""
+
+    name: str
+    language: str
+    toolchain_kind: str | None
+    default_flags: tuple[str, ...]
+    extensions: tuple[str, ...]
+    hint: str
+
+    def files(self, name: str) -> tuple[str, ...]:
+        return tuple(f"{name}.{e}" for e in self.extensions)
+
+    def compile_hint(self, name: str) -> str:
+        return self.hint.format(name=name)
+
+    def build(self, tool, files: dict[str, str], name: str, flags: list[str], ninputs: int):
+        from symgeom.codegen.toolchain import batch_function, build_shared
+
+        return batch_function(build_shared(tool, files, self.files(name)[0], list(flags)), name, ninputs)
 
 
 def format_bound(x: Any) -> str:
@@ -302,9 +332,13 @@ def header_lines(kernel: Any, name: str, target: str, compile_hint: str) -> list
 __all__ = [
     "RESERVED",
     "RESERVED_BY_LANGUAGE",
+    "Backend",
     "Statement",
     "format_bound",
     "header_lines",
+    "linear",
+    "piece_name",
+    "piece_switch",
     "print_program",
     "reserved_in",
     "temp_name",

@@ -14,9 +14,9 @@ from __future__ import annotations
 
 from typing import Any
 
-from symgeom.codegen.backends.base import header_lines, print_program
+from symgeom.codegen.backends.base import Backend, header_lines, piece_name, piece_switch, print_program
 from symgeom.codegen.constants import c_literal
-from symgeom.codegen.ir import Piecewise, selection_threshold
+from symgeom.codegen.ir import Piecewise
 
 TEMPLATE_SOURCE = """\
 /*
@@ -53,7 +53,7 @@ TEMPLATE_HEADER = """\
 /*
 {header}
  *
- * void {name}({signature_plain});
+ * void {name}({plain_signature});
  *   {inputs_doc}
  *   writes out[{dim} * k + c] for k < n and the outputs c = {outputs_doc}
  *   (an n x {dim} row-major array). out must not overlap the inputs. No allocation, no global state:
@@ -65,7 +65,7 @@ TEMPLATE_HEADER = """\
 extern "C" {{
 #endif
 
-void {name}({signature_plain});
+void {name}({plain_signature});
 
 #ifdef __cplusplus
 }}
@@ -74,112 +74,73 @@ void {name}({signature_plain});
 #endif /* {guard} */
 """
 
-PIECE = """\
-static inline void {fname}({params}, double *restrict out)
-{{
-{body}
-}}"""
 
-
-def _comment(lines: list[str]) -> str:
-    return "\n".join(f" * {x}".rstrip() for x in lines)
-
-
-def piece_body(prog, inputs: tuple[str, ...], indent: str = "    ", const_kw: str = "const double") -> str:
+def piece_body(prog, inputs: tuple[str, ...]) -> str:
+    """The statements of one piece function: unused inputs cast to void, one ``const double`` per operation."""
     stmts, outs = print_program(prog, c_literal, inputs)
     used = {a for n in prog.nodes for a in n.args} | set(prog.outputs)
-    lines = [f"{indent}(void){x};" for i, x in enumerate(inputs) if i not in used]
-    lines += [f"{indent}{const_kw} {s.target} = {s.expression};" for s in stmts]
-    lines += [f"{indent}out[{c}] = {e};" for c, e in enumerate(outs)]
-    return "\n".join(lines)
+    lines = [f"(void){x};" for i, x in enumerate(inputs) if i not in used]
+    lines += [f"const double {s.target} = {s.expression};" for s in stmts]
+    lines += [f"out[{c}] = {e};" for c, e in enumerate(outs)]
+    return "\n".join(f"    {x}" for x in lines)
 
 
-def selection(pw: Piecewise, name: str, call: str, indent: str = "    ") -> str:
+def selection(pw: Piecewise, name: str, call: str) -> str:
     """The body of NAME_point: the piece chosen by exact threshold comparisons."""
-    inputs = pw.inputs
     if len(pw.pieces) == 1:
-        idx = next(iter(pw.pieces))
-        return f"{indent}{piece_name(name, idx)}({call}, out);"
-    lines = []
-    shape = pw.shape
-    for d, (x, bps) in enumerate(zip(inputs, pw.breakpoints)):
-        terms = " + ".join(f"({x} >= {c_literal(selection_threshold(b))})" for b in bps) or "0"
-        lines.append(f"{indent}const int i{d} = {terms};")
-    lin = " + ".join(f"i{d}" + "".join(f" * {shape[e]}" for e in range(d + 1, len(shape))) for d in range(len(shape)))
-    lines.append(f"{indent}switch ({lin}) {{")
-    keys = sorted(pw.pieces)
-    for idx in keys[:-1]:
-        lines.append(f"{indent}case {_linear(idx, shape)}: {piece_name(name, idx)}({call}, out); return;")
-    lines.append(f"{indent}default: {piece_name(name, keys[-1])}({call}, out); return;")
-    lines.append(f"{indent}}}")
-    return "\n".join(lines)
+        return f"    {piece_name(name, next(iter(pw.pieces)))}({call}, out);"
+    sums, number, pieces = piece_switch(pw, c_literal, "({x} >= {b})")
+    lines = [f"const int i{d} = {s};" for d, s in enumerate(sums)] + [f"switch ({number}) {{"]
+    lines += [f"case {k}: {piece_name(name, idx)}({call}, out); return;" for k, idx in pieces[:-1]]
+    lines += [f"default: {piece_name(name, pieces[-1][1])}({call}, out); return;", "}"]
+    return "\n".join(f"    {x}" for x in lines)
 
 
-def _linear(idx: tuple[int, ...], shape: tuple[int, ...]) -> int:
-    v = 0
-    for i, s in zip(idx, shape):
-        v = v * s + i
-    return v
+class CBackend(Backend):
+    """The C printer; :class:`~symgeom.codegen.backends.cuda.CudaBackend` changes the qualifiers and templates.
 
+    >>> from symgeom.bezier import BezierCurve
+    >>> from symgeom.codegen.kernel import build_kernel
+    >>> files = CBackend().render(build_kernel(BezierCurve([[0, 0], [1, 2]])), "line")
+    >>> sorted(files), "const double t2 = t * 2.0;" in files["line.c"], "void line(size_t n," in files["line.h"]
+    (['line.c', 'line.h'], True, True)
+    """
 
-def piece_name(name: str, idx: tuple[int, ...]) -> str:
-    return f"{name}_piece_" + "_".join(str(i) for i in idx)
-
-
-class CBackend:
     name = "c"
     language = "C99"
     toolchain_kind = "cc"
     default_flags = ("-O2",)
-
-    def files(self, name: str) -> tuple[str, str]:
-        return f"{name}.c", f"{name}.h"
-
-    def compile_hint(self, name: str) -> str:
-        return f"cc -O2 -shared -fPIC {name}.c -o lib{name}.so (C99 or later; link nothing)"
+    extensions = ("c", "h")
+    hint = "cc -O2 -shared -fPIC {name}.c -o lib{name}.so (C99 or later; link nothing)"
+    standard = "c99"
+    qualifier = "static inline"
+    restrict = "restrict"
+    templates = (TEMPLATE_SOURCE, TEMPLATE_HEADER)
 
     def render(self, kernel: Any, name: str) -> dict[str, str]:
         pw = kernel.piecewise
         inputs = pw.inputs
-        dim = len(pw.outputs)
+        r = self.restrict
         params = ", ".join(f"double {x}" for x in inputs)
-        funcs = []
-        for idx, piece in sorted(pw.pieces.items()):
-            body = piece_body(piece.program, inputs)
-            funcs.append(PIECE.format(fname=piece_name(name, idx), params=params, body=body))
-        call = ", ".join(inputs)
-        funcs.append(
-            f"static inline void {name}_point({params}, double *restrict out)\n{{\n{selection(pw, name, call)}\n}}"
-        )
-        sig = "size_t n, " + ", ".join(f"const double *restrict {x}" for x in inputs) + ", double *restrict out"
-        sig_plain = "size_t n, " + ", ".join(f"const double *{x}" for x in inputs) + ", double *out"
-        hdr = header_lines(kernel, name, "c99", self.compile_hint(name))
-        src = TEMPLATE_SOURCE.format(
-            header=_comment(hdr),
-            name=name,
-            functions="\n\n".join(funcs),
-            signature=sig,
-            call_args=", ".join(f"{x}[k]" for x in inputs),
-            dim=dim,
-        )
-        inputs_doc = "evaluates at the n points (" + ", ".join(f"{x}[k]" for x in inputs) + "), k < n;"
-        header = TEMPLATE_HEADER.format(
-            guard=f"{name.upper()}_H",
-            header=_comment(hdr),
-            name=name,
-            signature_plain=sig_plain,
-            inputs_doc=inputs_doc,
-            dim=dim,
-            outputs_doc=", ".join(f"{c}: {o}" for c, o in enumerate(pw.outputs)),
-        )
-        c_file, h_file = self.files(name)
-        return {c_file: src, h_file: header}
-
-    def build(self, tool, files: dict[str, str], name: str, flags: list[str], ninputs: int):
-        from symgeom.codegen.toolchain import batch_function, build_shared
-
-        lib = build_shared(tool, files, f"{name}.c", list(flags))
-        return batch_function(lib, name, ninputs)
+        funcs = [(piece_name(name, idx), piece_body(p.program, inputs)) for idx, p in sorted(pw.pieces.items())]
+        funcs.append((f"{name}_point", selection(pw, name, ", ".join(inputs))))
+        header = header_lines(kernel, name, self.standard, self.compile_hint(name))
+        fields = {
+            "name": name,
+            "guard": f"{name.upper()}_{self.extensions[1].upper()}",
+            "header": "\n".join(f" * {x}".rstrip() for x in header),
+            "functions": "\n\n".join(
+                f"{self.qualifier} void {f}({params}, double *{r} out)\n{{\n{body}\n}}" for f, body in funcs
+            ),
+            "signature": "size_t n, " + ", ".join(f"const double *{r} {x}" for x in inputs) + f", double *{r} out",
+            "plain_signature": "size_t n, " + ", ".join(f"const double *{x}" for x in inputs) + ", double *out",
+            "call_args": ", ".join(f"{x}[k]" for x in inputs),
+            "launch_args": ", ".join(inputs),
+            "inputs_doc": "evaluates at the n points (" + ", ".join(f"{x}[k]" for x in inputs) + "), k < n;",
+            "dim": len(pw.outputs),
+            "outputs_doc": ", ".join(f"{c}: {o}" for c, o in enumerate(pw.outputs)),
+        }
+        return {f: t.format(**fields) for f, t in zip(self.files(name), self.templates)}
 
 
-__all__ = ["CBackend", "piece_body", "piece_name", "selection"]
+__all__ = ["CBackend", "piece_body", "selection"]

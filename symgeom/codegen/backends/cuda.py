@@ -9,10 +9,7 @@ Build: ``nvcc -O2 -shared -Xcompiler -fPIC NAME.cu -o libNAME.so`` or compile it
 
 from __future__ import annotations
 
-from typing import Any
-
-from symgeom.codegen.backends.base import header_lines
-from symgeom.codegen.backends.c import _comment, piece_body, piece_name, selection
+from symgeom.codegen.backends.c import CBackend
 
 TEMPLATE_SOURCE = """\
 /*
@@ -35,7 +32,7 @@ extern "C" __global__ void {name}_kernel({signature})
     }}
 }}
 
-extern "C" cudaError_t {name}_launch({launch_signature}, cudaStream_t stream)
+extern "C" cudaError_t {name}_launch({plain_signature}, cudaStream_t stream)
 {{
     if (n == 0) {{
         return cudaSuccess;
@@ -46,7 +43,7 @@ extern "C" cudaError_t {name}_launch({launch_signature}, cudaStream_t stream)
     return cudaGetLastError();
 }}
 
-extern "C" void {name}({host_signature})
+extern "C" void {name}({plain_signature})
 {{
     for (size_t k = 0; k < n; ++k) {{
         {name}_point({call_args}, out + {dim} * k);
@@ -68,77 +65,32 @@ TEMPLATE_HEADER = """\
 #include <cuda_runtime.h>
 
 extern "C" __global__ void {name}_kernel({signature});
-extern "C" cudaError_t {name}_launch({launch_signature}, cudaStream_t stream);
-extern "C" void {name}({host_signature});
+extern "C" cudaError_t {name}_launch({plain_signature}, cudaStream_t stream);
+extern "C" void {name}({plain_signature});
 
 #endif /* {guard} */
 """
 
-PIECE = """\
-__host__ __device__ static inline void {fname}({params}, double *__restrict__ out)
-{{
-{body}
-}}"""
 
+class CudaBackend(CBackend):
+    """The C printer with ``__host__ __device__`` functions, ``__restrict__`` and the CUDA templates.
 
-class CudaBackend:
+    >>> from symgeom.bezier import BezierCurve
+    >>> from symgeom.codegen.kernel import build_kernel
+    >>> files = CudaBackend().render(build_kernel(BezierCurve([[0, 0], [1, 2]])), "line")
+    >>> sorted(files), "__global__ void line_kernel(" in files["line.cuh"]
+    (['line.cu', 'line.cuh'], True)
+    """
+
     name = "cuda"
     language = "CUDA C++"
     toolchain_kind = "nvcc"
-    default_flags = ("-O2",)
-
-    def files(self, name: str) -> tuple[str, str]:
-        return f"{name}.cu", f"{name}.cuh"
-
-    def compile_hint(self, name: str) -> str:
-        return f"nvcc -O2 -shared -Xcompiler -fPIC {name}.cu -o lib{name}.so (CUDA 11 or later)"
-
-    def render(self, kernel: Any, name: str) -> dict[str, str]:
-        pw = kernel.piecewise
-        inputs = pw.inputs
-        dim = len(pw.outputs)
-        params = ", ".join(f"double {x}" for x in inputs)
-        funcs = []
-        for idx, piece in sorted(pw.pieces.items()):
-            funcs.append(
-                PIECE.format(fname=piece_name(name, idx), params=params, body=piece_body(piece.program, inputs))
-            )
-        call = ", ".join(inputs)
-        funcs.append(
-            f"__host__ __device__ static inline void {name}_point({params}, double *__restrict__ out)\n{{\n"
-            f"{selection(pw, name, call)}\n}}"
-        )
-        sig = "size_t n, " + ", ".join(f"const double *__restrict__ {x}" for x in inputs) + ", double *__restrict__ out"
-        host_sig = "size_t n, " + ", ".join(f"const double *{x}" for x in inputs) + ", double *out"
-        hdr = header_lines(kernel, name, "cuda", self.compile_hint(name))
-        common = {
-            "name": name,
-            "signature": sig,
-            "launch_signature": host_sig.replace(", double *out", ", double *out"),
-            "host_signature": host_sig,
-            "dim": dim,
-        }
-        src = TEMPLATE_SOURCE.format(
-            header=_comment(hdr),
-            functions="\n\n".join(funcs),
-            call_args=", ".join(f"{x}[k]" for x in inputs),
-            launch_args=", ".join(inputs),
-            **common,
-        )
-        header = TEMPLATE_HEADER.format(
-            guard=f"{name.upper()}_CUH",
-            header=_comment(hdr),
-            outputs_doc=", ".join(f"{c}: {o}" for c, o in enumerate(pw.outputs)),
-            **common,
-        )
-        cu, cuh = self.files(name)
-        return {cu: src, cuh: header}
-
-    def build(self, tool, files: dict[str, str], name: str, flags: list[str], ninputs: int):
-        from symgeom.codegen.toolchain import batch_function, build_shared
-
-        lib = build_shared(tool, files, f"{name}.cu", list(flags))
-        return batch_function(lib, name, ninputs)
+    extensions = ("cu", "cuh")
+    hint = "nvcc -O2 -shared -Xcompiler -fPIC {name}.cu -o lib{name}.so (CUDA 11 or later)"
+    standard = "cuda"
+    qualifier = "__host__ __device__ static inline"
+    restrict = "__restrict__"
+    templates = (TEMPLATE_SOURCE, TEMPLATE_HEADER)
 
 
 __all__ = ["CudaBackend"]

@@ -11,10 +11,8 @@ from __future__ import annotations
 
 from typing import Any
 
-from symgeom.codegen.backends.base import header_lines, print_program
-from symgeom.codegen.backends.c import _linear, piece_name
+from symgeom.codegen.backends.base import Backend, header_lines, piece_name, piece_switch, print_program
 from symgeom.codegen.constants import decimal_literal
-from symgeom.codegen.ir import selection_threshold
 
 TEMPLATE = """\
 {header}
@@ -46,54 +44,52 @@ pub unsafe extern "C" fn {name}(n: usize, {ffi_params}, out: *mut f64) {{
 """
 
 
-def _rust_piece(name: str, idx, prog, inputs) -> str:
-    stmts, outs = print_program(prog, decimal_literal, inputs)
+def _function(fname: str, inputs: tuple[str, ...], lines: list[str]) -> str:
     params = ", ".join(f"{x}: f64" for x in inputs)
+    return f"#[inline(always)]\nfn {fname}({params}, out: &mut [f64]) {{\n" + "\n".join(lines) + "\n}"
+
+
+def _rust_piece(prog, inputs) -> list[str]:
+    stmts, outs = print_program(prog, decimal_literal, inputs)
     lines = [f"    let {s.target}: f64 = {s.expression};" for s in stmts]
-    lines += [f"    out[{c}] = {e};" for c, e in enumerate(outs)]
-    return f"#[inline(always)]\nfn {piece_name(name, idx)}({params}, out: &mut [f64]) {{\n" + "\n".join(lines) + "\n}"
+    return lines + [f"    out[{c}] = {e};" for c, e in enumerate(outs)]
 
 
-def _rust_selection(pw, name: str, call: str) -> str:
+def _rust_selection(pw, name: str, call: str) -> list[str]:
     if len(pw.pieces) == 1:
-        return f"    {piece_name(name, next(iter(pw.pieces)))}({call}, out);"
-    lines = []
-    shape = pw.shape
-    for d, (x, bps) in enumerate(zip(pw.inputs, pw.breakpoints)):
-        terms = " + ".join(f"(({x} >= {decimal_literal(selection_threshold(b))}) as usize)" for b in bps) or "0"
-        lines.append(f"    let i{d}: usize = {terms};")
-    lin = " + ".join(f"i{d}" + "".join(f" * {shape[e]}" for e in range(d + 1, len(shape))) for d in range(len(shape)))
-    lines.append(f"    match {lin} {{")
-    keys = sorted(pw.pieces)
-    for idx in keys[:-1]:
-        lines.append(f"        {_linear(idx, shape)} => {piece_name(name, idx)}({call}, out),")
-    lines.append(f"        _ => {piece_name(name, keys[-1])}({call}, out),")
-    lines.append("    }")
-    return "\n".join(lines)
+        return [f"    {piece_name(name, next(iter(pw.pieces)))}({call}, out);"]
+    sums, number, pieces = piece_switch(pw, decimal_literal, "(({x} >= {b}) as usize)")
+    lines = [f"    let i{d}: usize = {s};" for d, s in enumerate(sums)] + [f"    match {number} {{"]
+    lines += [f"        {k} => {piece_name(name, idx)}({call}, out)," for k, idx in pieces[:-1]]
+    return [*lines, f"        _ => {piece_name(name, pieces[-1][1])}({call}, out),", "    }"]
 
 
-class RustBackend:
+class RustBackend(Backend):
+    """The Rust printer.
+
+    >>> from symgeom.bezier import BezierCurve
+    >>> from symgeom.codegen.kernel import build_kernel
+    >>> text = RustBackend().render(build_kernel(BezierCurve([[0, 0], [1, 2]])), "line")["line.rs"]
+    >>> "pub fn line_slice(t: &[f64], out: &mut [f64])" in text
+    True
+    """
+
     name = "rust"
     language = "Rust"
     toolchain_kind = "rustc"
     default_flags = ("--edition", "2021", "-O")
-
-    def files(self, name: str) -> tuple[str]:
-        return (f"{name}.rs",)
-
-    def compile_hint(self, name: str) -> str:
-        return f"rustc --edition 2021 -O --crate-type cdylib {name}.rs (rustc >= 1.82), or `mod {name};`"
+    extensions = ("rs",)
+    hint = "rustc --edition 2021 -O --crate-type cdylib {name}.rs (rustc >= 1.82), or `mod {name};`"
 
     def render(self, kernel: Any, name: str) -> dict[str, str]:
         pw = kernel.piecewise
         inputs = pw.inputs
         dim = len(pw.outputs)
-        funcs = [_rust_piece(name, idx, p.program, inputs) for idx, p in sorted(pw.pieces.items())]
-        params = ", ".join(f"{x}: f64" for x in inputs)
-        call = ", ".join(inputs)
-        funcs.append(
-            f"#[inline(always)]\nfn {name}_point({params}, out: &mut [f64]) {{\n{_rust_selection(pw, name, call)}\n}}"
-        )
+        funcs = [
+            _function(piece_name(name, idx), inputs, _rust_piece(p.program, inputs))
+            for idx, p in sorted(pw.pieces.items())
+        ]
+        funcs.append(_function(f"{name}_point", inputs, _rust_selection(pw, name, ", ".join(inputs))))
         first = inputs[0]
         checks = [f'    assert_eq!({x}.len(), {first}.len(), "inputs of different lengths");' for x in inputs[1:]]
         checks.append(f'    assert_eq!(out.len(), {dim} * {first}.len(), "out must hold {dim} values per point");')
@@ -114,12 +110,6 @@ class RustBackend:
             ffi_args=", ".join(inputs),
         )
         return {f"{name}.rs": text}
-
-    def build(self, tool, files: dict[str, str], name: str, flags: list[str], ninputs: int):
-        from symgeom.codegen.toolchain import batch_function, build_shared
-
-        lib = build_shared(tool, files, f"{name}.rs", list(flags))
-        return batch_function(lib, name, ninputs)
 
 
 __all__ = ["RustBackend"]
