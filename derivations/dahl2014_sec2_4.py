@@ -313,7 +313,7 @@ def alg3_8():
     check(B.surface.degree == (4, 2), f"expected bidegree (4, 2), got {B.surface.degree}")
     # the literal sign of (3.5) with B = delta (r', s') gives the complementary arc here
     surf_major, _info = canal_patch(f, P0, P1, arc="major")
-    from symgeom.blends.verify import verify_blend_patch
+    from symgeom.canal.verify import verify_blend_patch
 
     major = verify_blend_patch(surf_major, B.spine, None, P0, P1, radius_curve=B.radius_curve)
     check(not major.passed, "the complementary arc should fail the arc test")

@@ -15,6 +15,13 @@ Hierarchy::
      +-- VerificationError                       an exact check of a claimed identity failed
      +-- MarchingError                           a numeric marching algorithm cannot continue (why, where,
                                                  and the last good state)
+
+>>> from symgeom.exact import exact
+>>> try:
+...     exact(0.1)
+... except ExactnessError as err:
+...     print(type(err).__name__, isinstance(err, InputError))
+ExactnessError True
 """
 
 from __future__ import annotations

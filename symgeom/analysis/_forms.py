@@ -3,8 +3,7 @@
 * :func:`homogeneous_parts` -- the homogeneous coordinates (w, w x, w y, ...) of a Bezier object as polynomial
   scalar objects of the same degree (w = 1 for polynomial objects);
 * :func:`quotient` -- the rational scalar object ``num / den`` of two polynomial scalar objects;
-* :func:`triple` / :func:`det2` -- determinants of scalar objects, the building blocks of the property surfaces;
-* :func:`grid` -- the exact Bernstein coefficient grid of a scalar object.
+* :func:`triple` -- the determinant of three 3-vectors of scalar objects, a building block of property surfaces.
 """
 
 from __future__ import annotations
@@ -43,13 +42,6 @@ def homogeneous_parts(obj: BernsteinForm) -> list[BernsteinForm]:
     return [one] + [obj.component(i) for i in range(obj.dimension)]
 
 
-def cartesian_parts(obj: BernsteinForm) -> list[BernsteinForm]:
-    """The Cartesian coordinates of a polynomial object as scalar objects."""
-    if obj.rational:
-        raise InputError("cartesian_parts is for polynomial objects")
-    return [obj.component(i) for i in range(obj.dimension)]
-
-
 def elevate_common(objs: Sequence[BernsteinForm]) -> list[BernsteinForm]:
     degs = tuple(max(o.degrees[d] for o in objs) for d in range(objs[0].k))
     return [o.elevate_to(degs) for o in objs]
@@ -71,30 +63,4 @@ def triple(a: Sequence[BernsteinForm], b: Sequence[BernsteinForm], c: Sequence[B
     return a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0])
 
 
-def det2(a: BernsteinForm, b: BernsteinForm, c: BernsteinForm, d: BernsteinForm) -> BernsteinForm:
-    """a d - b c."""
-    return a * d - b * c
-
-
-def grid(obj: BernsteinForm, coordinate: int = 0) -> list:
-    """The Bernstein coefficients of one homogeneous coordinate (nested lists, exact scalars)."""
-
-    def walk(node, depth):
-        if depth == obj.k:
-            return node[coordinate]
-        return [walk(x, depth + 1) for x in node]
-
-    return walk(obj.control_net(), 0)
-
-
-__all__ = [
-    "cartesian_parts",
-    "det2",
-    "elevate_common",
-    "grid",
-    "homogeneous_parts",
-    "quotient",
-    "require_bezier",
-    "require_real_exact",
-    "triple",
-]
+__all__ = ["elevate_common", "homogeneous_parts", "quotient", "require_bezier", "require_real_exact", "triple"]

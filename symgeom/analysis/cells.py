@@ -79,14 +79,7 @@ class IntGrid:
 
     def sign(self) -> int | None:
         """+1 / -1 if the patch has that strict sign inside the cell, 0 if it vanishes identically, else None."""
-        s = self.status()
-        if s in (POS, POS_OPEN):
-            return 1
-        if s in (NEG, NEG_OPEN):
-            return -1
-        if s == ZERO:
-            return 0
-        return None
+        return {POS: 1, POS_OPEN: 1, NEG: -1, NEG_OPEN: -1, ZERO: 0}.get(self.status())
 
     @staticmethod
     def _split(col: list[int]) -> tuple[list[int], list[int]]:

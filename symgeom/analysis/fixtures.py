@@ -40,11 +40,7 @@ def rounded_triangle(radius: object = 1, side: object = 2) -> BSplineCurve:
         n2 = side_normals[(k + 1) % 3]
         m = (n[0] + n2[0], n[1] + n2[1])  # bisector, length 1 for a 120-degree turn
         add(c1[0] + 2 * r * m[0], c1[1] + 2 * r * m[1], half)
-        e = (c1[0] + r * n2[0], c1[1] + r * n2[1])
-        if k < 2:
-            add(*e)
-        else:
-            add(*e)
+        add(c1[0] + r * n2[0], c1[1] + r * n2[1])
     knots = [0, 0, 0]
     for j in range(1, 6):
         knots += [j, j]
@@ -59,9 +55,8 @@ def circle_quadrant() -> BezierCurve:
 
 
 def tschirnhausen_cubic() -> BezierCurve:
-    """elber.md 7.2 (3): the Pythagorean-hodograph cubic C(t) = (t - t^3/3, t^2) on t in [-1, 1]... as a Bezier
-    curve over [0, 1] with t = 2 s - 1 is awkward; symgeom uses the parameter range [0, 1] of the monomial form:
-    C(t) = (t - t^3 / 3, t^2), ||C'|| = 1 + t^2, N_o = (-2 t, 1 - t^2) / (1 + t^2)."""
+    """elber.md 7.2 (3): the Pythagorean-hodograph cubic C(t) = (t - t^3 / 3, t^2) for t in [0, 1], with
+    ||C'|| = 1 + t^2 and N_o = (-2 t, 1 - t^2) / (1 + t^2)."""
     return BezierCurve.from_monomial([[0, 1, 0, fmpq(-1, 3)], [0, 0, 1, 0]], 3)
 
 

@@ -30,7 +30,7 @@ from flint import fmpq, fmpq_mpoly_ctx, fmpq_poly
 from symgeom.analysis.offset import as_bspline_curve, offset_normal
 from symgeom.bezier import BezierCurve
 from symgeom.bezier.form import BernsteinForm
-from symgeom.bezier.zeros import Root, isolate_roots
+from symgeom.bezier.zeros import Root, isolate_roots, scalar_polynomial
 from symgeom.errors import DegenerateConfigurationError, FieldError, InputError
 
 _CTX = fmpq_mpoly_ctx.get(("s", "t"), "lex")
@@ -87,16 +87,6 @@ def _val(x: Any, bits: int) -> fmpq:
     return x
 
 
-def _numerator_poly(c: BernsteinForm) -> fmpq_poly:
-    if not c.field.is_rational:
-        raise FieldError("loop detection needs rational coefficients")
-    net = c.control_net()
-    from symgeom.exact.bernstein import bernstein_to_power
-
-    col = 1 if c.rational else 0
-    return fmpq_poly(bernstein_to_power([p[col] for p in net]))
-
-
 def _global_root(r: Root, a: fmpq, b: fmpq) -> Root:
     """A root in a piece's parameter s mapped to the global parameter t = a + (b - a) s."""
     w = b - a
@@ -110,7 +100,7 @@ def local_loops(curve: Any, offset: Any) -> LocalLoops:
     signs: list[tuple[Any, Any, int]] = []  # (start, end, sign) of sign-constant stretches
     ident = []
     for a, b, tau in tangent_product(curve, offset):
-        p = _numerator_poly(tau)
+        p = scalar_polynomial(tau)
         if p.is_zero():
             ident.append((a, b))
             continue
@@ -125,7 +115,7 @@ def local_loops(curve: Any, offset: Any) -> LocalLoops:
             m = (lo + hi) / 2
             s = p((m - a) / (b - a))
             signs.append((x, y, (s > 0) - (s < 0)))
-        zeros += [r for r in rs if not (r.is_exact and r.value in (a, b)) or True]
+        zeros += rs
     # merge into negative intervals
     loops: list[tuple[Any, Any]] = []
     for x, y, s in signs:
@@ -312,10 +302,6 @@ def _pieces_between(offset: Any, intervals: list[tuple[fmpq, fmpq]]):
 
 def _domain(offset: Any) -> tuple[fmpq, fmpq]:
     return (fmpq(0), fmpq(1)) if isinstance(offset, BezierCurve) else as_bspline_curve(offset).domain
-
-
-def _part(offset: Any, a: fmpq, b: fmpq) -> list[tuple[fmpq, fmpq, BezierCurve]]:
-    return _pieces_between(offset, [(a, b)])
 
 
 def trim_local_loops(curve: Any, offset: Any, bits: int = 48) -> Trimmed:

@@ -26,9 +26,8 @@ import numpy as np
 from flint import fmpq
 
 from symgeom.analysis._forms import homogeneous_parts, quotient, require_bezier
-from symgeom.analysis.cells import classify_cells
 from symgeom.analysis.properties import SurfaceAnalysis
-from symgeom.analysis.regions import assemble_regions, to_domain
+from symgeom.analysis.regions import assemble_regions, sign_cells
 from symgeom.analysis.trichotomy import _map_polyline, surface_patches
 from symgeom.bezier import BezierCurve, BezierSurface
 from symgeom.bezier.contour import contour
@@ -80,14 +79,7 @@ def slope_regions(surface: Any, grade: Any, tolerance: Any = "1/32") -> list:
         A = SurfaceAnalysis(S)
         nz = A.normal_numerator[2]
         P = nz * nz - A.normal_norm_squared.scale(c)
-
-        def decide(sign):
-            s = sign("P")
-            if s is None:
-                return None
-            return {1: "flatter", -1: "steeper", 0: "at-grade"}[s]
-
-        cells += to_domain(k, dom, classify_cells({"P": P}, decide, tol))
+        cells += sign_cells(k, dom, "P", P, ("flatter", "steeper", "at-grade"), tol)
     return assemble_regions(cells, separate_patches=separate)
 
 
@@ -127,13 +119,6 @@ def speed(surface: BezierSurface) -> BernsteinForm:
     if not A.rational:
         return s
     return quotient(s, homogeneous_parts(A.surface)[0].power(4))
-
-
-def curve_speed_squared(curve: BezierCurve) -> BernsteinForm:
-    """||C'||^2 (6.7) as a scalar curve (rational curves by the quotient rule)."""
-    C = require_bezier(curve, 1, "curve speed")
-    D = C.derivative()
-    return D.dot(D)
 
 
 def curve_normal(curve: BezierCurve) -> BernsteinForm:
@@ -254,7 +239,6 @@ __all__ = [
     "curvature_squared",
     "curve_normal",
     "curve_on_surface",
-    "curve_speed_squared",
     "normal_component",
     "normal_twist",
     "normal_twist_squared",

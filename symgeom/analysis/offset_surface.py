@@ -23,11 +23,11 @@ from typing import Any
 
 from flint import fmpq
 
-from symgeom.analysis.cells import classify_cells, split_point
+from symgeom.analysis.cells import split_point
 from symgeom.analysis.normals import merge_units, unit_vector
 from symgeom.analysis.offset import ErrorPiece, OffsetState, error_piece, moved, run_offset
 from symgeom.analysis.properties import SurfaceAnalysis
-from symgeom.analysis.regions import assemble_regions, to_domain
+from symgeom.analysis.regions import assemble_regions, sign_cells
 from symgeom.bezier import BezierSurface
 from symgeom.bezier.form import BernsteinForm
 from symgeom.bspline import BSplineSurface, KnotVector
@@ -208,15 +208,7 @@ def self_intersection_regions(surface: Any, offset: Any, tolerance: Any = "1/32"
         pairs = [(d, a, b) for (d, a), (_e, b) in zip(ps, po)]
     cells = []
     for k, (dom, a, b) in enumerate(pairs):
-        nu = normal_flip(a, b)
-
-        def decide(sign):
-            s = sign("nu")
-            if s is None:
-                return None
-            return {1: "regular", -1: "flipped", 0: "degenerate"}[s]
-
-        cells += to_domain(k, dom, classify_cells({"nu": nu}, decide, tol))
+        cells += sign_cells(k, dom, "nu", normal_flip(a, b), ("regular", "flipped", "degenerate"), tol)
     return FlipRegions(assemble_regions(cells), cells)
 
 

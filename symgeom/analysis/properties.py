@@ -37,17 +37,25 @@ from __future__ import annotations
 from functools import cached_property
 from typing import Any
 
+from flint import fmpq
+
 from symgeom.analysis._forms import homogeneous_parts, quotient, require_bezier, require_real_exact, triple
 from symgeom.bezier import BezierSurface
 from symgeom.bezier.form import BernsteinForm
 from symgeom.errors import InputError
+from symgeom.exact.vectors import cross, dot, norm2
 
 
 class SurfaceAnalysis:
     """Exact property surfaces of one Bezier patch (polynomial or rational, 3-D), computed on demand.
 
     Attributes are Bezier surfaces over the patch's unit square: polynomial ones for polynomial input where the
-    quantity is polynomial, rational scalar surfaces (weight first) for quotients. See the module docstring."""
+    quantity is polynomial, rational scalar surfaces (weight first) for quotients. See the module docstring.
+
+    >>> A = SurfaceAnalysis(BezierSurface.from_monomial([{(1, 0): 1}, {(0, 1): 1}, {(2, 0): 1, (0, 2): 1}], (2, 2)))
+    >>> A.gaussian_curvature(0, 0), A.gaussian_curvature(1, 0), A.mean_curvature_squared(0, 0)  # z = u^2 + v^2
+    (4, 4/25, 4)
+    """
 
     def __init__(self, surface: BernsteinForm):
         S = require_bezier(surface, 2, "surface analysis")
@@ -118,14 +126,9 @@ class SurfaceAnalysis:
         """N = F_u x F_v (polynomial) or w (f_u x f_v) + w_u (f_v x f) + w_v (f x f_u) (rational; n^ = N / w^3)."""
         P = self._partials
         if not self.rational:
-            a, b = P["u"], P["v"]
-            return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+            return cross(P["u"], P["v"])
         w, wu, wv = P[""][0], P["u"][0], P["v"][0]
         f, fu, fv = P[""][1:], P["u"][1:], P["v"][1:]
-
-        def cross(a, b):
-            return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
-
         c1, c2, c3 = cross(fu, fv), cross(fv, f), cross(f, fu)
         return [(w * x + wu * y + wv * z).reduce_degree() for x, y, z in zip(c1, c2, c3)]
 
@@ -133,17 +136,17 @@ class SurfaceAnalysis:
     def normal(self) -> BernsteinForm:
         """The unnormalized normal n^ = F_u x F_v (4.1): a polynomial vector surface, or N / w^3 (rational)."""
         N = self.normal_numerator
-        vec = type(self.surface).stack(N)
-        if not self.rational:
-            return vec
-        w3 = self._h[0].power(3)
-        return type(self.surface).stack([quotient(x, w3) for x in N])
+        return type(self.surface).stack(self._over(N, 3) if self.rational else N)
+
+    def _over(self, xs: list[BernsteinForm], k: int) -> list[BernsteinForm]:
+        """x / w^k for each x (rational surfaces)."""
+        wk = self._h[0].power(k)
+        return [quotient(x, wk) for x in xs]
 
     @cached_property
     def normal_norm_squared(self) -> BernsteinForm:
         """||N||^2 (polynomial; equal to |G| for polynomial surfaces, w^6 |G| for rational ones)."""
-        N = self.normal_numerator
-        return N[0] * N[0] + N[1] * N[1] + N[2] * N[2]
+        return norm2(self.normal_numerator)
 
     # -- first fundamental form ------------------------------------------------------------------------------
     @cached_property
@@ -162,27 +165,18 @@ class SurfaceAnalysis:
     def first_form_numerators(self) -> tuple[BernsteinForm, BernsteinForm, BernsteinForm]:
         """(g11, g12, g22) (polynomial) or their numerators g~_ij over w^4 (rational)."""
         a, b = self._tangent_numerators
-
-        def dot(x, y):
-            return x[0] * y[0] + x[1] * y[1] + x[2] * y[2]
-
         return dot(a, a), dot(a, b), dot(b, b)
 
     @cached_property
     def first_form(self) -> tuple[BernsteinForm, BernsteinForm, BernsteinForm]:
         """(g11, g12, g22) of (4.3) as scalar surfaces (rational for rational F)."""
         g = self.first_form_numerators
-        if not self.rational:
-            return g
-        w4 = self._h[0].power(4)
-        return tuple(quotient(x, w4) for x in g)  # type: ignore[return-value]
+        return tuple(self._over(g, 4)) if self.rational else g  # type: ignore[return-value]
 
     @cached_property
     def det_G(self) -> BernsteinForm:
         """|G| = g11 g22 - g12^2 = ||n^||^2 (polynomial) or ||N||^2 / w^6 (rational)."""
-        if not self.rational:
-            return self.normal_norm_squared
-        return quotient(self.normal_norm_squared, self._h[0].power(6))
+        return self._over([self.normal_norm_squared], 6)[0] if self.rational else self.normal_norm_squared
 
     # -- second fundamental form -------------------------------------------------------------------------------
     @cached_property
@@ -200,21 +194,13 @@ class SurfaceAnalysis:
             others = [rows[r] for r in range(4) if r != k]
             m = triple(*others)
             cof.append(m if (k + 3) % 2 == 0 else -m)
-        out = []
-        for key in ("uu", "uv", "vv"):
-            c = P[key]
-            acc = c[0] * cof[0] + c[1] * cof[1] + c[2] * cof[2] + c[3] * cof[3]
-            out.append(acc.reduce_degree())
-        return tuple(out)  # type: ignore[return-value]
+        return tuple(dot(P[key], cof).reduce_degree() for key in ("uu", "uv", "vv"))  # type: ignore[return-value]
 
     @cached_property
     def second_form(self) -> tuple[BernsteinForm, BernsteinForm, BernsteinForm]:
         """(l^11, l^12, l^22) = <n^, F_ij> as scalar surfaces (rational D_ij / w^4 for rational F)."""
         D = self.second_form_numerators
-        if not self.rational:
-            return D
-        w4 = self._h[0].power(4)
-        return tuple(quotient(x, w4) for x in D)  # type: ignore[return-value]
+        return tuple(self._over(D, 4)) if self.rational else D  # type: ignore[return-value]
 
     @cached_property
     def gaussian_numerator(self) -> BernsteinForm:
@@ -226,9 +212,7 @@ class SurfaceAnalysis:
     @cached_property
     def det_L(self) -> BernsteinForm:
         """|L^| = l^11 l^22 - l^12^2 as a scalar surface (rational for rational F)."""
-        if not self.rational:
-            return self.gaussian_numerator
-        return quotient(self.gaussian_numerator, self._h[0].power(8))
+        return self._over([self.gaussian_numerator], 8)[0] if self.rational else self.gaussian_numerator
 
     @cached_property
     def gaussian_curvature(self) -> BernsteinForm:
@@ -277,7 +261,7 @@ class SurfaceAnalysis:
     @cached_property
     def mean_curvature_squared(self) -> BernsteinForm:
         """H^2 = psi / 4 (H itself is not rational: H = b^ / (2 |G|^(3/2)))."""
-        return self.psi.scale(_QUARTER)
+        return self.psi.scale(fmpq(1, 4))
 
     # -- views ------------------------------------------------------------------------------------------------
     def property(self, name: str) -> BernsteinForm:
@@ -286,14 +270,6 @@ class SurfaceAnalysis:
             raise InputError(f"unknown property {name!r}; known: {', '.join(PROPERTY_NAMES)}")
         return getattr(self, PROPERTY_NAMES[name])
 
-
-def _q(n: int, d: int):
-    from flint import fmpq
-
-    return fmpq(n, d)
-
-
-_QUARTER = _q(1, 4)
 
 PROPERTY_NAMES = {
     "normal": "normal",
@@ -310,13 +286,8 @@ PROPERTY_NAMES = {
 
 
 def analyze(surface: Any) -> SurfaceAnalysis:
-    """A :class:`SurfaceAnalysis` of a Bezier surface (B-spline surfaces: see :mod:`symgeom.analysis.piecewise`)."""
+    """A :class:`SurfaceAnalysis` of a Bezier surface (B-spline surfaces: :func:`.measures.bspline_property`)."""
     return SurfaceAnalysis(surface)
-
-
-def unnormalized_normal(surface: BezierSurface) -> BernsteinForm:
-    """n^ = F_u x F_v, Elber (4.1) (rational surfaces: N / w^3)."""
-    return SurfaceAnalysis(surface).normal
 
 
 def gaussian_curvature_numerator(surface: BezierSurface) -> BernsteinForm:
@@ -342,5 +313,4 @@ __all__ = [
     "curvature_bounds",
     "gaussian_curvature",
     "gaussian_curvature_numerator",
-    "unnormalized_normal",
 ]

@@ -14,7 +14,8 @@ from dataclasses import dataclass, field
 import numpy as np
 from flint import fmpq
 
-from symgeom.analysis.cells import Cell
+from symgeom.analysis.cells import Cell, classify_cells
+from symgeom.bezier.form import BernsteinForm
 
 
 @dataclass
@@ -74,6 +75,16 @@ def to_domain(patch: int, domain: tuple[fmpq, fmpq, fmpq, fmpq], cells: list[Cel
         DomainCell(patch, a0 + du * c.u0, a0 + du * c.u1, b0 + dv * c.v0, b0 + dv * c.v1, c.label, c.signs, c)
         for c in cells
     ]
+
+
+def sign_cells(patch: int, domain: tuple, name: str, poly: BernsteinForm, labels: tuple, tol: fmpq) -> list[DomainCell]:
+    """The certified cells of one patch labelled by the sign of ``poly``: ``labels`` for +1, -1 and 0."""
+
+    def decide(sign):
+        s = sign(name)
+        return None if s is None else labels[(1, -1, 0).index(s)]
+
+    return to_domain(patch, domain, classify_cells({name: poly}, decide, tol))
 
 
 class _DSU:
@@ -228,4 +239,4 @@ def attach_boundaries(
             regions[ridx].boundaries.append(k)
 
 
-__all__ = ["CellLocator", "DomainCell", "Region", "assemble_regions", "attach_boundaries", "to_domain"]
+__all__ = ["CellLocator", "DomainCell", "Region", "assemble_regions", "attach_boundaries", "sign_cells", "to_domain"]

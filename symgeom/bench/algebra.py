@@ -3,6 +3,10 @@
 Data: random rationals p/q with |p| <= 1000, 1 <= q <= 1000 (seed 12345), as in ../shared/research/env.md, 3a.
 Baselines on the same data in the same run: sympy ``Poly`` over QQ on the monomial form, and raw FLINT on the
 monomial form (``fmpq_mpoly`` / ``fmpq_poly``).
+
+>>> from symgeom.bench.harness import cases
+>>> {'derivative', 'product'} <= set(cases())
+True
 """
 
 from __future__ import annotations

@@ -7,6 +7,10 @@
 * ``teapot-trichotomy``: the certified trichotomy of the 32 Newell patches (tolerance 1/32, outward
   orientation) end to end, and its property surfaces (|L^| and l^11 of all patches) against the same
   property surfaces built with sympy expressions.
+
+>>> from symgeom.bench.harness import cases
+>>> {'gaussian-numerator', 'teapot-trichotomy'} <= set(cases())
+True
 """
 
 from __future__ import annotations

@@ -1,7 +1,12 @@
 """Benchmark of the canal-surface pipeline (canal-patch issue): the Viviani blend (Thm 2.22) and the quartic
 cone/cone blend (Thm 2.21) end to end (touching curves, Gaussian images, liftings, lambda, split, P_S, patch),
 against the same pipeline written naively with sympy expressions (cancel, gcd over QQ<I>, expand) in the same
-run. Both must produce the same boundary curves (checked exactly at sample parameters)."""
+run. Both must produce the same boundary curves (checked exactly at sample parameters).
+
+>>> from symgeom.bench.harness import cases
+>>> {'canal'} <= set(cases())
+True
+"""
 
 from __future__ import annotations
 

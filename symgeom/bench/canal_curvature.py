@@ -1,7 +1,12 @@
 """Benchmark of the exact principal curvature of a rational canal patch (issue 5): kappa_1 = tr S - 1/r as an exact
 rational function of (t, u), computed by symgeom (FLINT rational functions, with the identities that certify it)
 against the same formula in sympy's rational function field QQ(t, u) and, on the smaller patch, with sympy
-expressions (diff, cancel), in the same run; all results are compared exactly at sample points."""
+expressions (diff, cancel), in the same run; all results are compared exactly at sample points.
+
+>>> from symgeom.bench.harness import cases
+>>> {'canal_curvature'} <= set(cases())
+True
+"""
 
 from __future__ import annotations
 

@@ -16,6 +16,10 @@ allowed by the bound; ``-ffast-math`` is refused by the generated file). Goals (
 fastest ``lambdify`` variant, numpy at least 3x ``lambdify`` of the expanded form, and the C kernel's relative
 error under 1e-13 on the blend patch. Every method's error is measured at the same test points against the
 exact values (normwise relative error per point, maximum over the points).
+
+>>> from symgeom.bench.harness import cases
+>>> any(name.startswith("codegen") for name in cases())
+True
 """
 
 from __future__ import annotations

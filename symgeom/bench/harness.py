@@ -3,6 +3,10 @@
 Timing: one untimed warm-up call, then ``repeat`` timed calls with ``gc.collect()`` (and sympy's cache
 cleared) before each; the median is reported, with the spread. Every case also checks that all methods
 produced the same exact result, so a ratio never compares different answers.
+
+>>> t, value = time_call("sum", lambda: sum(range(1000)), repeat=3)
+>>> value, t.runs
+(499500, 3)
 """
 
 from __future__ import annotations

@@ -5,6 +5,10 @@ FLINT polynomials and the removal of common factors (symgeom) -- against the sam
 expressions (``diff``, ``Matrix.det``, ``cancel``), in the same run; both results are compared exactly at rational
 parameters. ``isotropic-classify``: classification of quadrics in general position (no baseline: reported for
 scale).
+
+>>> from symgeom.bench.harness import cases
+>>> {'isotropic-dual', 'isotropic-classify'} <= set(cases())
+True
 """
 
 from __future__ import annotations

@@ -9,6 +9,10 @@
 * **reference**: symgeom's exact closed-form blend of the same configuration (Dahl 2014) in the same run;
 * **residual against tolerance**: march + fit at tolerances 1e-6, 1e-8, 1e-10 on the elliptic plane/cone blend,
   the distance of the fitted spine from the exact spine (goal: within the tolerance).
+
+>>> from symgeom.bench.harness import cases
+>>> {'march'} <= set(cases())
+True
 """
 
 from __future__ import annotations

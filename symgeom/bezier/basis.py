@@ -55,10 +55,6 @@ class BernsteinContext:
     def gens(self) -> tuple[fmpq_mpoly, ...]:
         return self.ctx.gens()
 
-    @property
-    def bern_slice(self) -> slice:
-        return slice(self.nrad, self.nrad + 2 * self.k)
-
     def one_power(self, degrees: tuple[int, ...]) -> fmpq_mpoly:
         """prod_d (a_d + b_d)**n_d: the constant function 1 at the given degrees."""
         g = self.gens

@@ -74,6 +74,27 @@ class _Algebra:
 
     __hash__ = None  # type: ignore[assignment]
 
+    def __call__(self, *params: Any):
+        if any(isinstance(p, np.ndarray) for p in params):
+            return self.evaluate(*params)
+        p = self.point(params)
+        return p[0] if self.dimension == 1 else tuple(p)
+
+    def evaluate(self, *params: Any) -> np.ndarray:
+        """Float evaluation at arrays of parameters (broadcast): shape (N, dimension), or (N,) if scalar."""
+        out = self.evaluate_float([np.asarray(p, dtype=float) for p in params])
+        return out[:, 0] if self.dimension == 1 else out
+
+    def homogeneous(self, *params: Any) -> tuple:
+        """Exact homogeneous coordinates (weight first if rational)."""
+        return tuple(self.evaluate_exact(params))
+
+    def to_sympy(self, *variables: Any) -> Any:
+        """The Cartesian coordinates as sympy expressions (one expression if scalar); default variables
+        t (curves), u, v (surfaces)."""
+        out = BernsteinForm.to_sympy(self, variables or (("t",), ("u", "v"))[self.k - 1])
+        return out[0] if self.dimension == 1 else out
+
     # convenience views -------------------------------------------------------------------------------
     @property
     def points(self) -> list:
@@ -170,22 +191,6 @@ class BezierCurve(_Algebra, BernsteinForm):
     def degree(self) -> int:
         return self.degrees[0]
 
-    def __call__(self, t: Any):
-        if isinstance(t, np.ndarray):
-            out = self.evaluate_float([t])
-            return out[:, 0] if self.dimension == 1 else out
-        p = self.point([t])
-        return p[0] if self.dimension == 1 else tuple(p)
-
-    def evaluate(self, t: Any) -> np.ndarray:
-        """Float evaluation at an array of parameters: shape (N, dimension), or (N,) for scalar curves."""
-        out = self.evaluate_float([np.asarray(t, dtype=float)])
-        return out[:, 0] if self.dimension == 1 else out
-
-    def homogeneous(self, t: Any) -> tuple:
-        """Exact homogeneous coordinates at t (weight first if rational)."""
-        return tuple(self.evaluate_exact([t]))
-
     def de_casteljau(self, t: Any) -> list[list[list[Scalar]]]:
         """The de Casteljau triangle at t: level r holds the n + 1 - r intermediate (weight) points; the last
         level is the point C(t) (homogeneous for rational curves)."""
@@ -250,11 +255,6 @@ class BezierCurve(_Algebra, BernsteinForm):
             except ValueError as err:
                 raise InputError(str(err)) from None
         return cls([[b[i] for b in bern] for i in range(n + 1)], rational=rational)
-
-    def to_sympy(self, variable: Any = "t") -> Any:
-        """The Cartesian coordinates as sympy expressions in ``variable`` (a single expression if scalar)."""
-        out = BernsteinForm.to_sympy(self, [variable])
-        return out[0] if self.dimension == 1 else out
 
     def zeros(self) -> list:
         """Exact isolation of the zeros in [0, 1] of a scalar curve over Q (see :func:`real_roots`)."""

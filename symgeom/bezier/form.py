@@ -118,17 +118,10 @@ class BernsteinForm:
             self.den = None
 
     @classmethod
-    def _new(
-        cls,
-        field: Field,
-        degrees: tuple[int, ...],
-        rational: bool,
-        coords: Sequence[fmpq_mpoly],
-        den: fmpq_mpoly | None = None,
-        normalize: bool = True,
-    ):
+    def _new(cls, *args: Any, **kwargs: Any):
+        """A form from its data (the arguments of :meth:`_init`), without parsing control points."""
         obj = object.__new__(cls)
-        obj._init(field, degrees, rational, coords, den, normalize)
+        obj._init(*args, **kwargs)
         return obj
 
     def _like(self, degrees, rational, coords, den=None, field=None, cls=None):
@@ -199,11 +192,7 @@ class BernsteinForm:
         else:
             # common denominator of all coordinates (polynomial forms); rational forms may scale freely
             splits = [(idx, [_split(v, F) for v in cs]) for idx, cs in flat]
-            D = F.ctx.constant(1)
-            for _, sp in splits:
-                for _n, dn in sp:
-                    if not dn.is_constant():
-                        D = D * (dn / D.gcd(dn))
+            D = _lcm(F.ctx.constant(1), [dn for _, sp in splits for _n, dn in sp if not dn.is_constant()])
             fnv = F.ctx.nvars()
             for c in range(ncoord):
                 d: dict = {}
@@ -433,16 +422,12 @@ class BernsteinForm:
         one = bc.one_power(obj.degrees)
         if obj.rational:
             W = obj.coords[0]
-            D = Ff.ctx.constant(1)
-            for _n, dn in splits:
-                D = D * (dn / D.gcd(dn))
+            D = _lcm(Ff.ctx.constant(1), [dn for _n, dn in splits])
             Dc = bc.from_field(D)
             coords = [W * Dc] + [x * Dc + bc.from_field(n * (D / dn)) * W for x, (n, dn) in zip(obj.coords[1:], splits)]
             return obj._like(obj.degrees, True, coords)
         Do = obj._den_or_one()
-        D = bc.to_field(Do)
-        for _n, dn in splits:
-            D = D * (dn / D.gcd(dn))
+        D = _lcm(bc.to_field(Do), [dn for _n, dn in splits])
         Dc = bc.from_field(D)
         scale = Dc / Do
         coords = [x * scale + bc.from_field(n * (D / dn)) * one for x, (n, dn) in zip(obj.coords, splits)]
@@ -475,10 +460,8 @@ class BernsteinForm:
         obj = self.with_field(F).to_rational_form() if self.rational else self.with_field(F)
         Ff, bc = obj.field, obj.bctx
         entries = [x for row in M for x in row] + tvec
-        D = Ff.ctx.constant(1)
         sp = [_split(Ff(x) if not Ff.is_rational else x, Ff) for x in entries]
-        for _n, dn in sp:
-            D = D * (dn / D.gcd(dn))
+        D = _lcm(Ff.ctx.constant(1), [dn for _n, dn in sp])
         ints = [bc.from_field(n * (D / dn)) for n, dn in sp]
         Mi = [ints[r * dim : (r + 1) * dim] for r in range(len(M))]
         ti = ints[len(M) * dim :]
@@ -572,10 +555,7 @@ class BernsteinForm:
             return cls._new(F, degs, True, coords)
         degs = tuple(max(p.degrees[d] for p in ps) for d in range(ps[0].k))
         ps = [p.elevate_to(degs) for p in ps]
-        D = ps[0]._den_or_one()
-        for p in ps[1:]:
-            Dp = p._den_or_one()
-            D = D * (Dp / D.gcd(Dp))
+        D = _lcm(ps[0]._den_or_one(), [p._den_or_one() for p in ps[1:]])
         coords = []
         for p in ps:
             s = D / p._den_or_one()
@@ -738,9 +718,7 @@ class BernsteinForm:
         obj = self.to_rational_form().with_field(_field_of_scalars([x for r in m for x in r]))
         F, bc = obj.field, obj.bctx
         sp = [_split(x if F.is_rational else F(x), F) for r in m for x in r]
-        D = F.ctx.constant(1)
-        for _n, dn in sp:
-            D = D * (dn / D.gcd(dn))
+        D = _lcm(F.ctx.constant(1), [dn for _n, dn in sp])
         ints = [bc.from_field(n * (D / dn)) for n, dn in sp]
         g = list(bc.gens)
         ia, ib = bc.a(direction), bc.b(direction)
@@ -1024,6 +1002,8 @@ class BernsteinForm:
         """The Cartesian coordinates as sympy expressions in the given parameter symbols."""
         import sympy
 
+        from symgeom.exact.field import to_sympy
+
         syms = [sympy.Symbol(v) if isinstance(v, str) else v for v in variables]
         if len(syms) != self.k:
             raise InputError(f"expected {self.k} variable(s)")
@@ -1032,7 +1012,7 @@ class BernsteinForm:
         for d in net:
             e = sympy.Integer(0)
             for idx, v in d.items():
-                term = exact_to_sympy(v)
+                term = to_sympy(v)
                 for dd, i in enumerate(idx):
                     n = self.degrees[dd]
                     term *= sympy.binomial(n, i) * syms[dd] ** i * (1 - syms[dd]) ** (n - i)
@@ -1043,10 +1023,11 @@ class BernsteinForm:
         return exprs
 
 
-def exact_to_sympy(v: Scalar):
-    from symgeom.exact.field import to_sympy
-
-    return to_sympy(v)
+def _lcm(D: fmpq_mpoly, polys: Sequence[fmpq_mpoly]) -> fmpq_mpoly:
+    """A least common multiple of D and the polynomials (D times the new factors of each in turn)."""
+    for p in polys:
+        D = D * (p / D.gcd(p))
+    return D
 
 
 def _mul_den(a: fmpq_mpoly | None, b: fmpq_mpoly | None) -> fmpq_mpoly | None:

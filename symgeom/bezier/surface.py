@@ -44,27 +44,12 @@ class BezierSurface(_Algebra, BernsteinForm):
     def degree(self) -> tuple[int, int]:
         return self.degrees  # type: ignore[return-value]
 
-    def __call__(self, u: Any, v: Any):
-        if isinstance(u, np.ndarray) or isinstance(v, np.ndarray):
-            out = self.evaluate_float([np.asarray(u, dtype=float), np.asarray(v, dtype=float)])
-            return out[:, 0] if self.dimension == 1 else out
-        p = self.point([u, v])
-        return p[0] if self.dimension == 1 else tuple(p)
-
-    def evaluate(self, u: Any, v: Any) -> np.ndarray:
-        """Float evaluation at arrays u, v (broadcast): shape (N, dimension), or (N,) if scalar."""
-        out = self.evaluate_float([np.asarray(u, dtype=float), np.asarray(v, dtype=float)])
-        return out[:, 0] if self.dimension == 1 else out
-
     def evaluate_grid(self, nu: int, nv: int) -> np.ndarray:
         """Float values on a uniform nu x nv grid of [0,1]^2: shape (nu, nv, dimension)."""
         u = np.linspace(0.0, 1.0, nu)
         v = np.linspace(0.0, 1.0, nv)
         U, V = np.meshgrid(u, v, indexing="ij")
         return self.evaluate(U.ravel(), V.ravel()).reshape(nu, nv, -1)
-
-    def homogeneous(self, u: Any, v: Any) -> tuple:
-        return tuple(self.evaluate_exact([u, v]))
 
     # -- operations ----------------------------------------------------------------------------------------
     def derivative(self, direction: Any = 0) -> BezierSurface:
@@ -141,10 +126,6 @@ class BezierSurface(_Algebra, BernsteinForm):
             cols_all.append([[cols[j][i] for j in range(n + 1)] for i in range(m + 1)])
         pts = [[[g[i][j] for g in cols_all] for j in range(n + 1)] for i in range(m + 1)]
         return cls(pts, rational=rational)
-
-    def to_sympy(self, u: Any = "u", v: Any = "v") -> Any:
-        out = BernsteinForm.to_sympy(self, [u, v])
-        return out[0] if self.dimension == 1 else out
 
     def contour(self, level: Any = 0, tolerance: Any = "1/64", **kwargs: Any):
         """Contouring of a scalar surface (Elber 1992, Alg. 2.1): see :func:`symgeom.bezier.contour.contour`."""

@@ -26,19 +26,6 @@ from symgeom.exact.field import Scalar
 from symgeom.exact.realroots import Root, isolate_roots, sign_variations, split_half
 from symgeom.exact.vectors import sign
 
-
-def _de_casteljau_split(c: list, t: fmpq) -> tuple[list, list]:
-    left, right = [c[0]], [c[-1]]
-    level = list(c)
-    s = 1 - t
-    while len(level) > 1:
-        level = [x * s + y * t for x, y in zip(level, level[1:])]
-        left.append(level[0])
-        right.append(level[-1])
-    right.reverse()
-    return left, right
-
-
 # ----------------------------------------------------------------------------------------------------------
 # exact roots
 # ----------------------------------------------------------------------------------------------------------
@@ -121,23 +108,18 @@ def zero_set(curve, tolerance: Any = "1/1000", max_subdivisions: int = 200_000) 
         signs = [sign(x) for x in c]
         if all(s == signs[0] != 0 for s in signs):  # sign test first (the correction)
             continue
-        if all(s >= 0 for s in signs) or all(s <= 0 for s in signs):
-            # no interior zero; zeros exactly at vanishing end coefficients
-            if all(s == 0 for s in signs):  # identically zero piece  # pragma: no cover
-                intervals.append((a, b))
-                continue
-            if signs[0] == 0:
-                exact_zeros.append(a)
-            if signs[-1] == 0:
-                exact_zeros.append(b)
-            continue
-        if b - a <= tol:
-            # exact end zeros are reported as such
-            if signs[0] == 0:
-                exact_zeros.append(a)
-            if signs[-1] == 0:
-                exact_zeros.append(b)
+        one_signed = all(s >= 0 for s in signs) or all(s <= 0 for s in signs)
+        if one_signed and all(s == 0 for s in signs):  # identically zero piece  # pragma: no cover
             intervals.append((a, b))
+            continue
+        if one_signed or b - a <= tol:
+            # one-signed: no interior zero; either way, zeros exactly at vanishing end coefficients are exact
+            if signs[0] == 0:
+                exact_zeros.append(a)
+            if signs[-1] == 0:
+                exact_zeros.append(b)
+            if not one_signed:
+                intervals.append((a, b))
             continue
         m = (a + b) / 2
         left, right = split_half(c)

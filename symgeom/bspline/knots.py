@@ -82,11 +82,6 @@ class KnotVector:
         a, b = self.domain
         return [x for x in self.distinct() if a <= x <= b]
 
-    def spans(self) -> list[tuple[int, fmpq, fmpq]]:
-        """Non-empty knot spans in the domain as (j, t_j, t_{j+1})."""
-        k, n = self.degree, self.num_points
-        return [(j, self.knots[j], self.knots[j + 1]) for j in range(k, n) if self.knots[j] < self.knots[j + 1]]
-
     def span_index(self, t: Any) -> int:
         """The index j with t_j <= t < t_{j+1} (the last span for t at the right end of the domain)."""
         v = to_rational(t, "parameter")
@@ -115,10 +110,6 @@ class KnotVector:
         """True if both end knots have multiplicity degree + 1 (an open knot vector)."""
         k = self.degree
         return self.knots[0] == self.knots[k] and self.knots[-1] == self.knots[-1 - k]
-
-    def continuity(self, x: Any) -> int:
-        """Continuity C = degree - multiplicity at x (order - multiplicity - 1); -1 at clamped ends."""
-        return self.degree - self.multiplicity(x)
 
     @classmethod
     def clamped(cls, degree: int, breakpoints: Sequence[Any], multiplicities: Sequence[int] | None = None):

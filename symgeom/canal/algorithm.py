@@ -39,8 +39,9 @@ from symgeom.canal.stereographic import lift, liftable, stereographic_projection
 from symgeom.errors import DegenerateConfigurationError, InputError
 from symgeom.exact.field import exact, shrink
 from symgeom.exact.upoly import UPoly
-from symgeom.exact.vectors import cross, dot3, sign
+from symgeom.exact.vectors import cross, dot3, sign, sub
 from symgeom.laguerre.contact import contact_residual, touching_curve
+from symgeom.laguerre.minkowski import minkowski_norm_squared
 from symgeom.laguerre.surfaces import NaturalQuadric
 
 ROTATIONS = (
@@ -60,15 +61,22 @@ def homogeneous_upolys(curve: BezierCurve) -> tuple[UPoly, list[UPoly]]:
     return UPoly([1]), [UPoly(m) for m in mono]
 
 
-def _content_free(v: Sequence[UPoly]) -> list[UPoly]:
+def _common_factor(polys: Sequence[UPoly]) -> UPoly | None:
+    """The monic gcd of the nonzero polynomials, or None if it is a constant."""
     g = None
-    for p in v:
+    for p in polys:
         if p.is_zero():
             continue
         g = p.monic() if g is None else g.gcd(p)
-    if g is None or g.degree() <= 0:
-        return list(v)
-    return [p.exact_div(g) for p in v]
+        if g.degree() <= 0:
+            return None
+    return g
+
+
+def content_free(v: Sequence[UPoly]) -> list[UPoly]:
+    """v divided by the common polynomial factor of its entries."""
+    g = _common_factor(v)
+    return list(v) if g is None else [p if p.is_zero() else p.exact_div(g) for p in v]
 
 
 def gaussian_image(T: BezierCurve, s: BezierCurve, r: tuple[UPoly, UPoly]) -> list[UPoly]:
@@ -78,7 +86,7 @@ def gaussian_image(T: BezierCurve, s: BezierCurve, r: tuple[UPoly, UPoly]) -> li
     wr, rho = r
     x0 = wT * ws * rho
     xs = [(XT[i] * ws - S[i] * wT) * wr for i in range(3)]
-    return _content_free([x0, *xs])
+    return content_free([x0, *xs])
 
 
 def _rotate(v: Sequence[UPoly], M) -> list[UPoly]:
@@ -96,47 +104,81 @@ def _rotate(v: Sequence[UPoly], M) -> list[UPoly]:
 
 
 def _rotate_back(v: Sequence[list[UPoly]], M) -> list[list[UPoly]]:
-    """Apply M^T to the spatial part of a homogeneous 4-vector whose entries are lists [c0, c1, c2] of
-    coefficients of u^k."""
+    """Apply M^T to the spatial part of a homogeneous 4-vector of lists [c0, c1, c2] (the coefficients of u^k)."""
     if M is None:
         return list(v)
-    out = [v[0]]
-    for j in range(3):
-        coeffs = []
-        for k in range(len(v[0])):
-            acc = UPoly([0])
-            for i in range(3):
-                if M[i][j]:
-                    acc = acc + v[1 + i][k].scale(M[i][j])
-            coeffs.append(acc)
-        out.append(coeffs)
-    return out
+    Mt = [[M[i][j] for i in range(3)] for j in range(3)]
+    cols = [_rotate([c[k] for c in v], Mt) for k in range(len(v[0]))]
+    return [[col[i] for col in cols] for i in range(4)]
 
 
 def _unit_point(h: Sequence) -> list:
     return [shrink(x / h[0]) for x in h[1:]]
 
 
-def _minor_arc(lam: UPoly, X, Y, centre, t: fmpq) -> bool | None:
-    """Is P_S((1-u) lam X + u Y), u in [0,1], the minor arc at t? None if undecidable there."""
-    Xt = [X[0](t), X[1](t)]
-    Yt = [Y[0](t), Y[1](t)]
-    lt = lam(t)
-    if lt == 0:
-        return None
-    p0 = stereographic_projection(lt * Xt[0], lt * Xt[1])
-    p1 = stereographic_projection(Yt[0], Yt[1])
-    h = fmpq(1, 2)
-    pm = stereographic_projection(h * lt * Xt[0] + h * Yt[0], h * lt * Xt[1] + h * Yt[1])
-    if p0[0] == 0 or p1[0] == 0 or pm[0] == 0:
-        return None
-    n0 = [shrink(a - b) for a, b in zip(_unit_point(p0), centre)]
-    n1 = [shrink(a - b) for a, b in zip(_unit_point(p1), centre)]
-    m = [shrink(a - b) for a, b in zip(_unit_point(pm), centre)]
+def on_minor_arc(n0: Sequence, m: Sequence, n1: Sequence) -> bool | None:
+    """Is m between n0 and n1 on their minor arc (vectors from the centre of one circle)? Exact signs; None if n0
+    and n1 are parallel."""
     w = cross(n0, n1)
     if all(shrink(x) == 0 for x in w):
         return None
     return sign(dot3(cross(n0, m), w)) > 0 and sign(dot3(cross(m, n1), w)) > 0
+
+
+def minor_arc(lam: UPoly, X, Y, centre, t: fmpq) -> bool | None:
+    """Is P_S((1-u) lam X + u Y), u in [0,1], the minor arc at t? None if undecidable there."""
+    lt = lam(t)
+    if lt == 0:
+        return None
+    x0, x1, y0, y1 = lt * X[0](t), lt * X[1](t), Y[0](t), Y[1](t)
+    h = fmpq(1, 2)
+    ps = [stereographic_projection(x0, x1), stereographic_projection(h * x0 + h * y0, h * x1 + h * y1)]
+    ps.append(stereographic_projection(y0, y1))
+    if any(p[0] == 0 for p in ps):
+        return None
+    return on_minor_arc(*[sub(_unit_point(p), centre) for p in ps])
+
+
+def lifted_pair(alpha: Sequence[UPoly], beta: Sequence[UPoly]) -> tuple:
+    """(M, M alpha, X, Y): the first rotation M of ``ROTATIONS`` that makes both Gaussian images liftable, and the
+    liftings X = L(M alpha), Y = L(M beta) (2.24)."""
+    for M in ROTATIONS:
+        a, b = _rotate(alpha, M), _rotate(beta, M)
+        if liftable(a) and liftable(b):
+            return M, a, lift(a), lift(b)
+    raise DegenerateConfigurationError("no rotation makes both Gaussian images liftable")  # pragma: no cover
+
+
+SAMPLES = (fmpq(1, 2), fmpq(1, 3), fmpq(2, 3), fmpq(1, 7), fmpq(6, 7))
+
+
+def orient_coefficient(lam: UPoly, X, Y, centre_at, minor: bool = True) -> UPoly:
+    """lambda or -lambda, so that P_S((1 - u) lambda X + u Y) is the minor (or the major) arc, decided exactly at
+    the first sample parameter t where ``centre_at(t)`` (the centre of the circle, or None) and the test exist."""
+    for t in SAMPLES:
+        centre = centre_at(t)
+        ok = None if centre is None else minor_arc(lam, X, Y, centre, t)
+        if ok is not None:
+            return lam if ok == minor else -lam
+    raise DegenerateConfigurationError("the arc cannot be decided at the sample parameters (degenerate circles)")
+
+
+def arc_net(split: Split, X, Y, M) -> list[list[UPoly]]:
+    """P_S((1 - u) lambda0 X + u lambda1 Y) rotated back by M^T (Alg. 3.5): four lists [c0, c1, c2] of real
+    polynomials in t, the coefficients of u^0, u^1, u^2."""
+    P = [split.lambda0 * X[0], split.lambda0 * X[1]]
+    Q = [split.lambda1 * Y[0], split.lambda1 * Y[1]]
+    return _rotate_back(_stereo_line(P, [Q[0] - P[0], Q[1] - P[1]]), M)
+
+
+def surface_from_coords(coords: Sequence[Sequence[UPoly]]) -> BezierSurface:
+    """The rational Bezier surface of bidegree (deg_t, 2) whose homogeneous coordinates are given as lists
+    [c0, c1, c2] of polynomials in t (the coefficients of u^k)."""
+    dt = max(p.degree() for coord in coords for p in coord)
+    dicts = [
+        {(j, k): p[j] for k, p in enumerate(coord) for j in range(p.degree() + 1) if p[j] != 0} for coord in coords
+    ]
+    return BezierSurface.from_monomial(dicts, (dt, 2), rational=True)
 
 
 @dataclass
@@ -178,87 +220,47 @@ def canal_patch(
                 "bisector surface of the two surfaces"
             )
     s = f.components([0, 1, 2])
-    rcurve = f.component(3)
-    _check_finite(f)
-    _check_space_like(f)
-    T0 = touching_curve(f, surface0)
-    T1 = touching_curve(f, surface1)
-    wr, rr = homogeneous_upolys(rcurve)
-    rho, wrr = rr[0], wr
-    alpha = gaussian_image(T0, s, (wrr, rho))
-    beta = gaussian_image(T1, s, (wrr, rho))
-    rot = None
-    for M in ROTATIONS:
-        if liftable(_rotate(alpha, M)) and liftable(_rotate(beta, M)):
-            rot = M
-            break
-    else:  # pragma: no cover - two points can always be moved off the poles
-        raise DegenerateConfigurationError("no rotation makes both Gaussian images liftable")
-    a_r, b_r = _rotate(alpha, rot), _rotate(beta, rot)
-    X = lift(a_r)
-    Y = lift(b_r)
+    _check_curve(f)
+    wrr, (rho,) = homogeneous_upolys(f.component(3))
+    alpha = gaussian_image(touching_curve(f, surface0), s, (wrr, rho))
+    beta = gaussian_image(touching_curve(f, surface1), s, (wrr, rho))
+    rot, a_r, X, Y = lifted_pair(alpha, beta)
     # characteristic plane B = delta (r', s') (3.7), in the rotated frame
     ws, S = homogeneous_upolys(s)
     dr = rho.derivative() * wrr - rho * wrr.derivative()
     ds = [Si.derivative() * ws - Si * ws.derivative() for Si in S]
-    B = [dr * ws * ws] + [d * wrr * wrr for d in ds]
-    B = _rotate(B, rot)
+    B = _rotate([dr * ws * ws] + [d * wrr * wrr for d in ds], rot)
     pipe = dr.is_zero()
     lam = pipe_coefficient(X, Y) if pipe else canal_coefficient(X, Y, B)
     if lam.is_zero():  # antipodal end points
         lam = lemma_2_12_antipodal(a_r, B, X[0], Y[0]) if pipe else lemma_3_6_antipodal(a_r, B, X[0], Y[0])
     lam, removed, _kept = remove_real_factors(lam, endpoints=endpoint_factors)
-    # centre of the circle on the unit sphere (rotated frame): c = -r' s' / |s'|^2
-    samples = [fmpq(1, 2), fmpq(1, 3), fmpq(2, 3), fmpq(1, 7), fmpq(6, 7)]
-    decided = None
-    for t in samples:
+
+    def centre(t):  # of the circle on the unit sphere (rotated frame): c = -r' s' / |s'|^2
         Bt = [b(t) for b in B]
         n2 = dot3(Bt[1:], Bt[1:])
-        if n2 == 0:
-            continue
-        centre = [shrink(-Bt[0] * x / n2) for x in Bt[1:]]
-        ok = _minor_arc(lam, X, Y, centre, t)
-        if ok is None:
-            continue
-        decided = ok
-        break
-    if decided is None:
-        raise DegenerateConfigurationError("the arc cannot be decided at the sample parameters (degenerate circles)")
-    if (arc == "minor") != decided:
-        lam = -lam
+        return None if n2 == 0 else [shrink(-Bt[0] * x / n2) for x in Bt[1:]]
+
+    lam = orient_coefficient(lam, X, Y, centre, arc == "minor")
     split = split_coefficient(lam, X, Y, root_hints)
-    P = [split.lambda0 * X[0], split.lambda0 * X[1]]
-    Q = [split.lambda1 * Y[0], split.lambda1 * Y[1]]
-    D = [Q[0] - P[0], Q[1] - P[1]]
-    # P_S of U = P + u D: each coordinate is c0(t) + c1(t) u + c2(t) u^2 with real c_k
-    xs = _stereo_line(P, D)
-    xs = _rotate_back(xs, rot)
+    xs = arc_net(split, X, Y, rot)
     # F = s + r N, homogeneous: (ws wr x0 ; S wr x0 + ws rho x)
-    ws_, S_ = homogeneous_upolys(s)
-    coords = []
-    coords.append([c * ws_ * wrr for c in xs[0]])
+    coords = [[c * ws * wrr for c in xs[0]]]
     for i in range(3):
-        coords.append([S_[i] * wrr * xs[0][k] + ws_ * rho * xs[i + 1][k] for k in range(3)])
+        coords.append([S[i] * wrr * xs[0][k] + ws * rho * xs[i + 1][k] for k in range(3)])
     coords, cancelled = _cancel_t_factor(coords)
-    ds = max(S_[i].degree() for i in range(3))
-    info_claim = (
-        2 * split.line_degree
-        + max(ws_.degree() + wrr.degree(), ds + wrr.degree(), ws_.degree() + rho.degree())
-        - cancelled
-    )
-    dt = max(p.degree() for coord in coords for p in coord)
-    dicts = [
-        {(j, k): p[j] for k, p in enumerate(coord) for j in range(p.degree() + 1) if p[j] != 0} for coord in coords
-    ]
-    surf = BezierSurface.from_monomial(dicts, (dt, 2), rational=True)
-    return surf, CanalConstruction(alpha, beta, X, Y, lam, removed, split, rot, B, (info_claim, 2), cancelled)
+    dS = max(S[i].degree() for i in range(3))
+    claim = 2 * split.line_degree + max(ws.degree() + wrr.degree(), dS + wrr.degree(), ws.degree() + rho.degree())
+    construction = CanalConstruction(alpha, beta, X, Y, lam, removed, split, rot, B, (claim - cancelled, 2), cancelled)
+    return surface_from_coords(coords), construction
 
 
-def _check_finite(f: BezierCurve) -> None:
-    """The curve of spheres must be a curve, of balls, finite inside (0, 1): a constant f (a single sphere, e.g.
-    from a zero-width parameter interval) and radius 0 (points) sweep no surface, and a zero of the weight inside
-    (0, 1) is a pole (the spheres run off to infinity inside the patch). Decided exactly."""
+def _check_curve(f: BezierCurve) -> None:
+    """The curve of spheres must sweep a real surface on (0, 1), decided exactly: a constant f (a single sphere,
+    e.g. from a zero-width parameter interval) and radius 0 (points) sweep none, a zero of the weight inside (0, 1)
+    is a pole (the spheres run off to infinity inside the patch), and ||f'||^2 > 0 is needed (Rem. 1.2)."""
     from symgeom.bezier.zeros import isolate_roots
+    from symgeom.exact.realroots import positive_on
     from symgeom.laguerre.regularity import describe_root
 
     w, Q = homogeneous_upolys(f)
@@ -273,73 +275,48 @@ def _check_finite(f: BezierCurve) -> None:
             "the radius of the curve of spheres is 0 identically: its spheres are points and sweep only the spine "
             "curve, not a surface; a blend needs balls of nonzero radius"
         )
-    if not f.rational:
-        return
-    try:
-        wp = w.to_fmpq_poly()
-    except Exception:
-        return  # weights with radicals: the exact patch verification still applies
+    wp = _rational_or_none(w) if f.rational else None  # weights with radicals: the patch verification applies
     # a zero at an end (a point at infinity at the boundary, e.g. a hyperbolic spine on [0, 1]) is left to the
     # callers that bound the patch; an interior zero splits the patch at infinity
-    roots = [r for r in isolate_roots(wp, fmpq(0), fmpq(1)) if not (r.is_exact and r.lo in (0, 1))]
+    roots = [] if wp is None else isolate_roots(wp, fmpq(0), fmpq(1))
+    roots = [r for r in roots if not (r.is_exact and r.lo in (0, 1))]
     if roots:
         raise DegenerateConfigurationError(
             f"the curve of spheres has a pole at {describe_root(roots[0])} inside [0, 1] (its weight vanishes "
             "there): the blend would pass through infinity; use a curve with nonzero weights on the interval"
         )
-
-
-def _check_space_like(f: BezierCurve) -> None:
-    """Rem. 1.2: the canal surface is real only where ||f'||^2 > 0; decided exactly on [0, 1]."""
-    from symgeom.exact.realroots import positive_on
-
-    w, Q = homogeneous_upolys(f)
-    d = [q.derivative() * w - q * w.derivative() for q in Q]  # f' = d / w^2
-    n2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2] - d[3] * d[3]
+    n2 = minkowski_norm_squared(d)
     if n2.is_zero():
         raise DegenerateConfigurationError("the curve of spheres is light-like: its envelope degenerates (Rem. 1.2)")
-    try:
-        poly = n2.to_fmpq_poly()
-    except Exception:
-        return  # coefficients with radicals: the exact patch verification still applies
-    if not positive_on(poly, 0, 1, open_ends=True):
+    poly = _rational_or_none(n2)  # coefficients with radicals: the exact patch verification applies
+    if poly is not None and not positive_on(poly, 0, 1, open_ends=True):
         raise DegenerateConfigurationError(
             "the curve of spheres is not space-like on the whole interval (||f'||^2 <= 0 somewhere): the canal "
             "surface is not real there (Dahl 2014, Rem. 1.2)"
         )
 
 
+def _rational_or_none(p: UPoly):
+    try:
+        return p.to_fmpq_poly()
+    except Exception:
+        return None
+
+
 def _stereo_line(P, D) -> list[list[UPoly]]:
-    """P_S(P + u D) as four lists [c0, c1, c2] of real UPolys (coefficients of u^0, u^1, u^2)."""
-
-    def herm(A, Bp):  # A conj(B)
-        return A * Bp.conjugate()
-
-    a00, a01, a11 = herm(P[0], P[0]), herm(P[0], D[0]) + herm(D[0], P[0]), herm(D[0], D[0])
-    b00, b01, b11 = herm(P[1], P[1]), herm(P[1], D[1]) + herm(D[1], P[1]), herm(D[1], D[1])
-    m0, m1, m2 = herm(P[0], P[1]), herm(P[0], D[1]) + herm(D[0], P[1]), herm(D[0], D[1])
-    n0 = [a00.real_part(), a01.real_part(), a11.real_part()]
-    n1 = [b00.real_part(), b01.real_part(), b11.real_part()]
-    x0 = [n0[k] + n1[k] for k in range(3)]
-    x1 = [m.real_part().scale(2) for m in (m0, m1, m2)]
-    x2 = [m.imag_part().scale(2) for m in (m0, m1, m2)]
-    x3 = [n0[k] - n1[k] for k in range(3)]
-    return [x0, x1, x2, x3]
+    """P_S(P + u D) = P_S(P) + u (P_S(P + D) - P_S(P) - P_S(D)) + u^2 P_S(D) (P_S is quadratic), as four lists
+    [c0, c1, c2] of real UPolys (coefficients of u^0, u^1, u^2)."""
+    c0, c2 = stereographic_projection(*P), stereographic_projection(*D)
+    s = stereographic_projection(P[0] + D[0], P[1] + D[1])
+    return [[c0[i], s[i] - c0[i] - c2[i], c2[i]] for i in range(4)]
 
 
 def _cancel_t_factor(coords: list[list[UPoly]]) -> tuple[list[list[UPoly]], int]:
     """Divide the homogeneous coordinates by their common factor in t; returns (coords, its degree)."""
-    g = None
-    for coord in coords:
-        for p in coord:
-            if p.is_zero():
-                continue
-            g = p.monic() if g is None else g.gcd(p)
-            if g.degree() == 0:
-                return coords, 0
-    if g is None or g.degree() <= 0:
+    g = _common_factor([p for coord in coords for p in coord])
+    if g is None:
         return coords, 0
-    return [[p.exact_div(g) if not p.is_zero() else p for p in coord] for coord in coords], g.degree()
+    return [[p if p.is_zero() else p.exact_div(g) for p in coord] for coord in coords], g.degree()
 
 
 def blend_from_curve(
@@ -352,14 +329,20 @@ def blend_from_curve(
     root_hints=None,
     endpoint_factors: bool = False,
 ) -> BlendPatch:
-    """Alg. 2.13 (constant r) / Alg. 3.8 (variable r) as a :class:`BlendPatch` (spine, radius, surfaces)."""
+    """Alg. 2.13 (constant r) / Alg. 3.8 (variable r) as a :class:`BlendPatch` (spine, radius, surfaces).
+
+    >>> from symgeom.laguerre import OrientedPlane
+    >>> f = ball_curve(BezierCurve([[0, 1, 1], [1, 1, 1]]), 1)        # unit balls rolling in the corner y, z >= 0
+    >>> patch = blend_from_curve(f, OrientedPlane((0, 0, 1), 0), OrientedPlane((0, 1, 0), 0))
+    >>> patch.bidegree, patch.surface(0, 0), patch.surface(0, 1), patch.verify().passed
+    ((1, 2), (0, 1, 0), (0, 0, 1), True)
+    """
     surf, info = canal_patch(f, surface0, surface1, arc, root_hints, endpoint_factors)
     spine = f.components([0, 1, 2])
     rc = f.component(3)
     const = None
     try:
-        rpoly = rc.to_polynomial_form()
-        rr = rpoly.reduce_degree()
+        rr = rc.to_polynomial_form().reduce_degree()
         if rr.degree == 0:
             const = rr.points[0][0]
     except Exception:
@@ -377,27 +360,10 @@ def blend_from_curve(
         gap = 2 * (info.split.line_degree - info.split.line_degree_minimal)
         bidegree_minimal = (surf.degree[0] - gap, 2)
     params["cancelled_factor_degree"] = info.cancelled_degree
-    if const is not None:
-        return BlendPatch(
-            surf,
-            spine,
-            const,
-            (surface0, surface1),
-            configuration,
-            bidegree_minimal,
-            params,
-            bidegree_claimed=info.bidegree_claimed,
-        )
+    radius_curve = rc if const is None else None
+    surfaces = (surface0, surface1)
     return BlendPatch(
-        surf,
-        spine,
-        None,
-        (surface0, surface1),
-        configuration,
-        bidegree_minimal,
-        params,
-        radius_curve=rc,
-        bidegree_claimed=info.bidegree_claimed,
+        surf, spine, const, surfaces, configuration, bidegree_minimal, params, radius_curve, info.bidegree_claimed
     )
 
 

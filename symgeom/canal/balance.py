@@ -14,7 +14,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from itertools import combinations
 
-from symgeom.errors import FieldError
+from symgeom.errors import FieldError, NotRationalError
+from symgeom.exact.field import FieldElement, exact, shrink, sqrt_of
 from symgeom.exact.upoly import UPoly
 
 
@@ -29,17 +30,14 @@ class Split:
     method: str
     """'balanced over Q(i)', 'unsplit' or 'trivial'."""
 
-    @property
-    def is_minimal(self) -> bool:
-        return self.line_degree == self.line_degree_minimal
-
 
 def sqrt_in_real_field(z):
     """A square root of z inside Q or Q(sqrt d) (one radical), or None: for z = a + b sqrt(d) the root
-    x + y sqrt(d) has x^2 = (a +- n)/2 with n^2 = a^2 - d b^2 (no nested radicals are created)."""
-    from symgeom.errors import NotRationalError
-    from symgeom.exact.field import FieldElement, shrink, sqrt_of
+    x + y sqrt(d) has x^2 = (a +- n)/2 with n^2 = a^2 - d b^2 (no nested radicals are created).
 
+    >>> sqrt_in_real_field(exact("3 + 2*sqrt(2)"))
+    1 + sqrt(2)
+    """
     z = shrink(z)
     if not isinstance(z, FieldElement):
         if z < 0:
@@ -83,8 +81,6 @@ def sqrt_in_real_field(z):
 def _quadratic_roots(lam: UPoly):
     """The roots of a quadratic over K(i) (K real, possibly with square roots) when they lie in K(i) itself:
     the discriminant D = p + i q is a square (x + i y)^2 with x, y in K."""
-    from symgeom.exact.field import FieldElement, shrink
-
     a, b, c = lam[2], lam[1], lam[0]
     D = shrink(b * b - 4 * a * c)
     K = lam.field()
@@ -107,8 +103,6 @@ def _quadratic_roots(lam: UPoly):
         y = sqrt_in_real_field(shrink((m - p) / 2))
         if y is None or not in_K(y):
             return None
-    from symgeom.exact.field import exact
-
     s = shrink(x + y * exact("I"))
     if shrink(s * s - D) != 0:
         return None

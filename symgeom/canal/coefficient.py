@@ -78,14 +78,17 @@ def real_part_gcd(lam: UPoly) -> UPoly:
 
 
 def sign_on_unit_interval(p: UPoly) -> int | None:
-    """+1 or -1 if the real polynomial p keeps one sign on [0, 1] (exactly), None if it vanishes there."""
+    """+1 or -1 if the real polynomial p keeps one sign on [0, 1] (exactly), None if it vanishes there.
+
+    >>> sign_on_unit_interval(UPoly([2, -1])), sign_on_unit_interval(UPoly([-1, 2]))   # 2 - t; 2 t - 1
+    (1, None)
+    """
     from symgeom.bezier import BezierCurve
 
     if p.is_zero():
         return None
     if p.degree() == 0:
-        c = p[0]
-        return 1 if c > 0 else -1
+        return 1 if p[0] > 0 else -1
     C = BezierCurve.from_monomial([list(p.coeffs)])
     zs = C.zero_set(fmpq(1, 2**20))
     if zs.intervals or zs.exact or zs.identically_zero:
@@ -130,22 +133,6 @@ def _real_factors(g: UPoly) -> list[tuple[UPoly, int]]:
     return [(g, 1)]
 
 
-def scalar_content(lam: UPoly) -> UPoly:
-    """lambda divided by a positive rational content (cosmetic; keeps the arc)."""
-    cs = [c for c in lam.coeffs if not isinstance(c, FieldElement)]
-    if len(cs) == len(lam.coeffs) and cs:
-        from math import gcd
-
-        num = 0
-        den = 1
-        for c in cs:
-            num = gcd(num, int(c.p))
-            den = den * int(c.q) // gcd(den, int(c.q))
-        if num:
-            return lam.scale(fmpq(den, num))
-    return lam
-
-
 __all__ = [
     "canal_coefficient",
     "lemma_2_12",
@@ -155,7 +142,6 @@ __all__ = [
     "pipe_coefficient",
     "real_part_gcd",
     "remove_real_factors",
-    "scalar_content",
     "shrink",
     "sign_on_unit_interval",
 ]

@@ -6,20 +6,24 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from symgeom.bezier import BezierCurve, BezierSurface
-from symgeom.errors import FieldError, InputError
+from symgeom.errors import DegenerateConfigurationError, FieldError, InputError
+from symgeom.exact.field import exact, shrink
+from symgeom.exact.vectors import sign
+from symgeom.laguerre.regularity import describe_root, poles_in
 from symgeom.laguerre.surfaces import NaturalQuadric
 
 
 def parameter_interval(t0: Any, t1: Any, default: tuple[Any, Any] = (-1, 1), what: str = "parameter interval") -> tuple:
     """The exact interval [t0, t1] of the spine parameter (None: the default end), refused unless t0 < t1: a
-    zero-width interval would give a curve, not a patch, and a reversed one is not an interval."""
-    from symgeom.exact.field import FieldElement, exact, shrink
+    zero-width interval would give a curve, not a patch, and a reversed one is not an interval.
 
+    >>> parameter_interval("1/2", None)
+    (1/2, 1)
+    """
     a = exact(default[0]) if t0 is None else shrink(exact(t0))
     b = exact(default[1]) if t1 is None else shrink(exact(t1))
     try:
-        d = shrink(b - a)
-        s = d.sign() if isinstance(d, FieldElement) else (d > 0) - (d < 0)
+        s = sign(shrink(b - a))
     except FieldError:
         return a, b  # symbolic ends: nothing to compare
     if s == 0:
@@ -35,9 +39,6 @@ def check_spine_poles(spine: Any, t0: Any, t1: Any, var: str = "t") -> None:
     """Refuse a spine (exact rational functions of ``var``) with a pole in the closed interval [t0, t1]: the
     rolling ball would run off to infinity inside the blend. Decided exactly (root isolation of the
     denominators); symbolic or irrational data are left to the exact patch verification."""
-    from symgeom.errors import DegenerateConfigurationError
-    from symgeom.laguerre.regularity import describe_root, poles_in
-
     try:
         roots = poles_in(spine, var, t0, t1)
     except (FieldError, InputError):

@@ -27,7 +27,11 @@ I = exact("I")
 
 
 def stereographic_projection(U0: Any, U1: Any) -> tuple:
-    """P_S(U0, U1) for exact complex numbers or :class:`UPoly` (then four real UPolys)."""
+    """P_S(U0, U1) for exact complex numbers or :class:`UPoly` (then four real UPolys).
+
+    >>> stereographic_projection(1, 0), stereographic_projection(1, "I")     # the north pole; (1, 0, -1, 0)
+    ((1, 0, 0, 1), (2, 0, -2, 0))
+    """
     if isinstance(U0, UPoly) or isinstance(U1, UPoly):
         U0 = U0 if isinstance(U0, UPoly) else UPoly([U0])
         U1 = U1 if isinstance(U1, UPoly) else UPoly([U1])

@@ -29,9 +29,10 @@ from typing import Any
 from flint import fmpq
 
 from symgeom.bezier import BezierCurve, BezierSurface
+from symgeom.canal.algorithm import ball_curve, on_minor_arc
 from symgeom.errors import DegenerateConfigurationError, FieldError, InputError, VerificationError
 from symgeom.exact.field import exact, shrink
-from symgeom.exact.vectors import cross, dot3, sign
+from symgeom.exact.vectors import dot3, sub
 from symgeom.laguerre.contact import contact_residual, point_residual, touching_curve
 from symgeom.laguerre.surfaces import NaturalQuadric
 
@@ -79,30 +80,9 @@ class Certificate:
         return f"{ok}/{len(self.checks)} checks passed"
 
 
-def _is_zero(obj) -> bool:
-    """Is a (possibly rational) Bezier object identically zero? (exact, on the coefficients)"""
-    return obj.is_zero()
-
-
-_is_zero_vector = _is_zero
-
-
 def extrude(curve: BezierCurve) -> BezierSurface:
     """The curve as a surface constant in the second parameter (degree 0 in u)."""
     return BezierSurface([[p] for p in curve.points], rational=curve.rational)
-
-
-def _ball_curve(spine: BezierCurve, radius: Any, radius_curve: BezierCurve | None) -> BezierCurve:
-    """The curve of balls (s(t); r(t)) in R^{3,1} as a rational Bezier curve of dimension 4."""
-    if radius_curve is None:
-        return _append_const(spine, exact(radius))
-    return BezierCurve.stack([spine.to_rational_form(), radius_curve.to_rational_form()])
-
-
-def _append_const(spine: BezierCurve, r) -> BezierCurve:
-    sp = spine.to_rational_form()
-    pts = [[*p, p[0] * r] for p in sp.points]
-    return BezierCurve(pts, rational=True)
 
 
 def check_not_degenerate(patch: BezierSurface) -> tuple:
@@ -166,17 +146,20 @@ def verify_blend_patch(
         r2 = rs * rs
         rr = rs * extrude(radius_curve.derivative())
     on_pipe = D.dot(D) - r2
-    cert.add("pipe: |F - s|^2 = r^2", _is_zero(on_pipe), "exact expansion")
+    cert.add("pipe: |F - s|^2 = r^2", on_pipe.is_zero(), "exact expansion")
     St = extrude(spine.derivative())
     char = D.dot(St) if rr is None else D.dot(St) + rr
-    cert.add("characteristic plane: (F - s).s' + r r' = 0", _is_zero(char), "exact expansion")
-    ball = _ball_curve(spine, radius, radius_curve)
+    cert.add("characteristic plane: (F - s).s' + r r' = 0", char.is_zero(), "exact expansion")
+    if radius_curve is None:
+        ball = ball_curve(spine, radius)
+    else:
+        ball = BezierCurve.stack([spine.to_rational_form(), radius_curve.to_rational_form()])
     for u, surf, tag in ((0, surface0, "u=0"), (1, surface1, "u=1")):
         bc = patch.isocurve(1, u)
-        cert.add(f"{tag} boundary lies on the {surf.kind}", _is_zero(point_residual(bc, surf)), "exact expansion")
+        cert.add(f"{tag} boundary lies on the {surf.kind}", point_residual(bc, surf).is_zero(), "exact expansion")
         cert.add(
             f"{tag} balls in oriented contact with the {surf.kind}",
-            _is_zero(contact_residual(ball, surf)),
+            contact_residual(ball, surf).is_zero(),
             "exact expansion",
         )
         try:
@@ -190,7 +173,7 @@ def verify_blend_patch(
     # normals along the boundaries: (F_t x F_u) x (F - s) = 0
     for u, tag in ((0, "u=0"), (1, "u=1")):
         par = Np.isocurve(1, u).cross(D.isocurve(1, u))
-        cert.add(f"{tag} patch normal parallel to the ball normal", _is_zero_vector(par), "exact expansion")
+        cert.add(f"{tag} patch normal parallel to the ball normal", par.is_zero(), "exact expansion")
     # sample parameters: orientation of normals, minor arc, random point identities
     ts = [fmpq(k, samples + 1) for k in range(1, samples + 1)]
     numeric = not patch.field.params
@@ -216,14 +199,8 @@ def verify_blend_patch(
                     orient_ok = False
                     details.append(f"no normal at t={t}")
             c = _circle_centre(spine, radius_curve, t)
-            n0 = [a - b for a, b in zip(F0, c)]
-            n1 = [a - b for a, b in zip(F1, c)]
-            m = [a - b for a, b in zip(Fm, c)]
-            w = cross(n0, n1)
-            if all(shrink(x) == 0 for x in w):
-                continue
             try:
-                if not (sign(dot3(cross(n0, m), w)) > 0 and sign(dot3(cross(m, n1), w)) > 0):
+                if on_minor_arc(sub(F0, c), sub(Fm, c), sub(F1, c)) is False:
                     arc_ok = False
                     details.append(f"complementary arc at t={t}")
             except FieldError:

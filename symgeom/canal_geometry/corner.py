@@ -29,18 +29,16 @@ from flint import fmpq
 from symgeom.bezier import BezierCurve, BezierSurface
 from symgeom.blends.variable import variable_radius_blend
 from symgeom.canal.algorithm import (
-    ROTATIONS,
-    _content_free,
-    _minor_arc,
-    _rotate,
-    _rotate_back,
-    _stereo_line,
+    arc_net,
+    content_free,
     homogeneous_upolys,
+    lifted_pair,
+    orient_coefficient,
+    surface_from_coords,
 )
 from symgeom.canal.balance import split_coefficient
 from symgeom.canal.coefficient import pipe_coefficient, remove_real_factors
 from symgeom.canal.patch import BlendPatch
-from symgeom.canal.stereographic import lift, liftable
 from symgeom.canal_geometry.continuity import SurfaceJoin, sphere_contact_along, surface_join
 from symgeom.errors import DegenerateConfigurationError, InputError
 from symgeom.exact.field import exact, shrink
@@ -160,48 +158,23 @@ def sphere_fan(arc: BezierCurve, centre: Sequence[Any], radius: Any, apex: Seque
     if shrink(sum((a - b) ** 2 for a, b in zip(A, c)) - rho * rho) != 0:
         raise InputError("the apex is not on the sphere")
     w, X = homogeneous_upolys(arc)
-    alpha = _content_free([w.scale(rho), *[X[i] - w.scale(c[i]) for i in range(3)]])
+    alpha = content_free([w.scale(rho), *[X[i] - w.scale(c[i]) for i in range(3)]])
     x0 = alpha[0] * alpha[0] - sum((alpha[i] * alpha[i] for i in (1, 2, 3)), UPoly([0]))
     if not x0.is_zero():
         raise InputError("the arc is not on the sphere")
     beta = [UPoly([rho]), *[UPoly([shrink(A[i] - c[i])]) for i in range(3)]]
-    for M in ROTATIONS:
-        if liftable(_rotate(alpha, M)) and liftable(_rotate(beta, M)):
-            rot = M
-            break
-    else:  # pragma: no cover
-        raise DegenerateConfigurationError("no rotation makes the Gaussian images liftable")
-    Xl = lift(_rotate(alpha, rot))
-    Yl = lift(_rotate(beta, rot))
+    rot, _a, Xl, Yl = lifted_pair(alpha, beta)
     lam = pipe_coefficient(Xl, Yl)
     if lam.is_zero():
         raise DegenerateConfigurationError(
             "the apex is antipodal to a point of the arc: the great circle is not unique"
         )
-    lam, _removed, _kept = remove_real_factors(lam)
-    decided = None
-    for t in (fmpq(1, 2), fmpq(1, 3), fmpq(2, 3), fmpq(1, 7)):
-        ok = _minor_arc(lam, Xl, Yl, [fmpq(0)] * 3, t)
-        if ok is not None:
-            decided = ok
-            break
-    if decided is None:
-        raise DegenerateConfigurationError("the arc orientation cannot be decided")
-    if not decided:
-        lam = -lam
-    split = split_coefficient(lam, Xl, Yl)
-    P = [split.lambda0 * Xl[0], split.lambda0 * Xl[1]]
-    Q = [split.lambda1 * Yl[0], split.lambda1 * Yl[1]]
-    D = [Q[0] - P[0], Q[1] - P[1]]
-    xs = _rotate_back(_stereo_line(P, D), rot)
-    coords = [[p for p in xs[0]]]
+    lam = orient_coefficient(remove_real_factors(lam)[0], Xl, Yl, lambda t: [fmpq(0)] * 3)
+    xs = arc_net(split_coefficient(lam, Xl, Yl), Xl, Yl, rot)
+    coords = [list(xs[0])]
     for i in range(3):
         coords.append([xs[0][k].scale(c[i]) + xs[i + 1][k].scale(rho) for k in range(3)])
-    dt = max(p.degree() for coord in coords for p in coord)
-    dicts = [
-        {(j, k): p[j] for k, p in enumerate(coord) for j in range(p.degree() + 1) if p[j] != 0} for coord in coords
-    ]
-    return BezierSurface.from_monomial(dicts, (dt, 2), rational=True)
+    return surface_from_coords(coords)
 
 
 # --------------------------------------------------------------------------------------------------------

@@ -44,7 +44,9 @@ def _bits_of(x: Any) -> int:
         )
     if hasattr(x, "coeffs"):  # a flint polynomial
         return max((max(int(c.p).bit_length(), int(c.q).bit_length()) for c in x.coeffs()), default=1)
-    q = x
+    from flint import fmpq
+
+    q = fmpq(x) if isinstance(x, int) else x
     return max(int(q.p).bit_length(), int(q.q).bit_length())
 
 
@@ -107,7 +109,9 @@ def decimal(x: Any) -> Any:
         pass
     import mpmath
 
-    return mpmath.nstr(v.to_mpmath(30) if hasattr(v, "to_mpmath") else mpmath.mpf(int(v.p)) / int(v.q), 17)
+    with mpmath.workdps(40):
+        m = v.to_mpmath(40) if hasattr(v, "to_mpmath") else mpmath.mpf(int(v.p)) / int(v.q)
+        return mpmath.nstr(m, 17)
 
 
 def list_option(text: Any, option: str, most: int = 32) -> list[str]:

@@ -7,6 +7,17 @@
 (the trichotomy, sec. 4.2.1), lists each region's area, sample point, bounding box, the trimming curves
 (|L^| = 0, traced by Alg. 2.1) that bound it and certified curvature bounds (xi, psi, phi of sec. 4.2.2);
 with ``--levels`` also the regions of bounded curvature xi = k1^2 + k2^2 between the given levels.
+
+>>> import pathlib, tempfile
+>>> from symgeom.cli.main import main
+>>> d = pathlib.Path(tempfile.mkdtemp())
+>>> net = '[[["0","0","0"],["0","1","0"]],[["1","0","0"],["1","1","1"]]]'
+>>> _ = (d / "s.json").write_text('{"type": "bezier-surface", "degree": [1, 1], "points": ' + net + '}')
+>>> main(["analyze", "curvature", "--input", str(d / "s.json"), "--no-curves"])  # doctest: +ELLIPSIS
+domain ['0', '1', '0', '1'], 1 patch(es), tolerance 1/64
+regions: {'convex': 0, 'concave': 0, 'saddle': 1, 'flat': 0}
+...
+0
 """
 
 from __future__ import annotations

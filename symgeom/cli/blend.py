@@ -5,6 +5,13 @@
 
 Every patch is verified exactly before it is printed (``"verification"`` in the JSON); a patch that fails
 verification is an error, never output.
+
+>>> from symgeom.cli.main import main
+>>> main(["blend", "plane-cone", "--spine", "elliptic", "--a", "5", "--b", "3", "--R", "1", "--v0", "7/20",
+...       "--format", "text"])  # doctest: +ELLIPSIS
+plane/cone, elliptic spine: bidegree (4, 2) (minimal (4, 2)), radius 1
+...
+0
 """
 
 from __future__ import annotations

@@ -14,6 +14,14 @@ Negative values need the ``--t=-1/4`` form (argparse reads ``-1/4`` as an option
 The second form builds the blend patch of a blend spec (as ``symgeom blend --spec``) and prints kappa_1 as an
 exact rational function of the patch parameters (t, u), certified twice: tr S - 1/r of the shape operator of the
 rational PN patch, and (3.28) at N = (F - s)/r, identical as rational functions.
+
+>>> from symgeom.cli.main import main
+>>> main(["canal", "curvature", "--spine", "[t, t**2/2 + t/3, t**3/5 - t/7]", "--radius", "1/5 + t/10 + t**2/20",
+...       "--t", "3/10", "--theta", "7/10"])  # doctest: +ELLIPSIS
+canal surface of f(t) = (s(t); r(t)) at t = 3/10, theta = 7/10 (from n towards b, normal -N)
+  kappa1        = -0.621205575761371200671503588461
+...
+0
 """
 
 from __future__ import annotations

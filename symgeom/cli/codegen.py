@@ -16,6 +16,10 @@ Every input is data: the names must be plain identifiers that no target reserves
 ``--seed`` 0..2^63 - 1, ``--tolerance`` > 0), all checked before any work. DIR is written atomically
 (:func:`symgeom.codegen.report.write_folder`): it must not be or hold the input file, and an existing DIR must
 be empty or an earlier output.
+
+>>> from symgeom.cli.main import main
+>>> main(["codegen", "--target", "c", "--input", "any.json", "--name", "free", "-o", "out"])  # a libc name
+2
 """
 
 from __future__ import annotations

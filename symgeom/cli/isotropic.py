@@ -12,6 +12,11 @@ prints the dual PN surface (1.10) as a rational Bezier surface in the geometry J
 are the input's s, t), its bidegree against the bound, the PN certificate (the squared norm of the normal as an
 exact square) and the check that the dual of the dual is the input. ``forms`` prints the table of canonical
 forms with their families of i-M circles, the dual's canal class and the computed count of forms.
+
+>>> from symgeom.cli.main import main
+>>> main(["isotropic", "dual", "--surface", "[s, t, s**2 + t**2]"])  # doctest: +ELLIPSIS
+surface: ...
+0
 """
 
 from __future__ import annotations

@@ -6,6 +6,17 @@ further verb. The error contract: a user mistake (a bad option, a malformed file
 geometry) prints exactly one line ``symgeom: error: ...`` on stderr and exits 2; 1 means a verification or a
 goal failed; 70 is kept for internal errors (bugs); set ``SYMGEOM_DEBUG=1`` for a traceback. Size limits
 (:mod:`symgeom.exact.guards`) are changed with ``--limit NAME=N`` before the verb, or ``SYMGEOM_LIMITS``.
+
+>>> import pathlib, tempfile
+>>> from symgeom.cli.main import main
+>>> d = pathlib.Path(tempfile.mkdtemp())
+>>> _ = (d / "c.json").write_text('{"type": "bezier-curve", "points": [["0", "0"], ["1/2", "1"], ["1", "0"]]}')
+
+>>> main(["eval", "--input", str(d / "c.json"), "--at", "1/2"])
+1/2: (1/2, 1/2)  ~ (0.5, 0.5)
+0
+>>> main(["eval", "--input", str(d / "c.json"), "--at", "__import__('os')"])  # prints one line on stderr
+2
 """
 
 from __future__ import annotations

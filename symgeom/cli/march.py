@@ -10,6 +10,10 @@ the trimlines and the blend patch (eq. (5)) as exact rational B-splines in the g
 and, for pairs of natural quadrics with a closed-form blend, the distance of the marched spine from the exact
 one. A march that cannot succeed is a one-line error naming the reason (exit 2). The progress bar goes to
 stderr, only when stderr is a terminal (or with --progress).
+
+>>> from symgeom.cli.main import main
+>>> main(["march", "--spec", "no-such-spec.json"])  # one line on stderr: cannot read no-such-spec.json
+2
 """
 
 from __future__ import annotations

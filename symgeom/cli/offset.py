@@ -9,6 +9,16 @@ refined, or a Bezier object when no knot was inserted) plus ``"error_bound"``: a
 |epsilon| = | ||offset - input||^2 - d^2 | on the whole domain (exact string and decimal), the Euclidean bound it
 implies, and the refinement/perturbation ``"history"``. Exit status 0 when the tolerance is met, 1 when
 ``--max-steps`` ran out first (the best offset is still written), 2 for bad input.
+
+>>> import pathlib, tempfile
+>>> from symgeom.cli.main import main
+>>> d = pathlib.Path(tempfile.mkdtemp())
+>>> _ = (d / "c.json").write_text('{"type": "bezier-curve", "points": [["0", "0"], ["1/2", "1"], ["1", "0"]]}')
+
+>>> main(["offset", "--input", str(d / "c.json"), "--distance", "1/10", "--tolerance", "1/10", "-o", str(d / "o.json")])
+0
+>>> import json; json.loads((d / "o.json").read_text())["tolerance_met"]
+True
 """
 
 from __future__ import annotations

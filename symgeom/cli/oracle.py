@@ -6,6 +6,15 @@
 Parameter values (exact doubles, given as the shortest round-trip decimal and as exact rationals) and the exact
 values there (rational strings, or algebraic expressions) with decimals correctly rounded to D significant
 digits; see :mod:`symgeom.codegen.oracle` for the quantities and the README for the format.
+
+>>> import pathlib, tempfile
+>>> from symgeom.cli.main import main
+>>> d = pathlib.Path(tempfile.mkdtemp())
+>>> _ = (d / "c.json").write_text('{"type": "bezier-curve", "points": [["0", "0"], ["1/2", "1"], ["1", "0"]]}')
+
+>>> main(["oracle", "--input", str(d / "c.json"), "--points", "1", "--format", "csv"])  # doctest: +ELLIPSIS
+kind,t,t_exact,...
+0
 """
 
 from __future__ import annotations

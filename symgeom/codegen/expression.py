@@ -25,8 +25,15 @@ from typing import Any
 from flint import fmpq, fmpq_mpoly
 
 from symgeom.codegen.ir import Program
-from symgeom.codegen.ranges import bernstein_coefficients, context
-from symgeom.errors import InputError, ResourceLimitError
+from symgeom.codegen.ranges import bernstein_coefficients, context, net_lower_bound
+from symgeom.codegen.strategies import scalar_program
+from symgeom.errors import (
+    DegenerateConfigurationError,
+    ExactnessError,
+    InputError,
+    NotRationalError,
+    ResourceLimitError,
+)
 from symgeom.exact.field import FieldElement, exact, from_sympy, parse_expression
 from symgeom.exact.grammar import as_sympy
 
@@ -121,8 +128,6 @@ class Expression:
             except InputError as err:
                 raise InputError(f"not a rational function of the variables: {err}") from None
             if se.has(sympy.Float):
-                from symgeom.errors import ExactnessError
-
                 raise ExactnessError(f"{se} contains a floating point number; write it as an exact rational")
             free = {s.name for s in se.free_symbols}
             extra = free - set(vs)
@@ -141,8 +146,6 @@ class Expression:
 
     # -- exact values -------------------------------------------------------------------------------------
     def _fraction(self, e) -> tuple[fmpq_mpoly, fmpq_mpoly]:
-        from symgeom.errors import NotRationalError
-
         try:
             v = from_sympy(e)
         except NotRationalError:
@@ -153,48 +156,23 @@ class Expression:
             return self.ctx.constant(v), self.ctx.constant(1)
         if v.used_radicals or v.field.has_imaginary_unit:
             raise InputError(f"{e} is not a rational function with rational coefficients (it has radicals or I)")
-        names = v.field.ctx.names()
-        pos = {n: i for i, n in enumerate(self.variables)}
-
-        def move(p: fmpq_mpoly) -> fmpq_mpoly:
-            d = {}
-            for mono, c in zip(p.monoms(), p.coeffs()):
-                ex = [0] * len(self.variables)
-                for i, x in enumerate(mono):
-                    if x:
-                        ex[pos[names[i]]] = int(x)
-                d[tuple(ex)] = c
-            return self.ctx.from_dict(d)
-
-        return move(v.num), move(v.den)
+        to = {n: f"x{self.variables.index(n)}" for n in v.field.ctx.names() if n in self.variables}
+        return v.num.project_to_context(self.ctx, to), v.den.project_to_context(self.ctx, to)
 
     def _check_no_pole(self, den: fmpq_mpoly, e) -> None:
-        from symgeom.codegen.ranges import net_lower_bound
-        from symgeom.errors import DegenerateConfigurationError
-
         if den.is_constant():
             return
-        degs, coeffs = bernstein_coefficients(den, self.domain)
         try:
-            net_lower_bound(nest(coeffs, degs), len(self.variables), "denominator")
+            net_lower_bound(bernstein_coefficients(den, self.domain), len(self.variables), "denominator")
         except DegenerateConfigurationError as err:
             raise DegenerateConfigurationError(f"{e}: {err}") from None
 
     def value(self, point: Sequence[Any]) -> list[fmpq]:
         """Exact values of every component at a rational point."""
         xs = [fmpq(exact(x)) for x in point]
-        out = []
-        for num, den in self.fractions:
-            d = den(*xs) if not den.is_constant() else den.leading_coefficient()
-            n = (
-                num(*xs)
-                if not num.is_zero() and not num.is_constant()
-                else (num.leading_coefficient() if not num.is_zero() else fmpq(0))
-            )
-            if d == 0:
-                raise InputError(f"the expression has a pole at {tuple(str(x) for x in xs)}")
-            out.append(n / d)
-        return out
+        if any(den(*xs) == 0 for _num, den in self.fractions):
+            raise InputError(f"the expression has a pole at {tuple(str(x) for x in xs)}")
+        return [num(*xs) / den(*xs) for num, den in self.fractions]
 
     @property
     def dimension(self) -> int:
@@ -219,8 +197,6 @@ class Expression:
         """Output nodes and {denominator node: Bernstein net over the box} for the given strategy."""
         if strategy == "factored":
             return self._build_factored(prog)
-        from symgeom.codegen.strategies import scalar_program
-
         k = len(self.variables)
         outs = []
         dens = {}

@@ -22,6 +22,7 @@ Bezier pieces of a B-spline); kernels select the piece with exact comparisons ag
 
 from __future__ import annotations
 
+import operator
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
@@ -32,8 +33,7 @@ from symgeom.errors import FieldError, InputError
 from symgeom.exact.coerce import is_float_like, refuse_float
 from symgeom.exact.field import FieldElement, Scalar, exact, shrink
 
-OPS = ("input", "const", "neg", "add", "sub", "mul", "div", "dot")
-ARITHMETIC = ("neg", "add", "sub", "mul", "div", "dot")
+_BINARY = {"add": operator.add, "sub": operator.sub, "mul": operator.mul, "div": operator.truediv}
 
 
 @dataclass(frozen=True)
@@ -47,7 +47,13 @@ class Node:
 
 
 class Program:
-    """A straight-line program over ``inputs`` (names); ``outputs`` lists one node per output component."""
+    """A straight-line program over ``inputs`` (names); ``outputs`` lists one node per output component.
+
+    >>> p = Program(["u", "v"])
+    >>> p.outputs = [p.add(p.mul(p.input(0), p.const(1)), p.sub(p.input(1), p.input(1)))]  # u * 1 + (v - v)
+    >>> p.outputs, p.evaluate_outputs([3, 4]), p.operation_counts()["flops"]
+    ([0], [3], 0)
+    """
 
     def __init__(self, inputs: Sequence[str]):
         self.inputs = tuple(inputs)
@@ -227,22 +233,10 @@ class Program:
         out = Program(self.inputs)
         remap = {i: i for i in range(len(self.inputs))}
         for i, n in enumerate(self.nodes):
-            if i < len(self.inputs) or i not in live:
-                continue
-            node = Node(n.op, tuple(remap[a] for a in n.args), n.value)
-            remap[i] = out._make(node)
+            if i >= len(self.inputs) and i in live:
+                remap[i] = out._make(Node(n.op, tuple(remap[a] for a in n.args), n.value))
         out.outputs = [remap[i] for i in self.outputs]
         return out, remap
-
-    def uses(self) -> list[int]:
-        """How many nodes (and outputs) use each node."""
-        cnt = [0] * len(self.nodes)
-        for n in self.nodes:
-            for a in n.args:
-                cnt[a] += 1
-        for o in self.outputs:
-            cnt[o] += 1
-        return cnt
 
     def validate(self) -> None:
         """Divisions may only produce outputs (the error analysis bounds the denominator over the domain)."""
@@ -275,22 +269,17 @@ class Program:
         k = len(self.inputs)
         out: list[tuple[int, ...] | None] = []
         for n in self.nodes:
+            d = [out[a] for a in n.args]
             if n.op == "input":
                 out.append(tuple(1 if j == n.value else 0 for j in range(k)))
             elif n.op == "const":
                 out.append((0,) * k)
             elif n.op == "neg":
-                out.append(out[n.args[0]])
+                out.append(d[0])
             elif n.op in ("add", "sub"):
-                a, b = out[n.args[0]], out[n.args[1]]
-                out.append(tuple(max(x, y) for x, y in zip(a, b)))
-            elif n.op == "mul":
-                a, b = out[n.args[0]], out[n.args[1]]
-                out.append(tuple(x + y for x, y in zip(a, b)))
-            elif n.op == "dot":
-                terms = [
-                    tuple(x + y for x, y in zip(out[n.args[i]], out[n.args[i + 1]])) for i in range(0, len(n.args), 2)
-                ]
+                out.append(tuple(map(max, d[0], d[1])))
+            elif n.op in ("mul", "dot"):
+                terms = [tuple(map(operator.add, x, y)) for x, y in zip(d[::2], d[1::2])]
                 out.append(tuple(max(t[j] for t in terms) for j in range(k)))
             else:
                 out.append(None)
@@ -301,26 +290,20 @@ class Program:
         wanted (identity: exact; ``to_double``: the kernel's floating-point semantics; ``enclosure``: balls)."""
         vals: list[Any] = []
         for n in self.nodes:
-            op = n.op
-            if op == "input":
+            x = [vals[a] for a in n.args]
+            if n.op == "input":
                 vals.append(inputs[n.value])
-            elif op == "const":
+            elif n.op == "const":
                 vals.append(const(n.value))
-            elif op == "neg":
-                vals.append(-vals[n.args[0]])
-            elif op == "add":
-                vals.append(vals[n.args[0]] + vals[n.args[1]])
-            elif op == "sub":
-                vals.append(vals[n.args[0]] - vals[n.args[1]])
-            elif op == "mul":
-                vals.append(vals[n.args[0]] * vals[n.args[1]])
-            elif op == "dot":
-                acc = vals[n.args[0]] * vals[n.args[1]]
-                for i in range(2, len(n.args), 2):
-                    acc = acc + vals[n.args[i]] * vals[n.args[i + 1]]
+            elif n.op == "neg":
+                vals.append(-x[0])
+            elif n.op == "dot":
+                acc = x[0] * x[1]
+                for i in range(2, len(x), 2):
+                    acc = acc + x[i] * x[i + 1]
                 vals.append(acc)
             else:
-                vals.append(vals[n.args[0]] / vals[n.args[1]])
+                vals.append(_BINARY[n.op](x[0], x[1]))
         return vals
 
     def evaluate_outputs(self, inputs: Sequence[Any], const: Callable[[Scalar], Any] = lambda c: c) -> list[Any]:
@@ -375,12 +358,8 @@ class Piecewise:
 
     def operation_counts(self) -> dict[str, int]:
         """The counts of the most expensive piece (what one evaluation costs at most)."""
-        worst: dict[str, int] = {}
-        for p in self.pieces.values():
-            c = p.program.operation_counts()
-            if not worst or c["flops"] > worst["flops"]:
-                worst = c
-        return worst
+        counts = (p.program.operation_counts() for p in self.pieces.values())
+        return max(counts, key=lambda c: c["flops"], default={})
 
 
 def selection_threshold(b: Scalar) -> float:
@@ -391,4 +370,4 @@ def selection_threshold(b: Scalar) -> float:
     return round_up(b)
 
 
-__all__ = ["ARITHMETIC", "OPS", "Box", "Node", "Piece", "Piecewise", "Program", "selection_threshold"]
+__all__ = ["Box", "Node", "Piece", "Piecewise", "Program", "selection_threshold"]

@@ -170,7 +170,7 @@ class Kernel:
 # ------------------------------------------------------------------------------------------------------------
 # building
 # ------------------------------------------------------------------------------------------------------------
-def _input_names(source: Source) -> tuple[str, ...]:
+def input_names(source: Source) -> tuple[str, ...]:
     if source.kind == "expression":
         return source.obj.variables
     return ("t",) if source.k == 1 else ("u", "v")
@@ -187,7 +187,7 @@ def _local_parameters(prog: Program, box: Box) -> tuple[list[int], list[int]]:
 
 
 def _build_pieces(source: Source, q: Quantity | None, strategy: str) -> tuple[Piecewise, dict]:
-    inputs = _input_names(source)
+    inputs = input_names(source)
     pieces: dict[tuple[int, ...], Piece] = {}
     forms: dict[tuple[int, ...], Any] = {}
     outputs: tuple[str, ...] | None = None
@@ -447,4 +447,13 @@ def _equal(a: Any, b: Any) -> bool:
     return d == 0
 
 
-__all__ = ["MAX_PIECES", "STRATEGIES", "Kernel", "Source", "available_strategies", "build_kernel", "source_of"]
+__all__ = [
+    "MAX_PIECES",
+    "STRATEGIES",
+    "Kernel",
+    "Source",
+    "available_strategies",
+    "build_kernel",
+    "input_names",
+    "source_of",
+]

@@ -27,6 +27,7 @@ from __future__ import annotations
 
 import csv
 import io as _io
+import math
 from collections.abc import Sequence
 from typing import Any
 
@@ -34,7 +35,8 @@ from flint import arb, fmpq
 
 from symgeom.bezier import BezierCurve, BezierSurface
 from symgeom.codegen.constants import decimal_literal, decimal_string, enclosure, exact_string
-from symgeom.codegen.kernel import Source, source_of
+from symgeom.codegen.kernel import Source, _local, input_names, source_of
+from symgeom.codegen.quantities import coordinate_names
 from symgeom.codegen.sampling import sample_points
 from symgeom.errors import InputError
 from symgeom.exact.field import Scalar, shrink
@@ -49,77 +51,98 @@ class _Jets:
     """Exact derivatives of one Bezier piece (homogeneous coordinates as a polynomial object)."""
 
     def __init__(self, form, box):
-        self.k = form.k
         self.box = box
         self.rational = form.rational
         net = form.control_net()
-        self.H = BezierCurve(net) if self.k == 1 else BezierSurface(net)
-        self._d: dict = {}
+        self._d: dict = {(): BezierCurve(net) if form.k == 1 else BezierSurface(net)}
 
     def _form(self, key: tuple[int, ...]):
         if key not in self._d:
-            if not key:
-                self._d[key] = self.H
-            else:
-                self._d[key] = self._form(key[:-1]).derivative(key[-1])
+            self._d[key] = self._form(key[:-1]).derivative(key[-1])
         return self._d[key]
 
     def homogeneous(self, key: tuple[int, ...], local: Sequence[fmpq]) -> list[Scalar]:
-        vals = self._form(key).evaluate_exact(list(local))
-        scale = fmpq(1)
-        for d in key:
-            a, b = self.box[d]
-            scale /= b - a
-        return [shrink(v * scale) for v in vals]
+        scale = fmpq(1) / math.prod(self.box[d][1] - self.box[d][0] for d in key)
+        return [shrink(v * scale) for v in self._form(key).evaluate_exact(list(local))]
 
 
-def _cartesian(jets: _Jets, local: Sequence[fmpq], order: int) -> dict[tuple[int, ...], list[Scalar]]:
-    """{derivative multi-index (sorted directions): Cartesian values} up to ``order``."""
-    k = jets.k
-    keys = [()]
-    if order >= 1:
-        keys += [(d,) for d in range(k)]
-    if order >= 2:
-        keys += [(d, e) for d in range(k) for e in range(d, k)]
-    H = {key: jets.homogeneous(key, local) for key in keys}
-    if not jets.rational:
-        return H
-    w = {key: H[key][0] for key in keys}
-    X = {key: H[key][1:] for key in keys}
-    if w[()] == 0:
-        raise InputError("the weight vanishes: the point is at infinity")
-    P: dict = {(): [shrink(x / w[()]) for x in X[()]]}
-    for key in keys[1:]:
+def _keys(k: int, order: int) -> list[tuple[int, ...]]:
+    """The derivative multi-indices (sorted directions) up to ``order`` <= 2: (), (d,), (d, e) with d <= e."""
+    one = [(d,) for d in range(k)] if order >= 1 else []
+    two = [(d, e) for d in range(k) for e in range(d, k)] if order >= 2 else []
+    return [(), *one, *two]
+
+
+def _quotient(X: dict, W: dict, keys, at_zero: str) -> dict:
+    """The derivatives of X / W at ``keys`` from those of X and W (scalars), by the Leibniz rule."""
+    if W[()] == 0:
+        raise InputError(at_zero)
+    P: dict = {}
+    for key in keys:
+        v = X[key]
         if len(key) == 1:
-            (d,) = key
-            P[key] = [shrink((x - p * w[key]) / w[()]) for x, p in zip(X[key], P[()])]
-        else:
+            v = v - P[()] * W[key]
+        elif len(key) == 2:
             d, e = key
-            P[key] = [
-                shrink((x - pd * w[(e,)] - pe * w[(d,)] - p * w[key]) / w[()])
-                for x, pd, pe, p in zip(X[key], P[(d,)], P[(e,)], P[()])
-            ]
+            v = v - P[(d,)] * W[(e,)] - P[(e,)] * W[(d,)] - P[()] * W[key]
+        P[key] = shrink(v / W[()])
     return P
 
 
-def _names(source: Source) -> tuple[str, ...]:
-    dim = source.dimension
-    return ("x", "y", "z")[:dim] if dim <= 3 else tuple(f"c{i}" for i in range(dim))
+def _columns_of(parts: list[dict], keys) -> dict:
+    return {key: [p[key] for p in parts] for key in keys}
+
+
+def _cartesian(jets: _Jets, local: Sequence[fmpq], keys) -> dict[tuple[int, ...], list[Scalar]]:
+    """{derivative multi-index: Cartesian values} at ``keys``."""
+    H = {key: jets.homogeneous(key, local) for key in keys}
+    if not jets.rational:
+        return H
+    W = {key: h[0] for key, h in H.items()}
+    at_zero = "the weight vanishes: the point is at infinity"
+    return _columns_of(
+        [_quotient({key: h[c] for key, h in H.items()}, W, keys, at_zero) for c in range(1, len(H[()]))], keys
+    )
+
+
+def _expression_derivatives(expr, point, keys) -> dict:
+    """Exact partial derivatives of every component n/d, by the quotient rule at the point."""
+    xs = [fmpq(x) for x in point]
+
+    def D(P, key):
+        for d in key:
+            P = P.derivative(d)
+        return P(*xs)
+
+    parts = [
+        _quotient(
+            {key: D(n, key) for key in keys}, {key: D(d, key) for key in keys}, keys, "the expression has a pole here"
+        )
+        for n, d in expr.fractions
+    ]
+    return _columns_of(parts, keys)
+
+
+def _out_names(source: Source) -> tuple[str, ...]:
+    return source.obj.names if source.kind == "expression" else coordinate_names(source.dimension)
+
+
+def _derivative_names(source: Source, order: int) -> list[tuple[tuple[int, ...], str]]:
+    """(multi-index, its name such as ``u``, ``uv`` or ``tt``) of the derivatives of exactly ``order``."""
+    pn = input_names(source)
+    return [(key, "".join(pn[i] for i in key)) for key in _keys(source.k, order) if len(key) == order]
 
 
 def columns(source: Source, quantities: Sequence[str]) -> list[tuple[str, str]]:
     """(name, kind) of every value column: kind "exact" (exact + decimal) or "decimal" (irrational values)."""
-    comp = _names(source)
-    pn = tuple(source.obj.variables) if source.kind == "expression" else (("t",) if source.k == 1 else ("u", "v"))
     cols: list[tuple[str, str]] = []
     for q in quantities:
         if q == "point":
-            cols += [(c, "exact") for c in (comp if source.kind != "expression" else source.obj.names)]
-        elif q == "d1":
-            cols += [(f"d{p}_{c}", "exact") for p in pn for c in _out_names(source)]
-        elif q == "d2":
-            pairs = [pn[i] + pn[j] for i in range(len(pn)) for j in range(i, len(pn))]
-            cols += [(f"d{p}_{c}", "exact") for p in pairs for c in _out_names(source)]
+            cols += [(c, "exact") for c in _out_names(source)]
+        elif q in ("d1", "d2"):
+            cols += [
+                (f"d{p}_{c}", "exact") for _key, p in _derivative_names(source, int(q[1])) for c in _out_names(source)
+            ]
         elif q == "normal":
             cols += [("nx", "exact"), ("ny", "exact"), ("nz", "exact")]
         elif q == "curvature":
@@ -128,10 +151,6 @@ def columns(source: Source, quantities: Sequence[str]) -> list[tuple[str, str]]:
             else:
                 cols += [("kappa2", "exact"), ("kappa", "decimal")]
     return cols
-
-
-def _out_names(source: Source) -> tuple[str, ...]:
-    return source.obj.names if source.kind == "expression" else _names(source)
 
 
 def _check(source: Source, quantities: Sequence[str]) -> None:
@@ -149,37 +168,6 @@ def _check(source: Source, quantities: Sequence[str]) -> None:
                 raise InputError("curve curvature needs a 2-D or 3-D curve")
 
 
-def _expression_derivatives(expr, point, order: int) -> dict:
-    """Exact partial derivatives (up to order 2) of every component n/d, by the quotient rule at the point:
-    f_i = (n_i - f d_i)/d, f_ij = (n_ij - f_i d_j - f_j d_i - f d_ij)/d."""
-    xs = [fmpq(x) for x in point]
-    k = len(expr.variables)
-    out: dict = {}
-
-    def D(P, key):
-        for d in key:
-            P = P.derivative(d)
-        return P(*xs)
-
-    for num, den in expr.fractions:
-        dv = den(*xs)
-        if dv == 0:
-            raise InputError("the expression has a pole here")
-        f = {(): num(*xs) / dv}
-        if order >= 1:
-            for d in range(k):
-                f[(d,)] = (D(num, (d,)) - f[()] * D(den, (d,))) / dv
-        if order >= 2:
-            for d in range(k):
-                for e in range(d, k):
-                    f[(d, e)] = (
-                        D(num, (d, e)) - f[(d,)] * D(den, (e,)) - f[(e,)] * D(den, (d,)) - f[()] * D(den, (d, e))
-                    ) / dv
-        for key, v in f.items():
-            out.setdefault(key, []).append(v)
-    return out
-
-
 def oracle(
     obj: Any,
     points: int = 64,
@@ -195,13 +183,8 @@ def oracle(
     _check(source, quantities)
     cols = columns(source, quantities)
     samples = sample_points(source.domain, points, seed, source.breakpoints)
-    pnames = list(source.obj.variables) if source.kind == "expression" else (["t"] if source.k == 1 else ["u", "v"])
     jets: dict = {}
-    order = (
-        2
-        if ("d2" in quantities or "curvature" in quantities)
-        else (1 if ("d1" in quantities or "normal" in quantities) else 0)
-    )
+    keys = _keys(source.k, max({"d1": 1, "normal": 1, "d2": 2, "curvature": 2}.get(q, 0) for q in quantities))
     rows = []
     for s in samples:
         row: dict[str, Any] = {
@@ -213,7 +196,7 @@ def oracle(
             "values": {},
         }
         try:
-            vals = _values(source, s.point, quantities, order, jets)
+            vals = _values(source, s.point, quantities, keys, jets)
             undefined = vals.pop("_undefined", None)
         except InputError as err:
             vals, undefined = {}, str(err)
@@ -231,7 +214,7 @@ def oracle(
     return {
         "format": FORMAT,
         "object": source.description,
-        "parameters": pnames,
+        "parameters": list(input_names(source)),
         "domain": [[str(a), str(b)] for a, b in source.domain],
         "breakpoints": [[str(x) for x in b] for b in source.breakpoints],
         "seed": seed,
@@ -245,39 +228,23 @@ def oracle(
     }
 
 
-def _values(source: Source, point, quantities, order, jets) -> dict:
-    out: dict[str, Any] = {}
+def _values(source: Source, point, quantities, keys, jets) -> dict:
     if source.kind == "expression":
-        f = _expression_derivatives(source.obj, point, order)
-        names = source.obj.names
-        if "point" in quantities:
-            out.update({n: v for n, v in zip(names, f[()])})
-        pn = source.obj.variables
-        keymap = {(d,): pn[d] for d in range(len(pn))}
-        keymap.update({(d, e): pn[d] + pn[e] for d in range(len(pn)) for e in range(d, len(pn))})
-        for q, keys in (("d1", [k for k in keymap if len(k) == 1]), ("d2", [k for k in keymap if len(k) == 2])):
-            if q in quantities:
-                for key in keys:
-                    out.update({f"d{keymap[key]}_{n}": v for n, v in zip(names, f[key])})
+        P = _expression_derivatives(source.obj, point, keys)
+    else:
+        idx = tuple(sum(1 for b in bps if x >= b) for x, bps in zip(point, source.breakpoints))
+        sp = next(p for p in source.pieces if p.index == idx)
+        if idx not in jets:
+            jets[idx] = _Jets(sp.bezier, sp.box)
+        P = _cartesian(jets[idx], _local(point, sp.box), keys)
+    names = _out_names(source)
+    out: dict[str, Any] = dict(zip(names, P[()])) if "point" in quantities else {}
+    for q in ("d1", "d2"):
+        if q in quantities:
+            for key, p in _derivative_names(source, int(q[1])):
+                out.update({f"d{p}_{c}": v for c, v in zip(names, P[key])})
+    if source.kind == "expression":
         return out
-    from symgeom.codegen.kernel import _local
-
-    idx = tuple(sum(1 for b in bps if x >= b) for x, bps in zip(point, source.breakpoints))
-    sp = next(p for p in source.pieces if p.index == idx)
-    if idx not in jets:
-        jets[idx] = _Jets(sp.bezier, sp.box)
-    P = _cartesian(jets[idx], _local(point, sp.box), order)
-    comp = _names(source)
-    pn = ("t",) if source.k == 1 else ("u", "v")
-    if "point" in quantities:
-        out.update(dict(zip(comp, P[()])))
-    if "d1" in quantities:
-        for d in range(source.k):
-            out.update({f"d{pn[d]}_{c}": v for c, v in zip(comp, P[(d,)])})
-    if "d2" in quantities:
-        for d in range(source.k):
-            for e in range(d, source.k):
-                out.update({f"d{pn[d]}{pn[e]}_{c}": v for c, v in zip(comp, P[(d, e)])})
     if "normal" in quantities or ("curvature" in quantities and source.k == 2):
         n = cross(P[(0,)], P[(1,)])
         if "normal" in quantities:

@@ -59,7 +59,7 @@ class Quantity:
             )
 
 
-def _coordinate_names(dim: int) -> tuple[str, ...]:
+def coordinate_names(dim: int) -> tuple[str, ...]:
     return ("x", "y", "z")[:dim] if dim <= 3 else tuple(f"c{i}" for i in range(dim))
 
 
@@ -126,7 +126,7 @@ def _factored_curvature(prog, C, widths, params, comps, sub):
 
 
 def _coordinates(pattern: str = "{}") -> Callable[[int, int], tuple[str, ...]]:
-    return lambda dim, k: tuple(pattern.format(c) for c in _coordinate_names(dim))
+    return lambda dim, k: tuple(pattern.format(c) for c in coordinate_names(dim))
 
 
 def _derivative(direction: int) -> Callable[[BernsteinForm, Sequence[fmpq]], BernsteinForm]:
@@ -196,6 +196,7 @@ def factored_sub_strategy(strategy: str) -> str:
 __all__ = [
     "QUANTITIES",
     "Quantity",
+    "coordinate_names",
     "curvature_numerator",
     "factored_strategies",
     "factored_sub_strategy",

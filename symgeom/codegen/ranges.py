@@ -15,7 +15,11 @@ subdivisions are exact.
 from __future__ import annotations
 
 import heapq
+import math
+import operator
 from collections.abc import Sequence
+from functools import reduce
+from itertools import product
 from math import comb
 from typing import Any
 
@@ -60,17 +64,11 @@ def bernstein_coefficients(P: fmpq_mpoly, box: Sequence[tuple[fmpq, fmpq]]) -> t
                 key = (*idx[:d], kk, *idx[d + 1 :])
                 nxt[key] = nxt.get(key, fmpq(0)) + c * fmpq(comb(kk, e), comb(n, e))
         cur = nxt
-    full = {}
-    for idx in _indices(degs):
-        full[idx] = cur.get(idx, fmpq(0))
-    return degs, full
+    return degs, {idx: cur.get(idx, fmpq(0)) for idx in _indices(degs)}
 
 
 def _indices(degs: Sequence[int]) -> list[tuple[int, ...]]:
-    out: list[tuple[int, ...]] = [()]
-    for n in degs:
-        out = [(*o, i) for o in out for i in range(n + 1)]
-    return out
+    return list(product(*(range(n + 1) for n in degs)))
 
 
 def upper_bound(P: fmpq_mpoly, box: Sequence[tuple[fmpq, fmpq]]) -> fmpq:
@@ -84,11 +82,7 @@ def crude_upper_bound(P: fmpq_mpoly, box: Sequence[tuple[fmpq, fmpq]]) -> fmpq:
     r = [max(abs(a), abs(b)) for a, b in box]
     total = fmpq(0)
     for m, c in zip(P.monoms(), P.coeffs()):
-        t = abs(c)
-        for i, e in enumerate(m):
-            if e:
-                t *= r[i] ** int(e)
-        total += t
+        total += abs(c) * math.prod(r[i] ** int(e) for i, e in enumerate(m) if e)
     return total
 
 
@@ -104,13 +98,7 @@ def net_from_nested(nested: Any, k: int) -> tuple[tuple[int, ...], dict[tuple[in
             raise InputError("a Bernstein net must be a non-empty nested list")
         degs.append(len(node) - 1)
         node = node[0]
-    out = {}
-    for idx in _indices(degs):
-        v = nested
-        for i in idx:
-            v = v[i]
-        out[idx] = v
-    return tuple(degs), out
+    return tuple(degs), {idx: reduce(operator.getitem, idx, nested) for idx in _indices(degs)}
 
 
 def _split(net: Net, degs: tuple[int, ...], d: int) -> tuple[Net, Net]:
@@ -137,10 +125,7 @@ def _split(net: Net, degs: tuple[int, ...], d: int) -> tuple[Net, Net]:
 
 
 def _corners(net: Net, degs: tuple[int, ...]) -> list[fmpq]:
-    out = [()]
-    for n in degs:
-        out = [(*o, i) for o in out for i in (0, n)]
-    return [net[c] for c in out]
+    return [net[c] for c in product(*((0, n) for n in degs))]
 
 
 def subdivide_net(net: dict, degs: tuple[int, ...], levels: int) -> dict[tuple[int, ...], dict]:

@@ -1,6 +1,10 @@
 """The exact core: rationals, coefficient fields Q(params)(radicals), polynomials over Q(i), sympy bridge.
 
 Layer rule: nothing here imports from the rest of symgeom except :mod:`symgeom.errors`.
+
+>>> x = exact("sqrt(2)")
+>>> x * x, (x + 1).sign(), field_of(x)
+(2, 1, QQ(sqrt(2)))
 """
 
 from symgeom.exact.coerce import from_float, is_float_like, rationalize, refuse_float, to_rational

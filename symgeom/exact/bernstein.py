@@ -4,6 +4,11 @@
     P_i = sum_{k<=i} binom(i, k) / binom(n, k) c_k.
 
 Tensor products apply the 1-D maps along each axis.
+
+>>> bernstein_to_power([0, 0, 1])            # B_2^2(t) = t**2
+[0, 0, 1]
+>>> power_to_bernstein([0, 1], 2)            # t = (B_1^2 + 2 B_2^2) / 2
+[0, 1/2, 1]
 """
 
 from __future__ import annotations

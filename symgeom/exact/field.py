@@ -254,9 +254,6 @@ class Field:
             rs.extend(o.radicals)
         return Field.get(ps, rs)
 
-    def with_params(self, *names: str) -> Field:
-        return Field.get(set(self.params) | set(names), self.radicals)
-
     def contains(self, other: Field) -> bool:
         return set(other.params) <= set(self.params) and set(r.terms for r in other.radicals) <= set(
             r.terms for r in self.radicals

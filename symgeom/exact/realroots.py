@@ -1,6 +1,6 @@
 """Exact real roots of univariate rational polynomials: isolation (rational roots exactly, the others in
 intervals with rational ends, by the Bernstein form of Descartes' rule of signs on the square-free factors),
-counting (Sturm sequences) on the whole real line or on an interval, and exact positivity tests built on them.
+counting on the whole real line or on an interval, and exact positivity tests built on them.
 
 Used for the global conditions of Dahl 2014 that sampling cannot certify: R^2 kappa(t)^2 < 1 for all t
 (Thm 3.26, (3.47)) and ||f'(t)||^2 > 0 (Rem. 1.2).
@@ -183,32 +183,6 @@ def _isolate_squarefree(f: fmpq_poly, lo: fmpq, hi: fmpq) -> list[tuple[fmpq, fm
     return out
 
 
-def sturm_sequence(p: fmpq_poly) -> list[fmpq_poly]:
-    if p.is_zero():
-        raise InputError("the zero polynomial has no Sturm sequence")
-    seq = [p, p.derivative()]
-    while not seq[-1].is_zero():
-        r = seq[-2] % seq[-1]
-        seq.append(-r)
-    seq.pop()
-    return seq
-
-
-def _variations_at(seq: list[fmpq_poly], x: Any) -> int:
-    if x == "-inf" or x == "+inf":
-        signs = []
-        for q in seq:
-            lc = q.leading_coefficient()
-            s = sign(lc)
-            if x == "-inf" and q.degree() % 2 == 1:
-                s = -s
-            signs.append(s)
-    else:
-        signs = [sign(q(x)) for q in seq]
-    signs = [s for s in signs if s]
-    return sum(1 for a, b in zip(signs, signs[1:]) if a != b)
-
-
 def _reverse(p: fmpq_poly) -> fmpq_poly:
     n = p.degree()
     return fmpq_poly([p[n - k] for k in range(n + 1)])
@@ -295,4 +269,4 @@ def positive_on(p: fmpq_poly, lo: Any = None, hi: Any = None, open_ends: bool = 
     return p(x) > 0
 
 
-__all__ = ["Root", "isolate_roots", "positive_on", "real_root_count", "sign_variations", "split_half", "sturm_sequence"]
+__all__ = ["Root", "isolate_roots", "positive_on", "real_root_count", "sign_variations", "split_half"]

@@ -4,6 +4,11 @@ The liftings of Dahl 2014, eq. (2.24), live in K(i)[t] where K is the real field
 when square roots enter). :class:`UPoly` gives them exact arithmetic, division with remainder and gcd over any
 such field, complex conjugation and real/imaginary parts; :meth:`UPoly.factor` factors over Q(i) (through
 :class:`~symgeom.exact.gaussian.GaussianPolynomial`, Trager's method) when the coefficients lie in Q(i).
+
+>>> from symgeom.exact import exact
+>>> p = UPoly([exact("I"), 0, 1])            # t**2 + i
+>>> (p * p.conjugate()).is_real()            # (t**2 + i)(t**2 - i) = t**4 + 1
+True
 """
 
 from __future__ import annotations

@@ -32,11 +32,14 @@ from typing import Any
 
 from flint import fmpq, fmpq_poly
 
+from symgeom.bezier import BezierSurface
 from symgeom.errors import DegenerateConfigurationError, InputError, VerificationError
-from symgeom.exact.field import FieldElement, Scalar, exact, shrink
-from symgeom.isotropic.circles import IMCircle, from_spheres
+from symgeom.exact.field import FieldElement, Scalar, exact, shrink, sqrt_of
+from symgeom.exact.vectors import sign
+from symgeom.isotropic.circles import IMCircle, classify_curve, from_spheres
 from symgeom.isotropic.cones import TangentCone, verify_tangency
-from symgeom.isotropic.duality import DualSurface, dual_surface, offset_surface, point_of_plane
+from symgeom.isotropic.duality import DualSurface, dual_surface, offset_surface, plane_of_point, point_of_plane
+from symgeom.isotropic.linalg import nullspace
 from symgeom.isotropic.polymap import PolyVector
 from symgeom.isotropic.spheres import IMSphere
 from symgeom.laguerre.surfaces import Cone, OrientedPlane
@@ -98,40 +101,38 @@ def arc(
     parametrization composed with the Moebius map (1 - u) (1, s_a) + k u (1, s_b). ``through`` (a point of the
     circle) selects the arc and the speed (k with u = 1/2 there); default k = 1. The weight is made positive at
     u = 0."""
-    sa, sb = parameter_of(circle, start), parameter_of(circle, end)
+    # homogeneous parameters (1, s), (0, 1) for s = infinity
+    va, vb = (_homogeneous(parameter_of(circle, p)) for p in (start, end))
     k = fmpq(1)
     if through is not None:
-        sm = parameter_of(circle, through)
-        # (1 - u)(1, sa) + k u (1, sb) at u = 1/2 proportional to (1, sm)
-        va = (fmpq(0), fmpq(1)) if sa == "inf" else (fmpq(1), sa)
-        vb = (fmpq(0), fmpq(1)) if sb == "inf" else (fmpq(1), sb)
-        vm = (fmpq(0), fmpq(1)) if sm == "inf" else (fmpq(1), sm)
-        # va + k vb ~ vm: (va0 + k vb0) vm1 = (va1 + k vb1) vm0
+        vm = _homogeneous(parameter_of(circle, through))
+        # (1 - u) va + k u vb at u = 1/2 proportional to vm: (va0 + k vb0) vm1 = (va1 + k vb1) vm0
         den = vb[0] * vm[1] - vb[1] * vm[0]
-        if den == 0:
-            raise DegenerateConfigurationError("the middle point coincides with an end point")
-        k = shrink(-(va[0] * vm[1] - va[1] * vm[0]) / den)
+        k = shrink(-(va[0] * vm[1] - va[1] * vm[0]) / den) if den != 0 else 0
         if k == 0:
             raise DegenerateConfigurationError("the middle point coincides with an end point")
     u = exact(variable)
-    sig0 = (1 - u) * (0 if sa == "inf" else 1) + k * u * (0 if sb == "inf" else 1)
-    sig1 = (1 - u) * (1 if sa == "inf" else sa) + k * u * (1 if sb == "inf" else sb)
-    C = circle.curve
-    n = max(C.degree_in(C.variables[0]), 0)
-    coords = []
-    for c in C.coords:
-        d, _ = C.split(c)
-        val = exact(0)
-        for (e,), coef in d.items():
-            val = val + coef * sig1**e * sig0 ** (n - e)
-        coords.append(shrink(val))
-    A = PolyVector.from_functions(coords, (variable,), homogeneous=True).primitive()
+    A = _compose(circle.curve, (1 - u) * va[0] + k * u * vb[0], (1 - u) * va[1] + k * u * vb[1], variable)
     w0 = A.at(0)[0]
     if w0 == 0:
         raise DegenerateConfigurationError("the arc starts at infinity")
-    if (w0 < 0) if not isinstance(w0, FieldElement) else w0.sign() < 0:
-        A = A.like([-c for c in A.coords])
-    return A
+    return A.like([-c for c in A.coords]) if sign(w0) < 0 else A
+
+
+def _homogeneous(s: Any) -> tuple[Scalar, Scalar]:
+    return (fmpq(0), fmpq(1)) if s == "inf" else (fmpq(1), s)
+
+
+def _compose(C: PolyVector, sig0: Any, sig1: Any, variable: str) -> PolyVector:
+    """The curve C(s) at s = sig1 / sig0 (homogeneously, primitive) in the new ``variable``."""
+    n = max(C.degree_in(C.variables[0]), 0)
+    coords = []
+    for c in C.coords:
+        val = exact(0)
+        for (e,), coef in C.split(c)[0].items():
+            val = val + coef * sig1**e * sig0 ** (n - e)
+        coords.append(shrink(val))
+    return PolyVector.from_functions(coords, (variable,), homogeneous=True).primitive()
 
 
 def _bernstein2(A: PolyVector) -> list[list[Scalar]]:
@@ -194,8 +195,6 @@ class PNBlend:
     def isoparametric_circles(self) -> dict[str, str | None]:
         """Which isoparametric curves of the isotropic patch are i-M circles (generic members): 'u' for the curves
         v = const (running in u), 'v' for u = const."""
-        from symgeom.isotropic.circles import classify_curve
-
         F = self.isotropic
         out: dict[str, str | None] = {}
         for var in ("u", "v"):
@@ -219,16 +218,7 @@ class PNBlend:
             "isoparametric_im_circles": self.isoparametric_circles(),
             "offsets_rational": True,
             "offset_bidegree": list(off.bidegree()),
-            "contacts": [
-                {
-                    "surface": _describe(c.surface),
-                    "edge": c.edge,
-                    "passed": c.passed,
-                    "touching_curve_degree": c.touching_curve_degree,
-                    "detail": c.detail,
-                }
-                for c in self.contacts
-            ],
+            "contacts": [dict(vars(c), surface=_describe(c.surface)) for c in self.contacts],
         }
         return self
 
@@ -264,16 +254,9 @@ def _edge_contact(F: PolyVector, dual: DualSurface, surface: Any, edge: str, at:
         circle = dual_circle(surface)
         T = TangentCone(circle, surface)
         chk = verify_tangency(F, dual, T, at, member_variable=_other(edge))
-        return Contact(
-            surface,
-            edge,
-            chk.passed,
-            chk.touching_curve_degree,
-            "planes in oriented contact with the cone's spheres; dual points on the cone",
-        )
+        detail = "planes in oriented contact with the cone's spheres; dual points on the cone"
+        return Contact(surface, edge, chk.passed, chk.touching_curve_degree, detail)
     if isinstance(surface, OrientedPlane):
-        from symgeom.isotropic.duality import plane_of_point
-
         Fm = F.substitute(at)
         Gm = dual.surface.substitute(at)
         P = point_of_plane(surface)
@@ -288,13 +271,8 @@ def _edge_contact(F: PolyVector, dual: DualSurface, surface: Any, edge: str, at:
             sum((n[i] * Gm.element(Gm.coords[i + 1]) for i in range(3)), exact(0)) - h * Gm.element(Gm.coords[0])
         )
         curve = PolyVector(Gm.field, (_other(edge),), Gm.coords).primitive()
-        return Contact(
-            surface,
-            edge,
-            same and oriented and val == 0,
-            max(curve.bidegree()[0], 0),
-            "the edge is the point dual to the plane; the dual edge lies in the plane with its normal",
-        )
+        detail = "the edge is the point dual to the plane; the dual edge lies in the plane with its normal"
+        return Contact(surface, edge, same and oriented and val == 0, max(curve.bidegree()[0], 0), detail)
     raise InputError(f"cannot check contact with {type(surface).__name__}")
 
 
@@ -331,25 +309,12 @@ def ruled_blend(K1: Cone, K2: Cone, arc1: tuple | None = None, arc2: tuple | Non
 
 
 def _default_arc(c: IMCircle) -> PolyVector:
-    return _rename(c.curve, "u")
-
-
-def _rename(C: PolyVector, name: str) -> PolyVector:
-    coords = []
-    for c in C.coords:
-        d, _ = C.split(c)
-        val = exact(0)
-        for (e,), coef in d.items():
-            val = val + coef * exact(name) ** e
-        coords.append(shrink(val))
-    return PolyVector.from_functions(coords, (name,), homogeneous=True).primitive()
+    return _compose(c.curve, exact(1), exact("u"), "u")
 
 
 def _common_point(c1: IMCircle, c2: IMCircle) -> tuple[Scalar, ...]:
     """The common point of two i-M circles that meet in exactly one rational point (as a tangency or a single
     intersection), found from the pencils: points on both circles satisfy four hyperplane equations."""
-    from symgeom.isotropic.linalg import nullspace
-
     rows = [list(c1.pencil[0]), list(c1.pencil[1]), list(c2.pencil[0]), list(c2.pencil[1])]
     ns = nullspace(rows, 5)
     pts = []
@@ -378,8 +343,6 @@ def _edge_arc(c: IMCircle, Phat: list, q: Sequence[Any], corner: list) -> list[l
     # reweighting (b0, k b1, k^2 b2) / k^2 keeps the corner and multiplies the weight at P by 1/k^2
     ratio = shrink(b[0][0] / w)  # want 1: k^2 = ratio
     if ratio != 1 and not isinstance(ratio, FieldElement) and ratio > 0:
-        from symgeom.exact.field import sqrt_of
-
         k, _ = sqrt_of(ratio)
         if not isinstance(k, FieldElement):
             b = [[shrink(x / (k * k)) for x in b[0]], [shrink(x / k) for x in b[1]], b[2]]
@@ -416,21 +379,15 @@ def corner_blend(
     a1 = _edge_arc(c1, Phat, q1, a0[0])
     a2 = _edge_arc(c2, Phat, q2, a0[2])
     for a in (a1, a2):
-        if (a[0][0] < 0) if not isinstance(a[0][0], FieldElement) else a[0][0].sign() < 0:
+        if sign(a[0][0]) < 0:
             raise DegenerateConfigurationError(
                 "the arcs meet the plane's point with opposite weights; choose other arcs"
             )
     # the collapsed edge: weights of the arc of c(K0) scaled to the two corners (equal to them when both side arcs
     # are lines or could be reweighted exactly: then the patch is the cone over c(K0) with vertex P near v = 0)
     w0, w2 = shrink(a1[0][0] / a0[0][0]), shrink(a2[0][0] / a0[2][0])
-    N = [[None] * 3 for _ in range(3)]
-    for j in range(3):
-        N[0][j] = a1[j]
-        N[2][j] = a2[j]
-    for i in range(3):
-        N[i][2] = a0[i]
     w1 = shrink(a0[1][0] * (w0 + w2) / 2)
-    N[1][0] = [shrink(w1 * x) for x in Phat]
+    N = [[a1[0], a1[1], a0[0]], [[shrink(w1 * x) for x in Phat], None, a0[1]], [a2[0], a2[1], a0[2]]]
     N[1][1] = [
         shrink(
             (N[0][1][k] + N[2][1][k] + N[1][0][k] + N[1][2][k]) / 2
@@ -438,8 +395,6 @@ def corner_blend(
         )
         for k in range(4)
     ]
-    from symgeom.bezier import BezierSurface
-
     S = BezierSurface(N, rational=True)
     F = PolyVector.from_bezier(S, ("u", "v")).primitive()
     d = dual_surface(F)

@@ -24,10 +24,12 @@ from flint import fmpq
 
 from symgeom.errors import VerificationError
 from symgeom.exact.field import Scalar, exact, shrink
+from symgeom.exact.vectors import cross
+from symgeom.exact.vectors import sign as sign_of
 from symgeom.isotropic.circles import classify_curve
-from symgeom.isotropic.families import CircleFamily, Sign, exact_sign
+from symgeom.isotropic.families import CircleFamily, Sign
 from symgeom.isotropic.linalg import coefficient_rows, nullspace, rank
-from symgeom.isotropic.polymap import PolyVector, poly_of
+from symgeom.isotropic.polymap import PolyVector, apply_matrix, clear_denominators, field_with, poly_of
 from symgeom.isotropic.quadric import Quadric
 from symgeom.isotropic.spheres import IMSphere
 from symgeom.laguerre.minkowski import minkowski_product
@@ -44,13 +46,6 @@ class SphereFamily:
     info: dict = field(default_factory=dict)
 
 
-def poly_cross(a, b, vec: PolyVector):
-    """The cross product of two 3-vectors of polynomials multiplied in the ring of ``vec`` (the polynomial
-    variant of :func:`symgeom.exact.vectors.cross`)."""
-    m = vec.mul
-    return [m(a[1], b[2]) - m(a[2], b[1]), m(a[2], b[0]) - m(a[0], b[2]), m(a[0], b[1]) - m(a[1], b[0])]
-
-
 def tangent_sphere_family(Q: Quadric, family: CircleFamily) -> SphereFamily | None:
     """The family of i-M spheres touching Q along the members of ``family`` (None if there is none)."""
     member = family.generic_member()
@@ -60,41 +55,17 @@ def tangent_sphere_family(Q: Quadric, family: CircleFamily) -> SphereFamily | No
     h, g = test.circle.pencil
     C = test.circle.curve
     # grad Q along C (homogeneous): (M C)_{1,2,3}
-    entries = [x for row in Q.M for x in row] + list(h) + list(g)
-    from symgeom.isotropic.polymap import field_with
-
-    K = field_with(C.variables, *entries).join(C.field)
+    K = field_with(C.variables, *[x for row in Q.M for x in row], *h, *g).join(C.field)
     Cv = C.embed(K)
-    pairs = [[poly_of(exact(x), K) for x in row] for row in Q.M]
-    D = K.ctx.constant(1)
-    for row in pairs:
-        for _, d in row:
-            if not d.is_constant():
-                D = D * (d / D.gcd(d))
-    grad = []
-    for i in (1, 2, 3):
-        acc = K.ctx.constant(0)
-        for (n, d), c in zip(pairs[i], Cv.coords):
-            if not n.is_zero():
-                acc = acc + Cv.mul(n * (D / d), c)
-        grad.append(acc)
-
-    def scaled(hyp):
-        """The hyperplane with its denominators cleared (a multiple by a function of t)."""
-        ps = [poly_of(exact(x), K) for x in hyp]
-        den = K.ctx.constant(1)
-        for _, d in ps:
-            if not d.is_constant():
-                den = den * (d / den.gcd(d))
-        return [n * (den / d) for n, d in ps]
+    grad = apply_matrix(Q.M, Cv).coords[1:]
 
     def sphere_grad(hh):
         C0, C1, C2, _ = Cv.coords
         return [Cv.mul(hh[1], C0) + Cv.mul(hh[4], C1), Cv.mul(hh[2], C0) + Cv.mul(hh[4], C2), Cv.mul(hh[3], C0)]
 
-    hs, gs = scaled(h), scaled(g)
-    Xh = poly_cross(grad, sphere_grad(hs), Cv)
-    Xg = poly_cross(grad, sphere_grad(gs), Cv)
+    # the hyperplanes with their denominators cleared (multiples by functions of t)
+    hs, gs = (clear_denominators([poly_of(exact(x), K) for x in hyp], K)[1] for hyp in (h, g))
+    Xh, Xg = cross(grad, sphere_grad(hs)), cross(grad, sphere_grad(gs))
     rows = []
     for a, b in zip(Xh, Xg):
         va = PolyVector(K, C.variables, [a, b])
@@ -159,7 +130,7 @@ def _mink(a, b) -> Scalar:
     return shrink(minkowski_product(a, b))
 
 
-def conic_class(curve: PolyVector, sign: Sign = exact_sign) -> ConicClass:
+def conic_class(curve: PolyVector, sign: Sign = sign_of) -> ConicClass:
     """Describe a rational curve of R^{3,1} given homogeneously (w, w x_1, ..., w x_4): see the module docs."""
     rows = coefficient_rows(curve, curve.variables[0])
     r = rank(rows)

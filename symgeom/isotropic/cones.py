@@ -21,7 +21,7 @@ from typing import Any
 from symgeom.errors import DegenerateConfigurationError, VerificationError
 from symgeom.exact.field import Scalar, exact
 from symgeom.isotropic.circles import IMCircle, classify_curve
-from symgeom.isotropic.duality import DualSurface, plane_coefficients
+from symgeom.isotropic.duality import DualSurface, plane_coefficients, weight
 from symgeom.isotropic.polymap import PolyVector, content_free, field_with, poly_of, polynomial_of
 from symgeom.laguerre.minkowski import OrientedSphere
 from symgeom.laguerre.surfaces import Cone
@@ -128,7 +128,7 @@ def verify_tangency(
     Fm = F.substitute(at) if at else F
     Gm = dual.surface.substitute(at) if at else dual.surface
     c = plane_coefficients(Fm)  # c0 W + c123 . X = 0, unit normal c123 / D, h = -c0 / D
-    D = c.coords[3] + 2 * Fm.mul(Fm.coords[1], Fm.coords[1]) + 2 * Fm.mul(Fm.coords[2], Fm.coords[2])
+    D = weight(Fm)
     ok = True
     for sph in (cone.cone.p0, cone.cone.p1):
         vals = [*sph.center, sph.radius]

@@ -30,9 +30,10 @@ from typing import Any
 from flint import fmpq_mpoly
 from flint.utils.flint_exceptions import DomainError
 
+from symgeom.bezier import BezierSurface
 from symgeom.errors import DegenerateConfigurationError, FieldError, InputError, NotRationalError, VerificationError
 from symgeom.exact.field import Scalar, exact, shrink
-from symgeom.isotropic.polymap import PolyVector, det3
+from symgeom.isotropic.polymap import PolyVector, det3, field_with, poly_of
 from symgeom.laguerre.surfaces import OrientedPlane
 
 # ------------------------------------------------------------------------------------------------------------
@@ -60,6 +61,11 @@ def point_of_plane(plane: OrientedPlane) -> tuple[Scalar, Scalar, Scalar]:
     return (shrink(-n[0] / d), shrink(-n[1] / d), shrink(h / d))
 
 
+def weight(F: PolyVector) -> fmpq_mpoly:
+    """D = F_0^2 + F_1^2 + F_2^2: the unit normal of the plane c(F) is c_123 / D."""
+    return sum((F.mul(x, x) for x in F.coords[1:3]), F.mul(F.coords[0], F.coords[0]))
+
+
 def plane_coefficients(F: PolyVector) -> PolyVector:
     """c(F) = (-2 F_0 F_3, -2 F_0 F_1, -2 F_0 F_2, F_0^2 - F_1^2 - F_2^2): the homogeneous plane of each point."""
     if len(F) != 4:
@@ -79,10 +85,7 @@ def mixed_product(F: PolyVector, ijk: tuple[int, int, int], variables: Sequence[
     s, t = variables or F.variables
     Fs, Ft = F.derivative(s), F.derivative(t)
     i, j, k = ijk
-    return det3(
-        [[F[i], F[j], F[k]], [Fs[i], Fs[j], Fs[k]], [Ft[i], Ft[j], Ft[k]]],
-        F,
-    )
+    return det3([[G[i], G[j], G[k]] for G in (F, Fs, Ft)], F)
 
 
 def dual_formula_110(F: PolyVector) -> PolyVector:
@@ -169,8 +172,6 @@ class DualSurface:
 def _as_isotropic(F: Any, variables: Sequence[str] = ("s", "t")) -> PolyVector:
     if isinstance(F, PolyVector):
         return F
-    from symgeom.bezier import BezierSurface
-
     if isinstance(F, BezierSurface):
         return PolyVector.from_bezier(F, variables)
     if isinstance(F, (list, tuple)) and len(F) == 3:
@@ -189,7 +190,7 @@ def dual_surface(F: Any, variables: Sequence[str] = ("s", "t"), check: bool = Tr
     Fv = _as_isotropic(F, variables)
     if len(Fv.variables) != 2 or len(Fv) != 4:
         raise InputError("the dual needs a surface: four homogeneous coordinates in two variables")
-    if all(c.is_zero() for c in Fv.coords[1:]) and Fv.coords[0].is_zero():
+    if Fv.is_zero():
         raise InputError("the zero vector is not a surface")
     if Fv.coords[0].is_zero():
         raise InputError("the weight F_0 is identically zero: the surface lies at infinity")
@@ -203,8 +204,7 @@ def dual_surface(F: Any, variables: Sequence[str] = ("s", "t"), check: bool = Tr
     if raw.coords[0].is_zero():
         raise DegenerateConfigurationError("the dual lies at infinity (every tangent plane is vertical)")
     G = raw.primitive()
-    D = c.coords[3] + 2 * Fv.mul(Fv.coords[1], Fv.coords[1]) + 2 * Fv.mul(Fv.coords[2], Fv.coords[2])
-    normal = Fv.like([D, c.coords[1], c.coords[2], c.coords[3]])
+    normal = Fv.like([weight(Fv), c.coords[1], c.coords[2], c.coords[3]])
     out = DualSurface(Fv, G, normal, raw.bidegree())  # type: ignore[arg-type]
     if tangent_plane(G).is_zero():
         raise DegenerateConfigurationError(
@@ -269,7 +269,7 @@ def pn_certificate(F: PolyVector, G: PolyVector) -> PNCertificate:
     tp = all(Gv.reduce(pi[i] * c[j] - pi[j] * c[i]).is_zero() for i in range(4) for j in range(i + 1, 4))
     n = (pi[1], pi[2], pi[3])
     nsq = dot(n, n)
-    D = c.coords[3] + 2 * F.mul(F.coords[1], F.coords[1]) + 2 * F.mul(F.coords[2], F.coords[2])
+    D = weight(F)
     proj = dot(n, c.coords[1:])
     norm = None
     if not D.is_zero():
@@ -280,8 +280,6 @@ def pn_certificate(F: PolyVector, G: PolyVector) -> PNCertificate:
         else:  # exact division in the field (radicals reduce modulo rho^2 - d)
             qe = Gv.element(proj) / Gv.element(D)
             qe = qe.shrink() if hasattr(qe, "shrink") else qe
-            from symgeom.isotropic.polymap import poly_of
-
             num, den = poly_of(qe, Gv.field)
             if den.is_constant():
                 q = num / den.leading_coefficient()
@@ -351,8 +349,6 @@ def undual(d: DualSurface) -> PolyVector:
 def offset_surface(G: PolyVector, normal: PolyVector, distance: Any = "d") -> PolyVector:
     """G + d n for a homogeneous surface G = (W, X) and a homogeneous unit normal (D, n D): (W D, X D + d W n D)."""
     d = exact(distance)
-    from symgeom.isotropic.polymap import field_with, poly_of
-
     F = field_with(G.variables, d).join(G.field).join(normal.field)
     Gv, Nv = G.embed(F), normal.embed(F)
     dn, dd = poly_of(d, F)
@@ -385,4 +381,5 @@ __all__ = [
     "point_of_plane",
     "tangent_plane",
     "undual",
+    "weight",
 ]

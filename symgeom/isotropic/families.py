@@ -32,8 +32,8 @@ from typing import Any
 from flint import fmpq
 
 from symgeom.errors import DegenerateConfigurationError, FieldError, InputError, NotRationalError, VerificationError
-from symgeom.exact.vectors import sign as sign_of
 from symgeom.exact.field import FieldElement, Scalar, exact, shrink, sqrt_of
+from symgeom.exact.vectors import sign as sign_of
 from symgeom.isotropic.circles import classify_curve
 from symgeom.isotropic.linalg import echelon, nullspace
 from symgeom.isotropic.polymap import PolyVector, polynomial_of

@@ -45,12 +45,13 @@ def poly_of(x: Scalar, F: Field) -> tuple[fmpq_mpoly, fmpq_mpoly]:
     return F.ctx.constant(fmpq(x)), F.ctx.constant(1)
 
 
-def _lcm(a: fmpq_mpoly, b: fmpq_mpoly) -> fmpq_mpoly:
-    if a.is_constant():
-        return b
-    if b.is_constant():
-        return a
-    return a * (b / a.gcd(b))
+def clear_denominators(pairs: Sequence[tuple[fmpq_mpoly, fmpq_mpoly]], F: Field) -> tuple[fmpq_mpoly, list]:
+    """The lcm D of the denominators of (numerator, denominator) pairs and the numerators over D."""
+    D = F.ctx.constant(1)
+    for _, d in pairs:
+        if not d.is_constant():
+            D = d if D.is_constant() else D * (d / D.gcd(d))
+    return D, [n * (D / d) for n, d in pairs]
 
 
 class PolyVector:
@@ -85,11 +86,7 @@ class PolyVector:
         denominator cleared: ``(D, D x_1, ..., D x_k)``."""
         els = [_as_element(e) for e in exprs]
         F = field_with(variables, *els)
-        pairs = [poly_of(e, F) for e in els]
-        D = F.ctx.constant(1)
-        for _, d in pairs:
-            D = _lcm(D, d)
-        nums = [n * (D / d) for n, d in pairs]
+        D, nums = clear_denominators([poly_of(e, F) for e in els], F)
         if homogeneous:
             return cls(F, variables, nums)
         return cls(F, variables, [D, *nums])
@@ -121,24 +118,17 @@ class PolyVector:
         gens = {v: F.ctx.gens()[F.ctx.names().index(v)] for v in vs}
         polys = []
         for d in dicts:
-            num_terms = []
-            D = F.ctx.constant(1)
+            terms = []
             for key, c in d.items():
                 n, den = poly_of(c, F)
                 mono = F.ctx.constant(1)
                 for v, e in zip(vs, key):
                     if e:
                         mono = mono * gens[v] ** e
-                num_terms.append((n * mono, den))
-                D = _lcm(D, den)
-            total = F.ctx.constant(0)
-            for n, den in num_terms:
-                total = total + n * (D / den)
-            polys.append((total, D))
-        D = F.ctx.constant(1)
-        for _, d in polys:
-            D = _lcm(D, d)
-        coords = [n * (D / d) for n, d in polys]
+                terms.append((n * mono, den))
+            D, nums = clear_denominators(terms, F)
+            polys.append((sum(nums, F.ctx.constant(0)), D))
+        D, coords = clear_denominators(polys, F)
         if not obj.rational:
             coords = [D, *coords]
         return cls(F, vs, coords)
@@ -407,7 +397,16 @@ def polynomial_of(expr: Any, variables: Iterable[str]) -> tuple[fmpq_mpoly, Fiel
     return n, F
 
 
-__all__ = ["PolyVector", "apply_matrix", "content_free", "det3", "field_with", "poly_of", "polynomial_of"]
+__all__ = [
+    "PolyVector",
+    "apply_matrix",
+    "clear_denominators",
+    "content_free",
+    "det3",
+    "field_with",
+    "poly_of",
+    "polynomial_of",
+]
 
 
 def apply_matrix(M: Sequence[Sequence[Any]], F: PolyVector) -> PolyVector:
@@ -418,17 +417,13 @@ def apply_matrix(M: Sequence[Sequence[Any]], F: PolyVector) -> PolyVector:
     Fv = F.embed(G)
     if len(M[0]) != len(Fv.coords):
         raise InputError(f"a {len(M)} x {len(M[0])} matrix cannot act on {len(Fv.coords)} coordinates")
-    pairs = [[poly_of(exact(x), G) for x in row] for row in M]
-    D = G.ctx.constant(1)
-    for row in pairs:
-        for _, d in row:
-            D = _lcm(D, d)
+    _, nums = clear_denominators([poly_of(x, G) for x in entries], G)
     out = []
-    for row in pairs:
+    for i in range(len(M)):
         acc = G.ctx.constant(0)
-        for (n, d), c in zip(row, Fv.coords):
+        for n, c in zip(nums[i * len(M[0]) : (i + 1) * len(M[0])], Fv.coords):
             if not n.is_zero():
-                acc = acc + Fv.mul(n * (D / d), c)
+                acc = acc + Fv.mul(n, c)
         out.append(acc)
     return PolyVector(G, F.variables, out)
 

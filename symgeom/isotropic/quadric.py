@@ -21,7 +21,7 @@ from flint import fmpq
 from symgeom.errors import InputError
 from symgeom.exact.field import FieldElement, Scalar, exact, shrink, to_sympy
 from symgeom.exact.vectors import sign as sign_of
-from symgeom.isotropic.polymap import PolyVector, field_with, poly_of, polynomial_of
+from symgeom.isotropic.polymap import PolyVector, apply_matrix, polynomial_of
 from symgeom.isotropic.space import IsotropicIsometry
 
 VARS = ("x", "y", "z")
@@ -138,9 +138,6 @@ class Quadric:
     def constant(self) -> Scalar:
         return self.M[0][0]
 
-    def field(self):
-        return field_with((), *[x for r in self.M for x in r])
-
     @property
     def parameters(self) -> tuple[str, ...]:
         ps: set[str] = set()
@@ -154,10 +151,6 @@ class Quadric:
     def __call__(self, p: Sequence[Any]) -> Scalar:
         v = [fmpq(1), *(exact(a) for a in p)]
         return shrink(sum((v[i] * self.M[i][j] * v[j] for i in range(4) for j in range(4)), fmpq(0)))
-
-    def gradient(self, p: Sequence[Any]) -> list[Scalar]:
-        v = [fmpq(1), *(exact(a) for a in p)]
-        return [shrink(2 * sum((self.M[i][j] * v[j] for j in range(4)), fmpq(0))) for i in (1, 2, 3)]
 
     def expression(self) -> Scalar:
         x, y, z = (exact(n) for n in VARS)
@@ -176,28 +169,11 @@ class Quadric:
     def __repr__(self) -> str:
         return f"Quadric({self})"
 
-    def residual(self, F: PolyVector):
-        """Q along a homogeneous map F = (F_0, F_1, F_2, F_3): the polynomial F^T M F (zero iff F lies on Q)."""
-        entries = [x for r in self.M for x in r]
-        G = field_with(F.variables, *entries).join(F.field)
-        Fv = F.embed(G)
-        pairs = [[poly_of(x, G) for x in r] for r in self.M]
-        D = G.ctx.constant(1)
-        for r in pairs:
-            for _, d in r:
-                if not d.is_constant():
-                    D = D * (d / D.gcd(d))
-        acc = G.ctx.constant(0)
-        for i in range(4):
-            for j in range(4):
-                n, d = pairs[i][j]
-                if not n.is_zero():
-                    acc = acc + Fv.mul(Fv.mul(n * (D / d), Fv.coords[i]), Fv.coords[j])
-        return Fv.reduce(acc), Fv
-
     def contains_map(self, F: PolyVector) -> bool:
-        r, _ = self.residual(F)
-        return r.is_zero()
+        """Does the homogeneous map F = (F_0, F_1, F_2, F_3) lie on Q: F^T M F = 0 identically?"""
+        MF = apply_matrix(self.M, F)
+        Fv = F.embed(MF.field)
+        return Fv.reduce(sum((Fv.mul(a, b) for a, b in zip(Fv.coords, MF.coords)), MF.field.ctx.constant(0))).is_zero()
 
     # -- transformations ---------------------------------------------------------------------------------
     def transform(self, g: IsotropicIsometry) -> Quadric:

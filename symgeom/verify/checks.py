@@ -1,4 +1,9 @@
-"""Helpers for derivations and tests: exact checks that raise, and reproducible random rational data."""
+"""Helpers for derivations and tests: exact checks that raise, and reproducible random rational data.
+
+>>> src = RationalSource(7)
+>>> agree_at(lambda x: (x + 1) ** 2, lambda x: x * x + 2 * x + 1, [[src.rational()] for _ in range(5)], "square")
+5
+"""
 
 from __future__ import annotations
 

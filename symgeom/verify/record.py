@@ -13,6 +13,9 @@ itself, through symgeom's public API, which returns a verdict:
 The method (:data:`METHODS`) is declared with the record, next to its derivation; a verdict may override it when
 the derivation decides at run time how it established the result. An erratum carries the method that established
 its corrected form, a failed record the method that failed.
+
+>>> Proved("expanded to zero", method="identity").method
+'identity'
 """
 
 from __future__ import annotations

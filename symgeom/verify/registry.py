@@ -3,6 +3,10 @@
 Derivation modules live in the top-level package ``derivations`` (one module per paper section) and register
 records with the :func:`result` decorator, which requires the record's ``method`` (one of
 :data:`~symgeom.verify.record.METHODS`); :func:`load_all` imports them all.
+
+>>> ids = [r.id for r in select(["elber1992"])]
+>>> "elber1992.eq2.13" in ids and all(i.startswith("elber1992.") for i in ids)
+True
 """
 
 from __future__ import annotations
