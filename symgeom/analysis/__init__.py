@@ -11,6 +11,10 @@ the whole domain; in exact arithmetic these bounds are certified.
   variable distance), ch. 3; :mod:`symgeom.analysis.loops` -- local and global loops, sec. 3.4;
 * :func:`cubic_approximation` -- Alg. 6.1; :mod:`symgeom.analysis.measures` -- steepness, silhouettes, speed,
   twist, curves on surfaces, sec. 6.2-6.5.
+
+>>> from symgeom.analysis.fixtures import stereographic_sphere
+>>> SurfaceAnalysis(stereographic_sphere()).gaussian_curvature("1/2", "1/3")  # the unit sphere
+1
 """
 
 from symgeom.analysis.cubic import cubic_approximation

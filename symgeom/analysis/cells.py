@@ -176,6 +176,10 @@ class Cell:
     def area(self) -> fmpq:
         return (self.u1 - self.u0) * (self.v1 - self.v0)
 
+    @property
+    def center(self) -> tuple[fmpq, fmpq]:
+        return (self.u0 + self.u1) / 2, (self.v0 + self.v1) / 2
+
 
 Decide = Callable[[Callable[[str], int | None]], str | None]
 
@@ -294,7 +298,7 @@ def coefficient_range(form: BernsteinForm) -> tuple[fmpq, fmpq]:
 
     >>> from symgeom.bezier import BezierCurve
     >>> coefficient_range(BezierCurve([[1], [-2], ["1/2"]]))
-    (-2, 1/2)
+    (-2, 1)
     """
     vals = [v for _, v in _ratios(form)]
     return min(vals), max(vals)

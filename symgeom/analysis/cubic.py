@@ -87,7 +87,12 @@ class CubicApproximation:
 
 def cubic_approximation(curve: Any, tolerance: Any, max_pieces: int = 4096) -> CubicApproximation:
     """Alg. 6.1 for a Bezier curve (polynomial of any degree or rational with positive weights, over Q):
-    pieces of cubic Bezier curves within the Euclidean distance ``tolerance`` at equal parameters."""
+    pieces of cubic Bezier curves within the Euclidean distance ``tolerance`` at equal parameters.
+
+    >>> A = cubic_approximation(BezierCurve.from_monomial([[0, 1], [0, 0, 0, 0, 1]]), "1/10")  # (t, t^4)
+    >>> [(p.t0, p.t1, p.bound) for p in A.pieces]
+    [(0, 1/2, 1/17920), (1/2, 1, 1/17920)]
+    """
     C = require_bezier(curve, 1, "cubic approximation")
     if not C.field.is_rational:
         raise InputError("cubic approximation needs rational coefficients")

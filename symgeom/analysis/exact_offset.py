@@ -55,7 +55,13 @@ def exact_offset_curve(curve: Any, distance: Any) -> BernsteinForm:
     """C + d N_o with N_o = (-y', x') / ||C'|| exactly (planar Bezier curve with ||C'|| rational).
 
     For C = x / w: C' = (x' w - x w') / w^2 and ||C'|| = sigma / w^2 with sigma^2 = ||x' w - x w'||^2, so
-    C_d = (sigma x - d w (y' w - y w'), sigma y + d w (x' w - x w')) / (sigma w) (w > 0)."""
+    C_d = (sigma x - d w (y' w - y w'), sigma y + d w (x' w - x w')) / (sigma w) (w > 0).
+
+    >>> from symgeom.analysis.fixtures import circle_quadrant
+    >>> O = exact_offset_curve(circle_quadrant(), "1/2")  # the circle of radius 1/2
+    >>> O(0), O("1/2")
+    ((1/2, 0), (3/10, 2/5))
+    """
     C = require_bezier(curve, 1, "an exact curve offset")
     if C.dimension != 2:
         raise InputError("curve offsets are for planar curves")

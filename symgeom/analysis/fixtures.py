@@ -50,7 +50,11 @@ def rounded_triangle(radius: object = 1, side: object = 2) -> BSplineCurve:
 
 def circle_quadrant() -> BezierCurve:
     """elber.md 7.2 (2): control points (1, 0), (1, 1), (0, 1), weights (1, 1, 2): x = (1 - t^2) / (1 + t^2),
-    y = 2 t / (1 + t^2), the unit circle with rational unit normal."""
+    y = 2 t / (1 + t^2), the unit circle with rational unit normal.
+
+    >>> circle_quadrant()("1/2")
+    (3/5, 4/5)
+    """
     return BezierCurve([[1, 1, 0], [1, 1, 1], [2, 0, 2]], rational=True)
 
 

@@ -95,7 +95,14 @@ def _global_root(r: Root, a: fmpq, b: fmpq) -> Root:
 
 
 def local_loops(curve: Any, offset: Any) -> LocalLoops:
-    """The local loops of an offset (exact or approximate) of a planar curve: the intervals of tau^ < 0."""
+    """The local loops of an offset (exact or approximate) of a planar curve: the intervals of tau^ < 0.
+
+    >>> from symgeom.analysis.exact_offset import exact_offset_curve
+    >>> from symgeom.analysis.fixtures import tschirnhausen_cubic
+    >>> C = tschirnhausen_cubic()  # kappa = 2 / (1 + t^2)^2, so d kappa > 1 for d = 25/32 and t < 1/2
+    >>> local_loops(C, exact_offset_curve(C, "25/32")).loop_intervals()
+    [(0, 1/2)]
+    """
     zeros: list[Root] = []
     signs: list[tuple[Any, Any, int]] = []  # (start, end, sign) of sign-constant stretches
     ident = []

@@ -59,7 +59,11 @@ def normal_component(surface: BezierSurface, direction: Sequence[Any] = (0, 0, 1
 
 
 def steepness(surface: BezierSurface) -> BernsteinForm:
-    """n_z^2 = n^_z^2 / ||n^||^2 (sec. 6.3) as an exact rational scalar surface (1: horizontal, 0: vertical)."""
+    """n_z^2 = n^_z^2 / ||n^||^2 (sec. 6.3) as an exact rational scalar surface (1: horizontal, 0: vertical).
+
+    >>> steepness(BezierSurface.from_monomial([{(1, 0): 1}, {(0, 1): 1}, {(1, 0): 1}], (1, 1)))("1/3", 0)  # z = u
+    1/2
+    """
     A = SurfaceAnalysis(surface)
     nz = A.normal_numerator[2]
     return quotient(nz * nz, A.normal_norm_squared)

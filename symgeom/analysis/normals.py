@@ -108,7 +108,11 @@ def _round_dyadic(x: arb, bits: int) -> fmpq:
 
 def unit_vector(v: Sequence[Scalar], bits: int = 64) -> tuple[list[Scalar], bool]:
     """(u, exact): u = v / ||v|| if the norm lies in v's field (exact = True), else a rational vector of norm
-    exactly 1 within about 2^-bits of v / ||v|| (exact = False). v has 2 or 3 components."""
+    exactly 1 within about 2^-bits of v / ||v|| (exact = False). v has 2 or 3 components.
+
+    >>> unit_vector([3, 4]), unit_vector([1, 1], bits=8)
+    (([3/5, 4/5], True), ([13575/19193, 13568/19193], False))
+    """
     if len(v) not in (2, 3):
         raise InputError("unit vectors are made for 2-D and 3-D vectors")
     if not isinstance(bits, int) or bits < 8:

@@ -43,6 +43,7 @@ from symgeom.bezier.form import BernsteinForm
 from symgeom.bspline import BSplineCurve, KnotVector
 from symgeom.errors import DegenerateConfigurationError, InputError
 from symgeom.exact.field import FieldElement, Scalar, exact, shrink
+from symgeom.exact.grammar import decimal
 from symgeom.exact.vectors import add, norm2, scale
 
 # ----------------------------------------------------------------------------------------------------------
@@ -187,7 +188,7 @@ class OffsetState:
             "kind": kind,
             "control_points": self._size(),
             "error_bound": str(b),
-            "error_bound_decimal": float(b),
+            "error_bound_decimal": decimal(b),
             "denominator_bits": self.max_denominator_bits(),
         }
         self.history.append(entry)
@@ -366,8 +367,8 @@ def offset_curve(
 
     >>> from symgeom.analysis.fixtures import circle_quadrant
     >>> res = offset_curve(circle_quadrant(), "1/10", "1/1000")
-    >>> res.bound <= fmpq(1, 1000), res.history[0]["error_bound"], all(res.exact_normals)
-    (True, '...', True)
+    >>> res.history[0]["error_bound"], res.bound <= fmpq(1, 1000), all(res.exact_normals)
+    ('1/200', True, True)
     """
     return run_offset(CurveOffset.translate, curve, distance, tolerance, method, bits, max_steps, min_improvement)
 
@@ -411,19 +412,33 @@ def offset_error(curve: Any, approximation: Any, distance: Any) -> BernsteinForm
     return psi - d * d
 
 
-def euclidean_bound(bound: Scalar, distance: Scalar) -> float:
-    """An upper bound (float, rounded up) of | ||delta|| - |d| | from |epsilon| <= bound < d^2, by (3.7):
-    ||delta|| lies in [sqrt(d^2 - bound), sqrt(d^2 + bound)]."""
+def euclidean_bound(bound: Scalar, distance: Scalar) -> float | str | None:
+    """An upper bound of | ||delta|| - |d| | from |epsilon| <= bound < d^2, by (3.7): ||delta|| lies in
+    [sqrt(d^2 - bound), sqrt(d^2 + bound)]. A float rounded up (a decimal string beyond the range of floats);
+    None when bound >= d^2, where no Euclidean bound follows.
+
+    >>> euclidean_bound(fmpq(1, 100), 1)
+    0.005012562893380...
+    """
     import math
 
-    d2 = float(distance) ** 2
-    b = float(bound)
+    import mpmath
+
+    d2, b = exact(distance) ** 2, exact(bound)
     if b >= d2:
-        return math.inf
-    lo = d2 - b
-    up = math.sqrt(d2) - math.sqrt(lo)
-    hi = math.sqrt(d2 + b) - math.sqrt(d2)
-    return math.nextafter(max(up, hi) * (1 + 1e-12), math.inf)
+        return None
+
+    def mp(x: Scalar):
+        return x.to_mpmath(50) if isinstance(x, FieldElement) else mpmath.mpf(int(fmpq(x).p)) / int(fmpq(x).q)
+
+    with mpmath.workdps(50):
+        # sqrt(d^2) - sqrt(d^2 - b) = b / (sqrt(d^2) + sqrt(d^2 - b)) >= sqrt(d^2 + b) - sqrt(d^2): no cancellation
+        D2, B = mp(d2), mp(b)
+        v = B / (mpmath.sqrt(D2) + mpmath.sqrt(D2 - B)) * (1 + mpmath.mpf(10) ** -30)
+        f = float(v)
+        if math.isfinite(f) and f > 0:
+            return math.nextafter(f, math.inf)
+        return mpmath.nstr(v, 17)
 
 
 def euclidean_tolerance(tau: Any, distance: Any) -> fmpq:

@@ -169,7 +169,12 @@ def offset_surface(
 ) -> SurfaceOffset:
     """An offset approximation of a Bezier or B-spline surface with certified bound max |epsilon| <= tolerance
     (see :func:`symgeom.analysis.offset.offset_curve` for ``method``, ``bits``, ``max_steps`` and
-    ``min_improvement``)."""
+    ``min_improvement``).
+
+    >>> res = offset_surface(BezierSurface([[[0, 0, 0], [0, 1, 0]], [[1, 0, 0], [1, 1, 0]]]), 1, "1/100")
+    >>> res.bound, res.offset("1/2", "1/2")  # a plane: the translation is exact
+    (0, (1/2, 1/2, 1))
+    """
     return run_offset(SurfaceOffset.translate, surface, distance, tolerance, method, bits, max_steps, min_improvement)
 
 

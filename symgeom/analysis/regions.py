@@ -19,21 +19,12 @@ from symgeom.bezier.form import BernsteinForm
 
 
 @dataclass
-class DomainCell:
-    """A certified cell in global parameters: the patch index, the exact rectangle, label and certifying signs."""
+class DomainCell(Cell):
+    """A certified cell in global parameters: the exact rectangle, label and certifying signs, the patch index
+    and the cell in the patch's unit square."""
 
     patch: int
-    u0: fmpq
-    u1: fmpq
-    v0: fmpq
-    v1: fmpq
-    label: str
-    signs: dict[str, int]
     local: Cell
-
-    @property
-    def area(self) -> fmpq:
-        return (self.u1 - self.u0) * (self.v1 - self.v0)
 
 
 @dataclass
@@ -72,7 +63,7 @@ def to_domain(patch: int, domain: tuple[fmpq, fmpq, fmpq, fmpq], cells: list[Cel
     a0, a1, b0, b1 = domain
     du, dv = a1 - a0, b1 - b0
     return [
-        DomainCell(patch, a0 + du * c.u0, a0 + du * c.u1, b0 + dv * c.v0, b0 + dv * c.v1, c.label, c.signs, c)
+        DomainCell(a0 + du * c.u0, a0 + du * c.u1, b0 + dv * c.v0, b0 + dv * c.v1, c.label, c.signs, patch, c)
         for c in cells
     ]
 
@@ -145,7 +136,13 @@ def assemble_regions(
 ) -> list[Region]:
     """Connected components of equally labelled cells (labels in ``skip`` form no regions); with
     ``separate_patches`` cells of different patches are never joined (independent patches, each over its own
-    unit square)."""
+    unit square).
+
+    >>> half = fmpq(1, 2)
+    >>> cells = to_domain(0, (0, 1, 0, 2), [Cell(0, half, 0, 1, "a", {}), Cell(half, 1, 0, 1, "a", {})])
+    >>> [(r.label, r.area, r.box) for r in assemble_regions(cells)]
+    [('a', 2, (0, 1, 0, 2))]
+    """
     dsu = _DSU(len(cells))
     for i, j in _adjacent_pairs(cells):
         if separate_patches and cells[i].patch != cells[j].patch:

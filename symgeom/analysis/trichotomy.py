@@ -150,8 +150,9 @@ def _blocks_meeting(cell, level: int) -> set[tuple[int, int, int]]:
 
 
 def round_up(q: fmpq, digits: int = 12) -> fmpq:
-    """A rational >= q with about ``digits`` significant decimal digits (q itself if it is shorter)."""
-    if len(str(q)) <= 2 * digits:
+    """A rational >= q with about ``digits`` significant decimal digits (q itself if it is shorter, or if it is
+    irrational: an exact algebraic bound is kept as it is)."""
+    if not isinstance(q, fmpq) or len(str(q)) <= 2 * digits:
         return q
     num, den = int(q.p), int(q.q)
     mag = len(str(abs(num) // den)) if abs(num) >= den else 0
@@ -250,7 +251,12 @@ def trichotomy(
 
     ``tolerance`` is the side length below which undecided cells become boundary cells; ``orientation`` (+1,
     -1, or one value per patch) multiplies the normal (-1 swaps convex and concave); ``bounds`` adds certified
-    curvature bounds per region; ``trimming_curves`` traces |L^| = 0 by Alg. 2.1."""
+    curvature bounds per region; ``trimming_curves`` traces |L^| = 0 by Alg. 2.1.
+
+    >>> from symgeom.analysis.fixtures import monomial_surface
+    >>> trichotomy(monomial_surface({(2, 0): 1, (0, 2): -1}), trimming_curves=False).labels()  # z = u^2 - v^2
+    {'convex': 0, 'concave': 0, 'saddle': 1, 'flat': 0}
+    """
     tol = to_rational(tolerance, "tolerance")
     if tol <= 0 or tol > 1:
         raise InputError("the tolerance must be in (0, 1]")

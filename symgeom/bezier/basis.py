@@ -85,6 +85,11 @@ def bernstein_context(field: Field, k: int) -> BernsteinContext:
 
 @lru_cache(maxsize=4096)
 def binomials(n: int) -> tuple[int, ...]:
+    """binom(n, i) for i = 0..n, the factors between control points and coefficients of H.
+
+    >>> binomials(4), bernstein_matrix(2, np.array([0.5])).tolist()
+    ((1, 4, 6, 4, 1), [[0.25, 0.5, 0.25]])
+    """
     return tuple(comb(n, i) for i in range(n + 1))
 
 

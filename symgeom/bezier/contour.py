@@ -166,7 +166,13 @@ def contour(
     ``tolerance`` is the smallest side length of a piece before it is declared singular; ``interior_points``
     extra points per simple patch are placed on the arc by bisection (floats) to refine the polylines.
     Parts of the zero set lying on subdivision lines (found as identically vanishing edges of one-signed
-    pieces) are returned as straight polylines."""
+    pieces) are returned as straight polylines.
+
+    >>> from symgeom.bezier import BezierSurface
+    >>> C = contour(BezierSurface([[[-1], [-1]], [[1], [1]]]))  # S(u, v) = 2 u - 1
+    >>> len(C.polylines), C.polylines[0].tolist(), C.singular_points
+    (1, [[0.5, 0.0], [0.5, 0.5], [0.5, 1.0]], [])
+    """
     lev = to_rational(level, "level")
     tol = to_rational(tolerance, "tolerance")
     if tol <= 0:

@@ -93,7 +93,13 @@ def curve_from_functions(
 ):
     """An exact Bezier curve (over [0, 1] in the Bernstein basis) equal to the given rational functions of
     ``variable`` for every parameter value. Polynomial functions give a polynomial curve unless
-    ``rational=True``."""
+    ``rational=True``.
+
+    >>> (t,) = Field.get(("t",)).gens()
+    >>> C = curve_from_functions([2 * t / (1 + t**2), (1 - t**2) / (1 + t**2)], "t")  # the unit circle
+    >>> C.points, C("1/2")
+    ([[1, 0, 1], [1, 1, 1], [2, 2, 0]], (4/5, 3/5))
+    """
     from symgeom.bezier import BezierCurve
 
     wd, nd, degs, poly = homogeneous_polynomials(exprs, [variable])

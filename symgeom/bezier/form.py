@@ -10,6 +10,11 @@ coordinates may be scaled freely, and every rational operation ignores it).
 Every operator of Elber 1992, ch. 2 and sec. 6.2 is implemented here once, for any ``k``; the public classes
 :class:`~symgeom.bezier.curve.BezierCurve` and :class:`~symgeom.bezier.surface.BezierSurface` only add
 direction-specific conveniences.
+
+>>> from symgeom.bezier import BezierCurve
+>>> C = BezierCurve([[0], [1]])
+>>> C.elevate(2).control_net(), C.elevate(2).equals(C), C.compose(C * C).points
+([[0], [1/3], [2/3], [1]], True, [[0], [0], [1]])
 """
 
 from __future__ import annotations

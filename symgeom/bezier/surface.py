@@ -32,6 +32,10 @@ class BezierSurface(_Algebra, BernsteinForm):
 
     ``S(u, v)`` evaluates exactly (a scalar for scalar surfaces, else a tuple); ``S(U, V)`` with numpy arrays
     evaluates in floating point. ``*`` is the product (2.14), ``+``/``-`` the sum and difference (2.7).
+
+    >>> S = BezierSurface([[[0], [1]], [[2], [3]]])  # 2 u + v
+    >>> S("1/2", "1/3"), S.derivative("u").points, S.isocurve("v", 1).points
+    (4/3, [[[2], [2]]], [[1], [3]])
     """
 
     __slots__ = ()

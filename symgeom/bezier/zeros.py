@@ -45,7 +45,13 @@ def scalar_polynomial(curve) -> fmpq_poly:
 
 def real_roots(curve) -> list[Root]:
     """All roots in [0, 1] of a scalar polynomial curve over Q (of the numerator for rational curves, with
-    common factors of numerator and weight removed), exact or isolated; sorted, with multiplicities."""
+    common factors of numerator and weight removed), exact or isolated; sorted, with multiplicities.
+
+    >>> from symgeom.bezier import BezierCurve
+    >>> C = BezierCurve([[1], [-1], [0]])  # (1 - t)(1 - 3 t)
+    >>> [(r.value, r.multiplicity) for r in real_roots(C)], zero_set(C, "1/8").points()
+    ([(1/3, 1), (1, 1)], [5/16, 1])
+    """
     p = scalar_polynomial(curve)
     if p.is_zero():
         raise InputError("the curve is identically zero: every parameter is a root")

@@ -5,6 +5,10 @@ Each function returns a :class:`Configuration`: the two surfaces (u = 0 on the f
 as exact rational functions of t, and the claimed minimal bidegree. :func:`build` runs Alg. 2.13 on it
 (:func:`symgeom.canal.blend_from_curve`), which derives X, Y and lambda independently of the printed closed
 forms; the derivations compare the two.
+
+>>> conf = quadratic_cone_cone("parabolic", 1, None, "1/4", 1, 2)
+>>> conf.name, conf.spine, conf.bidegree_minimal
+('cone/cone, parabolic spine (Thm 2.18)', [t**2, 2*t, 0], (6, 2))
 """
 
 from __future__ import annotations
@@ -13,9 +17,10 @@ from dataclasses import dataclass
 from typing import Any
 
 from symgeom.bezier.convert import curve_from_functions
+from symgeom.blends.spine import square_root as _sqrt
 from symgeom.canal.patch import BlendPatch
 from symgeom.errors import DegenerateConfigurationError, InputError
-from symgeom.exact.field import exact, shrink, sqrt_of
+from symgeom.exact.field import exact, shrink
 from symgeom.laguerre.surfaces import Cone, NaturalQuadric, SphereSurface
 
 
@@ -31,10 +36,6 @@ class Configuration:
 
     def spine_curve(self, t0: Any = -1, t1: Any = 1):
         return curve_from_functions(self.spine, "t", rational=True).segment(t0, t1)
-
-
-def _sqrt(x):
-    return sqrt_of(shrink(exact(x)))[0]
 
 
 def _nonzero(*items: tuple[str, Any, str]) -> None:

@@ -25,7 +25,7 @@ from typing import Any
 
 from symgeom.errors import DegenerateConfigurationError
 from symgeom.exact.field import shrink
-from symgeom.exact.vectors import sign
+from symgeom.exact.vectors import cross, sign
 from symgeom.laguerre.minkowski import OrientedSphere, minkowski_norm_squared, minkowski_product
 from symgeom.laguerre.surfaces import Cone, NaturalQuadric, OrientedPlane, SphereSurface
 
@@ -133,12 +133,14 @@ def classify_cones(P: Cone, Q: Cone) -> Classification:
 
 
 def classify(s0: NaturalQuadric, s1: NaturalQuadric) -> Classification:
-    """Classify a pair of natural quadrics (Laguerre data) for rational fixed-radius blends."""
+    """Classify a pair of natural quadrics (Laguerre data) for rational fixed-radius blends.
+
+    >>> classify(OrientedPlane((0, 0, 1), 0), OrientedPlane((0, 1, 0), 0)).configuration
+    'plane/plane'
+    """
     kinds = {type(s0), type(s1)}
     if kinds == {OrientedPlane}:
-        n0, n1 = s0.normal, s1.normal
-        cross = [n0[1] * n1[2] - n0[2] * n1[1], n0[2] * n1[0] - n0[0] * n1[2], n0[0] * n1[1] - n0[1] * n1[0]]
-        if all(shrink(x) == 0 for x in cross):
+        if all(x == 0 for x in cross(s0.normal, s1.normal)):
             return Classification(
                 False,
                 "parallel planes",

@@ -30,11 +30,12 @@ from typing import Any
 
 from flint import fmpq
 
-from symgeom.bezier import BezierCurve, BezierSurface
+from symgeom.bezier import BezierSurface
 from symgeom.bezier.convert import curve_from_functions, surface_from_functions
+from symgeom.blends.spine import square_root as _sqrt
 from symgeom.canal.patch import BlendPatch, parameter_interval
 from symgeom.errors import DegenerateConfigurationError, FieldError, InputError
-from symgeom.exact.field import FieldElement, exact, shrink, sqrt_of
+from symgeom.exact.field import FieldElement, exact, shrink
 from symgeom.exact.vectors import cross, dot3, sign, sub
 from symgeom.laguerre.dandelin import focal_spheres, foci
 from symgeom.laguerre.minkowski import OrientedSphere, minkowski_norm_squared
@@ -57,10 +58,6 @@ def _positive(x, name: str) -> Any:
     if s <= 0:
         raise InputError(f"{name} must be positive, got {v}")
     return v
-
-
-def _sqrt(x):
-    return sqrt_of(shrink(x))[0]
 
 
 def spine_functions(spine: str, a: Any, b: Any = None) -> list:
@@ -195,22 +192,31 @@ def plane_cone_blend(
     spine: str, a: Any, b: Any = None, R: Any = 1, v0: Any = None, t0: Any = None, t1: Any = None
 ) -> BlendPatch:
     """The rolling-ball blend of radius R of the canonical plane and cone (Thms 2.6, 2.8, 2.9), as a rational
-    Bezier patch of bidegree (4, 2) over t in [t0, t1] (default [-1, 1]; [1/2, 2] for the hyperbolic spine)."""
+    Bezier patch of bidegree (4, 2) over t in [t0, t1] (default [-1, 1]; [1/2, 2] for the hyperbolic spine).
+
+    >>> patch = plane_cone_blend("elliptic", 2, 1, "1/4", 1)
+    >>> patch.bidegree, patch.parameters["c"]
+    ((4, 2), sqrt(3))
+    """
     if v0 is None:
         raise InputError("v0 is required")
     a, b, R, v0 = _validate(spine, a, b, R, v0)
+    patch = _canonical_blend(spine, a, b, R, v0, t0, t1)
+    if b is not None:
+        patch.parameters["b"] = b
+    if spine != "parabolic":
+        patch.parameters["c"] = focal_distance(spine, a, b)
+    return patch
+
+
+def _canonical_blend(spine: str, a: Any, b: Any, R: Any, v0: Any, t0: Any, t1: Any) -> BlendPatch:
     t0, t1 = _interval(spine, t0, t1)
     family = blend_family(spine, a, b, R)
-    k = a if spine == "parabolic" else b
-    surf = _patch_from_family(family, t0, t1, v0, k).normalize_weights()
+    surf = _patch_from_family(family, t0, t1, v0, a if spine == "parabolic" else b).normalize_weights()
     sp = curve_from_functions(spine_functions(spine, a, b), "t", rational=True).segment(t0, t1)
-    plane, cone = canonical_surfaces(spine, a, b, R, v0)
     params = {"spine": spine, "a": a, "R": R, "v0": v0, "t0": t0, "t1": t1}
-    if b is not None:
-        params["b"] = b
-    if spine != "parabolic":
-        params["c"] = focal_distance(spine, a, b)
-    return BlendPatch(surf, sp, R, (plane, cone), f"plane/cone, {spine} spine", (4, 2), params)
+    surfaces = canonical_surfaces(spine, a, b, R, v0)
+    return BlendPatch(surf, sp, R, surfaces, f"plane/cone, {spine} spine", (4, 2), params)
 
 
 # ----------------------------------------------------------------------------------------------------------
@@ -294,8 +300,8 @@ def plane_cone_blend_general(
     M, O = fr["rotation"], fr["origin"]
     Mt = [[M[j][i] for j in range(3)] for i in range(3)]
     # the data in canonical coordinates must be the canonical plane and a member of the canonical family
-    plane_c = plane.transform(M, [-dot3(M[i], O) for i in range(3)])
-    cone_c = cone.transform(M, [-dot3(M[i], O) for i in range(3)])
+    tr = [-dot3(M[i], O) for i in range(3)]
+    plane_c, cone_c = plane.transform(M, tr), cone.transform(M, tr)
     Rv = fr["R"]
     if list(plane_c.normal) != [0, 0, 1] or plane_c.h != shrink(-Rv):
         raise DegenerateConfigurationError("internal: the plane is not canonical after the rigid motion")
@@ -311,34 +317,16 @@ def plane_cone_blend_general(
             f"the radius R = {Rv} is at or above the minimal radius of curvature {rmin} of the spine conic: the "
             "pipe surface self-intersects (Dahl 2014, Thm 3.26)"
         )
-    canon = (
-        plane_cone_blend(fr["spine"], fr["a"], fr["b"], Rv, fr["v0"], t0, t1)
-        if sign(fr["v0"]) > 0
-        else (_negative_v0_blend(fr, t0, t1))
-    )
+    if sign(fr["v0"]) > 0:
+        canon = plane_cone_blend(fr["spine"], fr["a"], fr["b"], Rv, fr["v0"], t0, t1)
+    else:
+        canon = _canonical_blend(fr["spine"], fr["a"], fr["b"], Rv, fr["v0"], t0, t1)
     surf = canon.surface.transform(Mt, O)
     sp = canon.spine.transform(Mt, O)
     params = dict(canon.parameters)
     params["rotation"] = str([[str(x) for x in row] for row in M])
     params["origin"] = str([str(x) for x in O])
     return BlendPatch(surf, sp, Rv, (plane, cone), canon.configuration, (4, 2), params)
-
-
-def _negative_v0_blend(fr: dict, t0: Any, t1: Any) -> BlendPatch:
-    spine = fr["spine"]
-    a, b, R, v0 = fr["a"], fr["b"], fr["R"], fr["v0"]
-    t0, t1 = _interval(spine, t0, t1)
-    family = blend_family(spine, a, b, R)
-    surf = family.segment(0, t0, t1).segment(1, 0, v0).normalize_weights()
-    sp = curve_from_functions(spine_functions(spine, a, b), "t", rational=True).segment(t0, t1)
-    plane, cone = canonical_surfaces(spine, a, b, R, v0)
-    params = {"spine": spine, "a": a, "R": R, "v0": v0, "t0": t0, "t1": t1}
-    return BlendPatch(surf, sp, R, (plane, cone), f"plane/cone, {spine} spine", (4, 2), params)
-
-
-def spine_curve(spine: str, a: Any, b: Any = None) -> BezierCurve:
-    """The canonical spine as a rational Bezier curve over the whole real t (monomial sense)."""
-    return curve_from_functions(spine_functions(spine, exact(a), None if b is None else exact(b)), "t", rational=True)
 
 
 __all__ = [
@@ -350,6 +338,5 @@ __all__ = [
     "minimal_radius_of_curvature",
     "plane_cone_blend",
     "plane_cone_blend_general",
-    "spine_curve",
     "spine_functions",
 ]

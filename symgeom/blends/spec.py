@@ -8,15 +8,23 @@
 Surface types: ``plane`` (oriented plane n . x = h, n a unit vector), ``sphere`` ({"sphere": [x, y, z, r]}),
 ``cone`` / ``cylinder`` ({"spheres": two inscribed oriented spheres}). The patch has u = 0 on the first surface
 and u = 1 on the second.
+
+>>> plane = {"type": "plane", "normal": ["0", "0", "1"], "offset": "0"}
+>>> patch = blend_from_spec({"surfaces": [plane, {**plane, "normal": ["0", "1", "0"]}], "radius": "1"})
+>>> patch.configuration, patch.bidegree, patch.verify().passed
+('plane/plane: plane/plane', (1, 2), True)
 """
 
 from __future__ import annotations
 
+import dataclasses
 from typing import Any
 
 from symgeom.canal.patch import BlendPatch, check_spine_poles, parameter_interval
-from symgeom.errors import DegenerateConfigurationError, FieldError, InputError, NotRationalError
+from symgeom.errors import DegenerateConfigurationError, FieldError, InputError, NotRationalError, SymgeomError
 from symgeom.exact.field import FieldElement, exact, shrink
+from symgeom.exact.vectors import cross, dot3, sign, sub
+from symgeom.laguerre.curves import value_at
 from symgeom.laguerre.surfaces import Cone, OrientedPlane, quadric_from_json
 
 
@@ -80,17 +88,7 @@ def _parallel_planes(P0: OrientedPlane, P1: OrientedPlane, R: Any) -> Exception:
 
 def _swap(patch: BlendPatch) -> BlendPatch:
     """The same blend with u reversed (u = 0 on the other surface)."""
-    surf = patch.surface.segment(1, 1, 0)
-    return BlendPatch(
-        surf,
-        patch.spine,
-        patch.radius,
-        (patch.surfaces[1], patch.surfaces[0]),
-        patch.configuration,
-        patch.bidegree_minimal,
-        patch.parameters,
-        patch.radius_curve,
-    )
+    return dataclasses.replace(patch, surface=patch.surface.segment(1, 1, 0), surfaces=patch.surfaces[::-1])
 
 
 def blend_from_spec(spec: Any) -> BlendPatch:
@@ -145,11 +143,10 @@ def blend_two_surfaces(s0, s1, R, t0=None, t1=None) -> BlendPatch:
     from symgeom.blends.classify import classify
     from symgeom.blends.spine import find_spine, normalize_parameter
     from symgeom.canal.algorithm import ball_curve, blend_from_curve
-    from symgeom.exact.field import FieldElement, exact
     from symgeom.laguerre.regularity import pipe_radius_is_regular
 
     R = exact(R)
-    if not (R > 0 if not isinstance(R, FieldElement) else R.sign() > 0):
+    if sign(R) <= 0:
         raise InputError(f"the radius must be positive, got {R}")
     given = (t0, t1)
     t0, t1 = parameter_interval(t0, t1)
@@ -190,8 +187,7 @@ def _check_common_apex(patch: BlendPatch, cl: Any) -> BlendPatch:
     apex = cl.data.get("common_apex")
     if apex is None:
         return patch
-    A = shrink(cl.data["A"])
-    if (A.sign() if isinstance(A, FieldElement) else (A > 0) - (A < 0)) >= 0:
+    if sign(shrink(cl.data["A"])) >= 0:
         return patch
     cert = patch.verify()
     if not cert.passed:
@@ -209,7 +205,6 @@ def _two_point_cones_canonical(P, Q, R, t0, t1) -> BlendPatch | None:
     cones as members v0, v1 of the two families, build the closed-form configuration there (minimal bidegree
     (6, 2)) and move the patch back. Returns None when the data do not fit (the generic path is used)."""
     from symgeom.blends.spine import spine_components
-    from symgeom.errors import SymgeomError
 
     best = None
     try:
@@ -231,34 +226,27 @@ def _canonical_from_conic(sp, P, Q, R, t0, t1) -> BlendPatch | None:
 
     from symgeom.blends.catalogue import build, quadratic_cone_cone
     from symgeom.blends.plane_cone import DEFAULT_T_RANGE, canonical_frame
-    from symgeom.errors import SymgeomError
-    from symgeom.exact.field import FieldElement, shrink, sqrt_of
+    from symgeom.blends.spine import square_root
 
     try:
-        pts = []
-        for tv in ("0", "1", "-1"):
-            pts.append([x.subs({"t": tv}) if hasattr(x, "subs") and "t" in x.field.params else x for x in sp])
-        u = [shrink(a - b) for a, b in zip(pts[1], pts[0])]
-        w = [shrink(a - b) for a, b in zip(pts[2], pts[0])]
-        n = [shrink(u[1] * w[2] - u[2] * w[1]), shrink(u[2] * w[0] - u[0] * w[2]), shrink(u[0] * w[1] - u[1] * w[0])]
+        pts = [[value_at(x, "t", tv) for x in sp] for tv in ("0", "1", "-1")]
+        n = cross(sub(pts[1], pts[0]), sub(pts[2], pts[0]))
         if not any(isinstance(x, FieldElement) for x in n):  # a primitive integer normal keeps |n| small
             den = lcm(*[int(x.q) for x in n])
             ints = [int(x * den) for x in n]
             g = gcd(*ints)
             n = [shrink(exact_int // g) for exact_int in ints]
-        ln = sqrt_of(shrink(sum(x * x for x in n)))[0]
-        for sign in (1, -1):
-            nn = [shrink(sign * x / ln) for x in n]
-            h = shrink(sum(a * b for a, b in zip(nn, pts[0])) - R)
-            aux = OrientedPlane(nn, h)
+        ln = square_root(dot3(n, n))
+        for sg in (1, -1):
+            nn = [shrink(sg * x / ln) for x in n]
             try:
-                fr = canonical_frame(aux, P, R)
+                fr = canonical_frame(OrientedPlane(nn, shrink(dot3(nn, pts[0]) - R)), P, R)
             except SymgeomError:
                 continue
-            if not (fr["v0"] > 0 if not hasattr(fr["v0"], "sign") else fr["v0"].sign() > 0):
+            if sign(fr["v0"]) <= 0:
                 continue
             M, O = fr["rotation"], fr["origin"]
-            tr = [shrink(-sum(M[i][j] * O[j] for j in range(3))) for i in range(3)]
+            tr = [-dot3(M[i], O) for i in range(3)]
             Qc = Q.transform(M, tr)
             v1 = _family_minus_parameter(Qc, fr)
             if v1 is None:
@@ -274,16 +262,8 @@ def _canonical_from_conic(sp, P, Q, R, t0, t1) -> BlendPatch | None:
             spine = patch.spine.transform(Mt, O)
             params = dict(patch.parameters)
             params["canonical"] = f"{fr['spine']} spine, v0 = {fr['v0']}, v1 = {v1} (Thms 2.16-2.18)"
-            return BlendPatch(
-                surf,
-                spine,
-                R,
-                (P, Q),
-                f"cone/cone: two touching points, {fr['spine']} spine",
-                (6, 2),
-                params,
-                bidegree_claimed=patch.bidegree_claimed,
-            )
+            name = f"cone/cone: two touching points, {fr['spine']} spine"
+            return BlendPatch(surf, spine, R, (P, Q), name, (6, 2), params, bidegree_claimed=patch.bidegree_claimed)
     except SymgeomError:
         return None
     return None
@@ -291,8 +271,6 @@ def _canonical_from_conic(sp, P, Q, R, t0, t1) -> BlendPatch | None:
 
 def _family_minus_parameter(Qc: Cone, fr: dict):
     """v1 with Qc = the cone of parameter v1 of the '-' family (2.51), (2.62), (2.66), or None."""
-    from symgeom.exact.field import shrink
-
     d = Qc.direction
     p0 = Qc.p0.vector
     target_x = fr["c"] if fr["spine"] != "parabolic" else fr["a"]

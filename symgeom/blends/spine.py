@@ -20,14 +20,19 @@ from itertools import product
 from typing import Any
 
 from symgeom.errors import DegenerateConfigurationError, NotRationalError
-from symgeom.exact.field import FieldElement, exact, shrink, sqrt_of
-from symgeom.exact.vectors import sign
+from symgeom.exact.field import Field, FieldElement, exact, shrink, sqrt_of
+from symgeom.exact.vectors import cross, dot3, sign
 from symgeom.laguerre.minkowski import OrientedSphere
 from symgeom.laguerre.surfaces import NaturalQuadric, OrientedPlane, SphereSurface
 
 
-def _sqrt(x):
-    return sqrt_of(shrink(x))[0]
+def square_root(x):
+    """A square root of the exact real x >= 0, in Q or a quadratic extension.
+
+    >>> square_root(8)
+    2*sqrt(2)
+    """
+    return sqrt_of(shrink(exact(x)))[0]
 
 
 def quadric_form(surface: NaturalQuadric) -> tuple[list[list[Any]], list[Any], Any]:
@@ -42,8 +47,6 @@ def quadric_form(surface: NaturalQuadric) -> tuple[list[list[Any]], list[Any], A
         return A, g, F
     Fd = F.field
     idx = [Fd.nrad + Fd.params.index(n) if n in Fd.params else None for n in ("x1", "x2", "x3")]
-    from symgeom.exact.field import Field
-
     rest = Field.get([p for p in Fd.params if p not in ("x1", "x2", "x3")], Fd.radicals)
     for mono, coef in zip(F.num.monoms(), F.num.coeffs()):
         e = [int(mono[i]) if i is not None else 0 for i in idx]
@@ -86,11 +89,7 @@ def _bil(A, d, e):
 
 
 def _det3(M):
-    return shrink(
-        M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1])
-        - M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0])
-        + M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0])
-    )
+    return dot3(M[0], cross(M[1], M[2]))
 
 
 def _rank3(M) -> int:
@@ -155,7 +154,7 @@ def conic_point(K) -> list:
         disc = shrink(b * b - a * c)
         if sign(disc) < 0:
             continue
-        s = shrink((-b + _sqrt(disc)) / a)
+        s = shrink((-b + square_root(disc)) / a)
         return [shrink(x + s * y) for x, y in zip(base, dirv)]
     raise NotRationalError("the direction cone has no real generator: the spine has no real branch through the node")
 
@@ -166,8 +165,7 @@ def _complement(d0) -> tuple[list, list]:
     for e in basis:
         M = [d0, *out, e]
         if len(M) == 2:
-            cr = [d0[1] * e[2] - d0[2] * e[1], d0[2] * e[0] - d0[0] * e[2], d0[0] * e[1] - d0[1] * e[0]]
-            if any(shrink(x) != 0 for x in cr):
+            if any(x != 0 for x in cross(d0, e)):
                 out.append(e)
         elif len(M) == 3 and _det3(M) != 0:
             out.append(e)
@@ -196,8 +194,7 @@ def node_spine(Q0, Q1, P) -> list:
         d0 = conic_point(K)
         e1, e2 = _complement(d0)
         e = [e1[i] + t * e2[i] for i in range(3)]
-        qe = sum((K[i][j] * e[i] * e[j] for i in range(3) for j in range(3)), exact(0))
-        be = sum((K[i][j] * d0[i] * e[j] for i in range(3) for j in range(3)), exact(0))
+        qe, be = _q(K, e), _bil(K, d0, e)
         d = [qe * d0[i] - 2 * be * e[i] for i in range(3)]
         return _second_point(A0, G0, P, d)
     # rank 2: a pair of planes through P; use the first (real) plane
@@ -209,8 +206,7 @@ def node_spine(Q0, Q1, P) -> list:
 
 def _second_point(A0, G0, P, d) -> list:
     """P - (G0 . d)/(d^T A0 d) d: the second intersection of the line P + s d with the first quadric."""
-    num = sum((G0[i] * d[i] for i in range(3)), exact(0))
-    den = sum((A0[i][j] * d[i] * d[j] for i in range(3) for j in range(3)), exact(0))
+    num, den = dot3(G0, d), _q(A0, d)
     if den == 0:
         raise DegenerateConfigurationError("the generators lie on the first offset surface")
     return [shrink(P[i] - num / den * d[i]) for i in range(3)]
@@ -223,12 +219,7 @@ def _plane_pair(K) -> list[tuple[list, list]]:
     kvec = None
     for i in range(3):
         for j in range(i + 1, 3):
-            a, b = rows[i], rows[j]
-            cr = [
-                shrink(a[1] * b[2] - a[2] * b[1]),
-                shrink(a[2] * b[0] - a[0] * b[2]),
-                shrink(a[0] * b[1] - a[1] * b[0]),
-            ]
+            cr = cross(rows[i], rows[j])
             if any(x != 0 for x in cr):
                 kvec = cr
                 break
@@ -246,29 +237,30 @@ def _plane_pair(K) -> list[tuple[list, list]]:
     disc = shrink(b * b - a * c)
     if sign(disc) < 0:
         raise NotRationalError("the pencil's pair of planes is complex: the offsets meet in isolated points only")
-    rt = _sqrt(disc)
+    rt = square_root(disc)
     for s in (1, -1):
         r = shrink((-b + s * rt) / a)
         out.append((kvec, [shrink(r * x + y) for x, y in zip(f1, f2)]))
     return out
 
 
-def line_spine(P0: OrientedPlane, P1: OrientedPlane) -> list:
+def edge_line(P0: OrientedPlane, P1: OrientedPlane) -> tuple[list, list]:
+    """(p, d): the point alpha n0 + beta n1 of both planes closest to the origin, and d = n0 x n1."""
     n0, n1 = P0.normal, P1.normal
-    d = [
-        shrink(n0[1] * n1[2] - n0[2] * n1[1]),
-        shrink(n0[2] * n1[0] - n0[0] * n1[2]),
-        shrink(n0[0] * n1[1] - n0[1] * n1[0]),
-    ]
-    dd = shrink(sum(x * x for x in d))
-    # the point of both planes closest to the origin: alpha n0 + beta n1
-    c = shrink(sum(x * y for x, y in zip(n0, n1)))
-    h0, h1 = P0.h, P1.h
+    c = dot3(n0, n1)
     den = shrink(1 - c * c)
-    al = shrink((h0 - c * h1) / den)
-    be = shrink((h1 - c * h0) / den)
-    p = [shrink(al * x + be * y) for x, y in zip(n0, n1)]
-    del dd
+    al = shrink((P0.h - c * P1.h) / den)
+    be = shrink((P1.h - c * P0.h) / den)
+    return [shrink(al * x + be * y) for x, y in zip(n0, n1)], cross(n0, n1)
+
+
+def line_spine(P0: OrientedPlane, P1: OrientedPlane) -> list:
+    """The common line p + t d of two planes (:func:`edge_line`).
+
+    >>> line_spine(OrientedPlane((0, 0, 1), 1), OrientedPlane((0, 1, 0), 1))
+    [-t, 1, 1]
+    """
+    p, d = edge_line(P0, P1)
     t = exact("t")
     return [p[i] + t * d[i] for i in range(3)]
 
@@ -276,16 +268,10 @@ def line_spine(P0: OrientedPlane, P1: OrientedPlane) -> list:
 def circle_spine(centre, normal, radius2) -> list:
     """A circle of squared radius radius2 about centre in the plane with the given (unit or not) normal."""
     n = [exact(x) for x in normal]
-    e1 = None
-    for e in ([1, 0, 0], [0, 1, 0], [0, 0, 1]):
-        cr = [n[1] * e[2] - n[2] * e[1], n[2] * e[0] - n[0] * e[2], n[0] * e[1] - n[1] * e[0]]
-        if any(shrink(x) != 0 for x in cr):
-            e1 = [shrink(x) for x in cr]
-            break
-    e2 = [shrink(n[1] * e1[2] - n[2] * e1[1]), shrink(n[2] * e1[0] - n[0] * e1[2]), shrink(n[0] * e1[1] - n[1] * e1[0])]
-    l1 = _sqrt(sum(x * x for x in e1))
-    l2 = _sqrt(sum(x * x for x in e2))
-    rad = _sqrt(radius2)
+    e1 = next(cr for cr in (cross(n, e) for e in ([1, 0, 0], [0, 1, 0], [0, 0, 1])) if any(x != 0 for x in cr))
+    e2 = cross(n, e1)
+    l1, l2 = square_root(dot3(e1, e1)), square_root(dot3(e2, e2))
+    rad = square_root(radius2)
     t = exact("t")
     cs, sn = (1 - t * t) / (1 + t * t), 2 * t / (1 + t * t)
     return [centre[i] + rad * (cs * e1[i] / l1 + sn * e2[i] / l2) for i in range(3)]
@@ -343,14 +329,14 @@ def find_spine(s0: NaturalQuadric, s1: NaturalQuadric, R: Any) -> list:
         if isinstance(o0, OrientedPlane) or isinstance(o1, OrientedPlane):
             pl = o0 if isinstance(o0, OrientedPlane) else o1
             sp = (o1 if isinstance(o1, SphereSurface) else o0).sphere
-            dist = shrink(sum(a * b for a, b in zip(pl.normal, sp.center)) - pl.h)
+            dist = shrink(dot3(pl.normal, sp.center) - pl.h)
             centre = [shrink(c - dist * n) for c, n in zip(sp.center, pl.normal)]
             r2 = shrink(sp.radius**2 - dist * dist)
             normal = pl.normal
         else:
             S0, S1 = o0.sphere, o1.sphere
             d = [shrink(b - a) for a, b in zip(S0.center, S1.center)]
-            dd = shrink(sum(x * x for x in d))
+            dd = dot3(d, d)
             if dd == 0:
                 r0, r1 = s0.sphere.radius, s1.sphere.radius
                 if r0 == r1 or r0 == -r1:
@@ -432,10 +418,10 @@ def _two_conics(Q0, Q1, o0, o1) -> list:
         dirv = [exact(sp.diff(e, free[0])) if free else exact(0) for e in pt]
         # the line meets the first quadric at the touching points
         a = _q(A0, dirv)
-        b = shrink(_bil(A0, base, dirv) + sum(g0[i] * dirv[i] for i in range(3)))
-        c = shrink(_q(A0, base) + 2 * sum(g0[i] * base[i] for i in range(3)) + c0)
+        b = shrink(_bil(A0, base, dirv) + dot3(g0, dirv))
+        c = shrink(_q(A0, base) + 2 * dot3(g0, base) + c0)
         disc = shrink(b * b - a * c)
-        s = shrink((-b + _sqrt(disc)) / a)
+        s = shrink((-b + square_root(disc)) / a)
         P = [shrink(base[i] + s * dirv[i]) for i in range(3)]
         planes = _plane_pair(A)
         t = exact("t")
@@ -454,13 +440,8 @@ def _rational_point_in_plane(Q0, P, e1, e2) -> list | None:
     from flint import fmpq
 
     A0, g0, c0 = Q0
-    n = [
-        shrink(e1[1] * e2[2] - e1[2] * e2[1]),
-        shrink(e1[2] * e2[0] - e1[0] * e2[2]),
-        shrink(e1[0] * e2[1] - e1[1] * e2[0]),
-    ]
-    h = shrink(sum(n[i] * P[i] for i in range(3)))
-    nn = shrink(sum(x * x for x in n))
+    n = cross(e1, e2)
+    h, nn = dot3(n, P), dot3(n, n)
     base0 = [shrink(h * x / nn) for x in n]
     if any(isinstance(x, FieldElement) for x in [*base0, *e1, *e2]):
         return None
@@ -470,7 +451,7 @@ def _rational_point_in_plane(Q0, P, e1, e2) -> list | None:
         [shrink(sum(cols[i][p] * A0[p][q] * cols[j][q] for p in range(3) for q in range(3))) for j in range(3)]
         for i in range(3)
     ]
-    lin = [shrink(sum(g0[p] * cols[i][p] for p in range(3))) for i in range(3)]
+    lin = [dot3(g0, cols[i]) for i in range(3)]
     for i in range(3):
         Kh[i][2] = shrink(Kh[i][2] + lin[i])
         Kh[2][i] = shrink(Kh[2][i] + lin[i])
@@ -483,8 +464,8 @@ def _rational_point_in_plane(Q0, P, e1, e2) -> list | None:
             al = fmpq(num, den)
             base = [base0[i] + al * e1[i] for i in range(3)]
             a = _q(A0, e2)
-            b = shrink(_bil(A0, base, e2) + sum(g0[i] * e2[i] for i in range(3)))
-            c = shrink(_q(A0, base) + 2 * sum(g0[i] * base[i] for i in range(3)) + c0)
+            b = shrink(_bil(A0, base, e2) + dot3(g0, e2))
+            c = shrink(_q(A0, base) + 2 * dot3(g0, base) + c0)
             if a == 0:
                 continue
             disc = shrink(b * b - a * c)

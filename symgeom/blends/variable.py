@@ -11,34 +11,29 @@ from collections.abc import Sequence
 from typing import Any
 
 from symgeom.bezier import BezierCurve
+from symgeom.blends.spine import edge_line
+from symgeom.canal.algorithm import blend_from_curve
 from symgeom.canal.patch import BlendPatch
 from symgeom.errors import DegenerateConfigurationError, InputError
 from symgeom.exact.field import exact, shrink
-from symgeom.laguerre.minkowski import OrientedSphere
+from symgeom.exact.vectors import cross, dot3
+from symgeom.laguerre.minkowski import OrientedSphere, as_sphere
 from symgeom.laguerre.surfaces import OrientedPlane
 
 
 def bisector_plane(P0: OrientedPlane, P1: OrientedPlane) -> tuple[list, list, list]:
-    """A point q and two directions e1, e2 spanning the bisector 2-plane of two oriented planes in R^{3,1}."""
-    n0, n1 = P0.normal, P1.normal
-    d = [
-        shrink(n0[1] * n1[2] - n0[2] * n1[1]),
-        shrink(n0[2] * n1[0] - n0[0] * n1[2]),
-        shrink(n0[0] * n1[1] - n0[1] * n1[0]),
-    ]
-    if all(x == 0 for x in d):
-        raise DegenerateConfigurationError("parallel planes have no bisector 2-plane of blending spheres")
-    # e1 = (d; 0): along the edge; e2 = (m; 1) with n_k . m = 1 (radius grows by 1)
-    c = shrink(sum(a * b for a, b in zip(n0, n1)))
-    k = shrink(1 + c)
-    if k == 0:
-        raise DegenerateConfigurationError("opposite planes: no blending spheres of both orientations")
-    m = [shrink((a + b) / k) for a, b in zip(n0, n1)]
-    # a point: the sphere of radius 0 on the edge line
-    from symgeom.blends.spine import line_spine
+    """A point q and two directions e1, e2 spanning the bisector 2-plane of two oriented planes in R^{3,1}: q the
+    sphere of radius 0 on the edge line, e1 = (n0 x n1; 0) along the edge, e2 = (m; 1) with n_k . m = 1.
 
-    line = line_spine(P0, P1)
-    q = [x.subs({"t": 0}) if hasattr(x, "subs") and "t" in x.field.params else x for x in line]
+    >>> bisector_plane(OrientedPlane((0, 0, 1), 0), OrientedPlane((0, 1, 0), 0))
+    ([0, 0, 0, 0], [-1, 0, 0, 0], [0, 1, 1, 1])
+    """
+    n0, n1 = P0.normal, P1.normal
+    if all(x == 0 for x in cross(n0, n1)):
+        raise DegenerateConfigurationError("parallel planes have no bisector 2-plane of blending spheres")
+    k = shrink(1 + dot3(n0, n1))  # > 0: unit normals that are not parallel
+    m = [shrink((a + b) / k) for a, b in zip(n0, n1)]
+    q, d = edge_line(P0, P1)
     return [*q, exact(0)], [*d, exact(0)], [*m, exact(1)]
 
 
@@ -61,9 +56,6 @@ def variable_radius_blend(
 ) -> BlendPatch:
     """The variable-radius blend along the Bezier curve of the given control spheres (rational with weights).
     ``endpoint_factors``: see :func:`symgeom.canal.algorithm.canal_patch` (double control points at an end)."""
-    from symgeom.canal.algorithm import blend_from_curve
-    from symgeom.laguerre.minkowski import as_sphere
-
     sph = [as_sphere(s) for s in spheres]
     for s in sph:
         if not (P0.in_contact(s) and P1.in_contact(s)):

@@ -2,6 +2,9 @@
 
 Knot insertion, Bezier extraction, derivative (with the corrected eq. (2.4)), degree elevation, sum and
 product (Elber's knot rule, verified exactly through blossoms).
+
+>>> product_knots(KnotVector.clamped(2, [0, 1, 2]), KnotVector.clamped(1, [0, 1, 2]))  # C^1 times C^0: C^0
+KnotVector([0, 0, 0, 0, 1, 1, 1, 2, 2, 2, 2], degree=3)
 """
 
 from symgeom.bspline.curve import BSplineCurve

@@ -36,7 +36,13 @@ def lincomb(p: Vector, q: Vector, alpha) -> Vector:
 
 def spline_blossom(knots: Sequence, degree: int, points: Sequence[Vector], j: int, xs: Sequence) -> Vector:
     """Blossom of the span-j polynomial (t_j <= t < t_{j+1}) at xs (len k), by de Boor's recurrence with the
-    r-th argument at level r."""
+    r-th argument at level r.
+
+    >>> from symgeom.bspline.knots import KnotVector
+    >>> knots, pts = KnotVector.clamped(2, [0, 1, 2]), [[0], [1], [3], [4]]
+    >>> spline_blossom(knots, 2, pts, 2, [0, 1]), spline_blossom(knots, 2, pts, 2, [1, 1])  # P_1 of [0, 1], C(1)
+    ([1], [2])
+    """
     k = degree
     if len(xs) != k:
         raise InputError("a blossom takes degree-many arguments")

@@ -134,6 +134,10 @@ class BSplineCurve(SplineAlgebra):
     ``points`` are n control points (lists of exact coordinates, or bare scalars for scalar curves; weight
     points for ``rational=True``); ``knots`` has n + k + 1 exact values. ``C(t)`` evaluates exactly on the
     domain [t_k, t_n] (numpy arrays: floats).
+
+    >>> B = BSplineCurve(2, [0, 0, 0, 1, 2, 2, 2], [[0], [1], [3], [4]])
+    >>> B("1/2"), B.insert_knot("1/2")("1/2"), B.derivative()(1), [(a, b, C.points) for a, b, C in B.bezier_pieces()]
+    (1, 1, 2, [(0, 1, [[0], [1], [2]]), (1, 2, [[2], [3], [4]])])
     """
 
     __slots__ = ("_pieces", "knots", "points", "rational")

@@ -100,7 +100,11 @@ class KnotVector:
         raise InputError(f"no knot span holds {v}")  # pragma: no cover
 
     def greville(self) -> list[fmpq]:
-        """Node values xi_i = (t_{i+1} + ... + t_{i+k}) / k (for k = 0 the span mid points)."""
+        """Node values xi_i = (t_{i+1} + ... + t_{i+k}) / k (for k = 0 the span mid points).
+
+        >>> KnotVector.clamped(2, [0, 1, 2]).greville()
+        [0, 1/2, 3/2, 2]
+        """
         k = self.degree
         if k == 0:
             return [(self.knots[i] + self.knots[i + 1]) / 2 for i in range(self.num_points)]

@@ -32,7 +32,12 @@ def _unflatten(vec, nv, nc):
 
 class BSplineSurface(SplineAlgebra):
     """``BSplineSurface((ku, kv), (knots_u, knots_v), points, rational=False)`` with ``points[i][j]``
-    (i along u). Rational surfaces hold weight points, weight first."""
+    (i along u). Rational surfaces hold weight points, weight first.
+
+    >>> S = BSplineSurface((1, 1), ([0, 0, 1, 2, 2], [0, 0, 1, 1]), [[[0], [0]], [[1], [1]], [[2], [4]]])
+    >>> S("3/2", "1/2"), len(S.bezier_patches()), (S * S)("3/2", "1/2"), S.derivative("v")("3/2", 0)
+    (2, 2, 4, 1)
+    """
 
     __slots__ = ("_patches", "knots_u", "knots_v", "points", "rational")
 

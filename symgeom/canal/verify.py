@@ -18,6 +18,13 @@ between surface0 (at u = 0) and surface1 (at u = 1), the checks are (dahl_blends
 7. random rational points: 2. and 3. evaluated exactly at random parameters (cheap, and a second look).
 
 Identities are decided exactly on the Bernstein coefficients; signs exactly in the coefficient field.
+
+>>> from symgeom.laguerre import OrientedPlane
+>>> from symgeom.canal.algorithm import blend_from_curve
+>>> spine = BezierCurve([[0, 1, 1], [1, 1, 1]])
+>>> patch = blend_from_curve(ball_curve(spine, 1), OrientedPlane((0, 0, 1), 0), OrientedPlane((0, 1, 0), 0))
+>>> verify_blend_patch(patch.surface, spine, 1, *patch.surfaces).summary()
+'13/13 checks passed'
 """
 
 from __future__ import annotations

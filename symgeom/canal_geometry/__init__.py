@@ -1,8 +1,5 @@
-"""Differential geometry of canal surfaces from their curves in R^{3,1} (Dahl 2014, sec. 3.3-3.5).
-
-A separate package beside :mod:`symgeom.canal` (which parametrizes canal surfaces, Algs 2.13/3.5/3.8) because it
-is a different concern built on top of it and of :mod:`symgeom.blends` (the corner blends use the variable-radius
-plane/plane blends): imports flow canal_geometry > blends > canal > laguerre.
+"""Differential geometry of canal surfaces from their curves in R^{3,1} (Dahl 2014, sec. 3.3-3.5), on top of
+:mod:`symgeom.canal` and :mod:`symgeom.blends` (the corner blends use the variable-radius plane/plane blends).
 
 * :mod:`.functions` -- Bezier objects as exact rational functions; :mod:`.shape` -- the exact 2-jet, fundamental
   forms, shape operator and Weingarten tensor of rational patches, and the kappa_1 certificate of canal patches;
@@ -16,6 +13,10 @@ plane/plane blends): imports flow canal_geometry > blends > canal > laguerre.
 
 Curves in R^{3,1} themselves are :class:`symgeom.laguerre.curves.SphereCurve`; the regularity tests
 ((3.45)-(3.47), Thms 3.25-3.26) are in :mod:`symgeom.laguerre.regularity`.
+
+>>> from symgeom.laguerre.curves import SphereCurve
+>>> osculating_pe_circle(SphereCurve(["t", "t**2/2", "0"], "1/2"), 0).radius_squared   # kappa_m = 1 at the vertex
+1
 """
 
 from symgeom.canal_geometry.certify import certify_kappa1, certify_patch

@@ -16,10 +16,10 @@ from typing import Any
 
 from symgeom.canal_geometry.curvature import kappa1_from_normal
 from symgeom.canal_geometry.cyclide import patch_curve
-from symgeom.canal_geometry.functions import curve_functions, surface_functions
+from symgeom.canal_geometry.functions import curve_functions, radius_function, surface_functions
 from symgeom.canal_geometry.shape import CurvatureCertificate, canal_curvature_certificate
 from symgeom.errors import VerificationError
-from symgeom.exact.field import exact, shrink
+from symgeom.exact.field import shrink
 
 
 @dataclass
@@ -39,7 +39,7 @@ def certify_kappa1(surface: Any, spine: Any, radius: Any) -> Kappa1Agreement:
     curve = patch_curve(spine, radius)
     F = surface_functions(surface, ("t", "u"))
     s = curve_functions(spine, "t")
-    r = curve_functions(radius, "t")[0] if hasattr(radius, "to_monomial") else exact(radius)
+    r = radius_function(radius)
     N = [shrink((a - b) / r) for a, b in zip(F, s)]
     k1 = kappa1_from_normal(curve, N, r)
     agree = shrink(k1 - cert.kappa1) == 0
@@ -49,7 +49,15 @@ def certify_kappa1(surface: Any, spine: Any, radius: Any) -> Kappa1Agreement:
 
 
 def certify_patch(patch: Any) -> Kappa1Agreement:
-    """:func:`certify_kappa1` of a :class:`~symgeom.canal.patch.BlendPatch`."""
+    """:func:`certify_kappa1` of a :class:`~symgeom.canal.patch.BlendPatch`.
+
+    >>> from symgeom.bezier import BezierCurve
+    >>> from symgeom.canal.algorithm import ball_curve, blend_from_curve
+    >>> from symgeom.laguerre import OrientedPlane
+    >>> f = ball_curve(BezierCurve([[0, 1, 1], [1, 1, 1]]), 1)     # a quarter cylinder: kappa_1 = 0
+    >>> certify_patch(blend_from_curve(f, OrientedPlane((0, 0, 1), 0), OrientedPlane((0, 1, 0), 0))).formula
+    0
+    """
     radius = patch.radius_curve if patch.radius_curve is not None else patch.radius
     return certify_kappa1(patch.surface, patch.spine, radius)
 

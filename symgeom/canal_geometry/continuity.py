@@ -27,9 +27,11 @@ from typing import Any
 from flint import fmpq, fmpq_mat
 
 from symgeom.canal_geometry.functions import value
-from symgeom.canal_geometry.shape import Jet, cross, dot, surface_jet
+from symgeom.canal_geometry.shape import Jet, surface_jet, weingarten
 from symgeom.errors import DegenerateConfigurationError, InputError
 from symgeom.exact.field import Field, FieldElement, exact, shrink
+from symgeom.exact.vectors import cross, sub
+from symgeom.exact.vectors import dot3 as dot
 from symgeom.laguerre.curves import SphereCurve, value_at
 
 # --------------------------------------------------------------------------------------------------------
@@ -54,7 +56,12 @@ def _parallel(a: Sequence[Any], b: Sequence[Any]) -> bool:
 
 def curve_join(f: SphereCurve, tf: Any, g: SphereCurve, tg: Any) -> CurveJoin:
     """G0/G1/G2 of the curves f at ``tf`` and g at ``tg`` (sec. 3.3.2), exactly. The tangents must be space-like
-    (Rem. 3.12) for t_m to exist."""
+    (Rem. 3.12) for t_m to exist.
+
+    >>> j = curve_join(SphereCurve(["t", "0", "0"], "1"), 1, SphereCurve(["1 + t", "t**2", "0"], "1"), 0)
+    >>> j.g0, j.g1, j.g2                 # a line and a parabola tangent to it: G1, not G2
+    (True, True, False)
+    """
     pf, pg = f.at(tf), g.at(tg)
     g0 = all(shrink(a - b) == 0 for a, b in zip(pf, pg))
     df, dg = f._at(f.d1, tf), g._at(g.d1, tg)
@@ -203,10 +210,7 @@ def _boundary_name(side: tuple[str, Any]) -> tuple[str, str, Any]:
 def _common_factor_free(J: Jet) -> list:
     """m divided by the gcd of its numerators (any rational multiple of m gives the same test)."""
     m = J.normal
-    nums = []
-    for x in m:
-        x = shrink(x)
-        nums.append(x)
+    nums = [shrink(x) for x in m]
     elems = [x for x in nums if isinstance(x, FieldElement)]
     if not elems:
         return m
@@ -243,11 +247,10 @@ class _BoundaryGeometry:
             return
         # singular parametrization on the boundary (e.g. f' = 0 there): scale m and take the limit
         mt = _common_factor_free(J)
-        Jm = _ScaledJet(J, mt)
         self.F = R.F
         try:
             self.m = [value(x, {fixed: val}) for x in mt]
-            W = Jm.weingarten()
+            W = weingarten(J, mt)
             self.W = [[value(x, {fixed: val}) for x in row] for row in W]
         except ZeroDivisionError:
             raise DegenerateConfigurationError(
@@ -255,33 +258,6 @@ class _BoundaryGeometry:
             ) from None
         if all(shrink(x) == 0 for x in self.m):
             raise DegenerateConfigurationError(f"the patch has no tangent plane along {fixed} = {val}")
-
-
-class _ScaledJet:
-    def __init__(self, J: Jet, m: list):
-        self.J = J
-        self.m = m
-
-    def weingarten(self) -> list:
-        J = self.J
-        E, Fm, G = J.first_form
-        m = self.m
-        e, f, g = dot(J.Ftt, m), dot(J.Ftu, m), dot(J.Fuu, m)
-        det = J.normal_squared
-        a11 = G * e - Fm * f
-        a12 = G * f - Fm * g
-        a21 = -Fm * e + E * f
-        a22 = -Fm * f + E * g
-        b11 = shrink(a11 * G - a12 * Fm)
-        b12 = shrink(-a11 * Fm + a12 * E)
-        b21 = shrink(a21 * G - a22 * Fm)
-        b22 = shrink(-a21 * Fm + a22 * E)
-        d2 = shrink(det * det)
-        Ft, Fu = J.Ft, J.Fu
-        return [
-            [shrink((Ft[i] * (b11 * Ft[j] + b12 * Fu[j]) + Fu[i] * (b21 * Ft[j] + b22 * Fu[j])) / d2) for j in range(3)]
-            for i in range(3)
-        ]
 
 
 def _num_den(x: Any, name: str):
@@ -410,11 +386,8 @@ def _principal_float(m, W, x, name) -> tuple[float, float]:
 
     mv = np.array([float(value(c, {name: x})) for c in m])
     Wv = np.array([[float(value(c, {name: x})) for c in row] for row in W])
-    n = mv / np.linalg.norm(mv)
-    Wu = Wv / np.linalg.norm(mv)
-    ev = sorted(np.linalg.eigvalsh(Wu), key=abs)  # one eigenvalue ~ 0 (the normal direction)
+    ev = sorted(np.linalg.eigvalsh(Wv / np.linalg.norm(mv)), key=abs)  # one eigenvalue ~ 0 (the normal direction)
     k = sorted(ev[1:])
-    _ = n
     return float(k[0]), float(k[1])
 
 
@@ -438,9 +411,8 @@ def sphere_contact_along(A: Any, side_a: tuple[str, Any], centre: Sequence[Any],
     """G0/G1/G2 of the patch A with the sphere (centre, |radius|) along A's boundary ``side_a``: the boundary lies
     on the sphere, the tangent planes agree, and the Weingarten tensor is that of the sphere (Thm 3.17)."""
     ga = _BoundaryGeometry(A, side_a)
-    c = [exact(x) for x in centre]
     rho2 = shrink(exact(radius) ** 2)
-    ms = [shrink(p - q) for p, q in zip(ga.F, c)]
+    ms = sub(ga.F, [exact(x) for x in centre])
     g0 = shrink(dot(ms, ms) - rho2) == 0
     if not g0:
         return SurfaceJoin(False, False, False, None, message="the boundary is not on the sphere")

@@ -53,7 +53,11 @@ from symgeom.laguerre.surfaces import OrientedPlane
 
 def endpoint_curvature_squared(curve: BezierCurve, end: int = 0):
     """kappa^2 at t = 0 (``end`` = 0) or t = 1 of a rational (or polynomial) Bezier space curve by (3.48):
-    kappa = (w0 w2 / w1^2) ((n - 1)/n) h / a^2, a = |p1 - p0|, h = dist(p2, line p0 p1); squared, so exact."""
+    kappa = (w0 w2 / w1^2) ((n - 1)/n) h / a^2, a = |p1 - p0|, h = dist(p2, line p0 p1); squared, so exact.
+
+    >>> endpoint_curvature_squared(BezierCurve([[0, 0, 0], [1, 0, 0], [1, 1, 0]]))   # kappa(0) = 1/2
+    1/4
+    """
     if curve.dimension != 3:
         raise InputError("(3.48) is the curvature of a space curve: a Bezier curve of dimension 3")
     n = curve.degree

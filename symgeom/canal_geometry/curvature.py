@@ -165,7 +165,12 @@ def _try_sqrt(q: Scalar):
 def principal_curvatures_at(curve: SphereCurve, t: Any, theta: Any, dps: int = 30) -> PointCurvatures:
     """kappa_1 (3.28, corrected Lambda_2), kappa_2 = 1/r, K (3.43) and H (3.44) at (t, theta), theta measured from
     the principal normal n towards the binormal b (the corrected (3.12)). Exact when cos(theta) is algebraic
-    with square roots and the square root of a |s' x s''|^2 can be taken exactly; else to ``dps`` digits."""
+    with square roots and the square root of a |s' x s''|^2 can be taken exactly; else to ``dps`` digits.
+
+    >>> pc = principal_curvatures_at(SphereCurve(["t", "t**2/2", "0"], "1/2"), 0, 0)   # pipe of radius 1/2
+    >>> pc.kappa1, pc.kappa2, pc.exact
+    (-2, 2, True)
+    """
     import mpmath
 
     tt = exact(t)

@@ -25,7 +25,7 @@ from typing import Any
 
 from symgeom.bezier import BezierCurve, BezierSurface
 from symgeom.canal_geometry.curvature import kappa1_from_normal
-from symgeom.canal_geometry.functions import curve_functions, surface_functions, value
+from symgeom.canal_geometry.functions import curve_functions, radius_function, surface_functions, value
 from symgeom.errors import DegenerateConfigurationError, FieldError
 from symgeom.exact.field import Field, FieldElement, exact, shrink
 from symgeom.laguerre.curves import SphereCurve
@@ -72,6 +72,14 @@ def _dicts(F: Field, polys: Sequence[Any], order: Sequence[str]) -> list[dict]:
     return out
 
 
+def _rational_curve(hom: Sequence[Any], name: str) -> BezierCurve:
+    """The rational Bezier curve of lowest degree with homogeneous coordinates ``hom`` (rational functions of
+    ``name``, weight first)."""
+    dicts = _dicts(*_homogenize(hom, (name,)), (name,))
+    deg = max(max((e[0] for e in d), default=0) for d in dicts)
+    return BezierCurve.from_monomial([[d.get((i,), 0) for i in range(deg + 1)] for d in dicts], deg, rational=True)
+
+
 @dataclass
 class PECircle:
     """A PE circle through f(t0): its rational quadratic parametrization ``curve`` (weight first, parameter v),
@@ -87,7 +95,12 @@ class PECircle:
 
 
 def osculating_pe_circle(f: SphereCurve, t0: Any) -> PECircle:
-    """The osculating PE circle of f at t0 (Thm 3.20, Cor. 3.23), exactly (module docstring)."""
+    """The osculating PE circle of f at t0 (Thm 3.20, Cor. 3.23), exactly (module docstring).
+
+    >>> c = osculating_pe_circle(SphereCurve(["t", "t**2/2", "0"], "1/2 + t/10"), 0)
+    >>> c.centre, c.radius_squared, c.curve.degree
+    ([0, 99/100, 0, 1/2], 9801/10000, 2)
+    """
     tt = exact(t0)
     a = f.speed_squared_at(tt)
     if not (a > 0):
@@ -103,10 +116,7 @@ def osculating_pe_circle(f: SphereCurve, t0: Any) -> PECircle:
     w = shrink(1 + a * k / 4 * v * v)
     X = [shrink(w * p + v * q + a / 2 * v * v * c) for p, q, c in zip(f0, d1, K)]
     funcs = [shrink(x / w) for x in X]
-    Fh, polys = _homogenize([w, *X], ("v",))
-    dicts = _dicts(Fh, polys, ("v",))
-    deg = max(max((e[0] for e in d), default=0) for d in dicts)
-    curve = BezierCurve.from_monomial([[d.get((i,), 0) for i in range(deg + 1)] for d in dicts], deg, rational=True)
+    curve = _rational_curve([w, *X], "v")
     centre = None if k == 0 else [shrink(p + c / k) for p, c in zip(f0, K)]
     return PECircle(curve, funcs, f0, d1, K, centre, None if k == 0 else shrink(1 / k))
 
@@ -127,22 +137,14 @@ def osculating_spheres(surface: Any, spine: Any, radius: Any, curve: SphereCurve
     tt = exact(t0)
     Fs = [value(x, {"t": tt}) for x in surface_functions(surface, ("t", "u"))]
     s = [value(x, {"t": tt}) for x in curve_functions(spine, "t")]
-    if hasattr(radius, "to_monomial"):
-        (rf,) = curve_functions(radius, "t")
-        r = value(rf, {"t": tt})
-    else:
-        r = exact(radius)
+    r = value(radius_function(radius), {"t": tt})
     N = [shrink((p - q) / r) for p, q in zip(Fs, s)]
     # kappa_1 with the curve's derivatives at t0
     k1 = kappa1_from_normal(_AtPoint(curve, tt), N, r)
     hom = [k1, *[shrink(k1 * p - n) for p, n in zip(Fs, N)], exact(1)]
-    Fh, polys = _homogenize(hom, ("u",))
-    dicts = _dicts(Fh, polys, ("u",))
-    deg = max(max((e[0] for e in d), default=0) for d in dicts)
-    bez = BezierCurve.from_monomial([[d.get((i,), 0) for i in range(deg + 1)] for d in dicts], deg, rational=True)
+    bez = _rational_curve(hom, "u")
     w = shrink(hom[0])
-    funcs = [shrink(x / w) for x in hom[1:]]
-    return OsculatingSpheres(funcs, bez, deg)
+    return OsculatingSpheres([shrink(x / w) for x in hom[1:]], bez, bez.degree)
 
 
 class _AtPoint:
@@ -215,12 +217,7 @@ def dupin_cyclide_patch(c: Sequence[Any], c_hat: Sequence[Any], v_max: Any = 1) 
 def patch_curve(spine: Any, radius: Any) -> SphereCurve:
     """The curve of spheres (s(t); r(t)) of a canal patch from its spine (a Bezier curve) and radius (a Bezier
     curve of dimension 1 or a constant), in the patch's parameter t."""
-    s = curve_functions(spine, "t")
-    if hasattr(radius, "to_monomial"):
-        (r,) = curve_functions(radius, "t")
-    else:
-        r = exact(radius)
-    return SphereCurve(s, r, "t")
+    return SphereCurve(curve_functions(spine, "t"), radius_function(radius), "t")
 
 
 __all__ = [

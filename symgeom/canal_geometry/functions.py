@@ -15,7 +15,7 @@ from typing import Any
 from flint import fmpq
 
 from symgeom.errors import InputError
-from symgeom.exact.field import Field, FieldElement, Scalar, field_of, shrink
+from symgeom.exact.field import Field, FieldElement, Scalar, exact, field_of, shrink
 from symgeom.laguerre.regularity import derivative
 
 
@@ -67,6 +67,16 @@ def curve_functions(curve: Any, name: str = "t") -> list:
     return [shrink(p) for p in polys]
 
 
+def radius_function(radius: Any, name: str = "t") -> Scalar:
+    """The radius of a canal patch as an exact function of ``name``: a Bezier curve of dimension 1, or a constant.
+
+    >>> from symgeom.bezier import BezierCurve
+    >>> radius_function(BezierCurve([[1], [3]])), radius_function("1/2")
+    (2*t + 1, 1/2)
+    """
+    return curve_functions(radius, name)[0] if hasattr(radius, "to_monomial") else exact(radius)
+
+
 def partial(x: Any, name: str):
     """d/d(name) of an exact rational function."""
     return derivative(x, name)
@@ -109,4 +119,4 @@ def exact_sqrt(x: Any) -> Scalar:
     return shrink(rc * F.from_polynomials(sn, F.ctx.constant(1)) / F.from_polynomials(sd, F.ctx.constant(1)))
 
 
-__all__ = ["curve_functions", "exact_sqrt", "partial", "surface_functions", "value"]
+__all__ = ["curve_functions", "exact_sqrt", "partial", "radius_function", "surface_functions", "value"]

@@ -23,21 +23,20 @@ from dataclasses import dataclass
 from functools import cached_property
 from typing import Any
 
-from symgeom.canal_geometry.functions import exact_sqrt, partial, surface_functions, value
+from flint import fmpq
+
+from symgeom.canal_geometry.functions import (
+    curve_functions,
+    exact_sqrt,
+    partial,
+    radius_function,
+    surface_functions,
+    value,
+)
 from symgeom.errors import DegenerateConfigurationError, VerificationError
 from symgeom.exact.field import shrink
-
-
-def dot(a, b):
-    return shrink(a[0] * b[0] + a[1] * b[1] + a[2] * b[2])
-
-
-def cross(a, b) -> list:
-    return [
-        shrink(a[1] * b[2] - a[2] * b[1]),
-        shrink(a[2] * b[0] - a[0] * b[2]),
-        shrink(a[0] * b[1] - a[1] * b[0]),
-    ]
+from symgeom.exact.vectors import cross, sign
+from symgeom.exact.vectors import dot3 as dot
 
 
 def _is_zero(x) -> bool:
@@ -84,30 +83,9 @@ class Jet:
     @cached_property
     def weingarten_m(self) -> list:
         """W_m = J I^{-1} II_m I^{-1} J^T (3x3), see the module docstring."""
-        E, Fm, G = self.first_form
-        e, f, g = self.second_form_m
-        det = self.normal_squared
-        if _is_zero(det):
+        if _is_zero(self.normal_squared):
             raise DegenerateConfigurationError("the parametrization is singular (F_t x F_u = 0): no tangent plane")
-        # adj(I) = [[G, -F], [-F, E]]; A = adj II adj
-        a11 = G * e - Fm * f
-        a12 = G * f - Fm * g
-        a21 = -Fm * e + E * f
-        a22 = -Fm * f + E * g
-        b11 = shrink(a11 * G - a12 * Fm)
-        b12 = shrink(-a11 * Fm + a12 * E)
-        b21 = shrink(a21 * G - a22 * Fm)
-        b22 = shrink(-a21 * Fm + a22 * E)
-        d2 = shrink(det * det)
-        Ft, Fu = self.Ft, self.Fu
-        W = []
-        for i in range(3):
-            row = []
-            for j in range(3):
-                v = Ft[i] * (b11 * Ft[j] + b12 * Fu[j]) + Fu[i] * (b21 * Ft[j] + b22 * Fu[j])
-                row.append(shrink(v / d2))
-            W.append(row)
-        return W
+        return weingarten(self, self.normal)
 
     # -- shape operator --------------------------------------------------------------------------------
     @cached_property
@@ -118,17 +96,9 @@ class Jet:
     def shape_operator(self, orientation: int = 1) -> list:
         """S = I^{-1} II for the unit normal orientation * m/|m| (needs a PN patch): the matrix (3.26)."""
         E, Fm, G = self.first_form
-        e, f, g = self.second_form_m
-        s = shrink(orientation * self.normal_length * self.normal_squared)
-        return [
-            [shrink((G * e - Fm * f) / s), shrink((G * f - Fm * g) / s)],
-            [shrink((E * f - Fm * e) / s), shrink((E * g - Fm * f) / s)],
-        ]
-
-    def mean_curvature_twice(self, orientation: int = 1):
-        """tr S = kappa_1 + kappa_2 = 2H."""
-        S = self.shape_operator(orientation)
-        return shrink(S[0][0] + S[1][1])
+        return _shape_matrix(
+            E, Fm, G, *self.second_form_m, shrink(orientation * self.normal_length * self.normal_squared)
+        )
 
     def gaussian_curvature(self):
         """det S = K = (e_m g_m - f_m^2) / |m|^4 (no square root needed; independent of the orientation)."""
@@ -137,19 +107,41 @@ class Jet:
         return shrink((e * g - f * f) / (n2 * n2))
 
 
+def _shape_matrix(E, Fm, G, e, f, g, s) -> list:
+    """I^{-1} II as ((G e - F f, G f - F g), (E f - F e, E g - F f)) / s, s = det I times the normal's length."""
+    return [
+        [shrink((G * e - Fm * f) / s), shrink((G * f - Fm * g) / s)],
+        [shrink((E * f - Fm * e) / s), shrink((E * g - Fm * f) / s)],
+    ]
+
+
+def weingarten(J: Jet, m: list) -> list:
+    """W_m = J I^{-1} II_m I^{-1} J^T (3x3, module docstring), the second fundamental form II_m taken with the normal
+    vector m (any multiple of F_t x F_u)."""
+    E, Fm, G = J.first_form
+    e, f, g = dot(J.Ftt, m), dot(J.Ftu, m), dot(J.Fuu, m)
+    # adj(I) = [[G, -F], [-F, E]]; A = adj II adj
+    a11 = G * e - Fm * f
+    a12 = G * f - Fm * g
+    a21 = -Fm * e + E * f
+    a22 = -Fm * f + E * g
+    b11 = shrink(a11 * G - a12 * Fm)
+    b12 = shrink(-a11 * Fm + a12 * E)
+    b21 = shrink(a21 * G - a22 * Fm)
+    b22 = shrink(-a21 * Fm + a22 * E)
+    d2 = shrink(J.normal_squared * J.normal_squared)
+    Ft, Fu = J.Ft, J.Fu
+    return [
+        [shrink((Ft[i] * (b11 * Ft[j] + b12 * Fu[j]) + Fu[i] * (b21 * Ft[j] + b22 * Fu[j])) / d2) for j in range(3)]
+        for i in range(3)
+    ]
+
+
 def surface_jet(surface: Any) -> Jet:
     """The exact 2-jet of a Bezier surface (direction 0 = t, direction 1 = u)."""
     F = surface_functions(surface, ("t", "u"))
-    Ft = [partial(x, "t") for x in F]
-    Fu = [partial(x, "u") for x in F]
-    return Jet(
-        F,
-        Ft,
-        Fu,
-        [partial(x, "t") for x in Ft],
-        [partial(x, "u") for x in Ft],
-        [partial(x, "u") for x in Fu],
-    )
+    Ft, Fu = [partial(x, "t") for x in F], [partial(x, "u") for x in F]
+    return Jet(F, Ft, Fu, *([partial(x, v) for x in X] for X, v in ((Ft, "t"), (Ft, "u"), (Fu, "u"))))
 
 
 @dataclass
@@ -176,17 +168,20 @@ def canal_curvature_certificate(surface: Any, spine: Any, radius: Any) -> Curvat
        is PN with the rational unit normal n = -N (no square root needed, so coefficients in Q(sqrt d) are fine);
     2. with S = I^{-1} II (II taken with n), det(S - I/r) = 0 identically: 1/r is a principal curvature
        (Dahl's kappa_2, (3.28));
-    3. kappa_1 = tr S - 1/r and K = det S = kappa_1/r identically."""
-    from symgeom.canal_geometry.functions import curve_functions
+    3. kappa_1 = tr S - 1/r and K = det S = kappa_1/r identically.
 
+    >>> from symgeom.bezier import BezierCurve
+    >>> from symgeom.canal.algorithm import ball_curve, blend_from_curve
+    >>> from symgeom.laguerre import OrientedPlane
+    >>> spine = BezierCurve([[0, 1, 1], [1, 1, 1]])       # a quarter of the unit cylinder about this line
+    >>> patch = blend_from_curve(ball_curve(spine, 1), OrientedPlane((0, 0, 1), 0), OrientedPlane((0, 1, 0), 0))
+    >>> cert = canal_curvature_certificate(patch.surface, spine, 1)
+    >>> cert.kappa1, cert.kappa2, cert.gaussian
+    (0, 1, 0)
+    """
     J = surface_jet(surface)
     s = curve_functions(spine, "t")
-    if hasattr(radius, "to_monomial"):
-        (r,) = curve_functions(radius, "t")
-    else:
-        from symgeom.exact.field import exact
-
-        r = exact(radius)
+    r = radius_function(radius)
     checks = []
     n = [shrink((a - b) / r) for a, b in zip(s, J.F)]  # -N, the candidate rational unit normal
     if not _is_zero(dot(n, n) - 1):
@@ -202,10 +197,7 @@ def canal_curvature_certificate(surface: Any, spine: Any, radius: Any) -> Curvat
     E, Fm, G = J.first_form
     e, f, g = dot(J.Ftt, n), dot(J.Ftu, n), dot(J.Fuu, n)
     det = J.normal_squared
-    S = [
-        [shrink((G * e - Fm * f) / det), shrink((G * f - Fm * g) / det)],
-        [shrink((E * f - Fm * e) / det), shrink((E * g - Fm * f) / det)],
-    ]
+    S = _shape_matrix(E, Fm, G, e, f, g, det)
     k2 = shrink(1 / r)
     detS = shrink((S[0][0] - k2) * (S[1][1] - k2) - S[0][1] * S[1][0])
     if not _is_zero(detS):
@@ -231,15 +223,12 @@ def patch_curvature_certificate(patch: Any) -> CurvatureCertificate:
 
 def _sign_at(x) -> int:
     """Sign of a rational function at a generic sample point (used only for reporting the orientation)."""
-    from flint import fmpq
-
     for vals in ({"t": fmpq(1, 3), "u": fmpq(2, 5)}, {"t": fmpq(2, 7), "u": fmpq(3, 11)}):
         try:
             v = value(x, vals)
         except ZeroDivisionError:
             continue
-        v = shrink(v)
-        sg = v.sign() if hasattr(v, "sign") else (v > 0) - (v < 0)
+        sg = sign(shrink(v))
         if sg:
             return sg
     return 0
@@ -249,8 +238,7 @@ __all__ = [
     "CurvatureCertificate",
     "Jet",
     "canal_curvature_certificate",
-    "cross",
-    "dot",
     "patch_curvature_certificate",
     "surface_jet",
+    "weingarten",
 ]

@@ -92,28 +92,6 @@ def check_spec_size(spec: Any, option: str) -> None:
                 raise InputError(f"{option} /parameter_interval/{i}: at most 10^6 in magnitude")
 
 
-def decimal(x: Any) -> Any:
-    """A float for the ``decimal`` fields of the output, or, beyond the range of floats, a 17-digit string.
-
-    >>> decimal("1/4"), decimal("10**400")
-    (0.25, '1.0e+400')
-    """
-    from symgeom.exact.field import exact
-
-    v = exact(x)
-    try:
-        f = float(v)
-        if f not in (float("inf"), float("-inf")):
-            return f
-    except OverflowError:
-        pass
-    import mpmath
-
-    with mpmath.workdps(40):
-        m = v.to_mpmath(40) if hasattr(v, "to_mpmath") else mpmath.mpf(int(v.p)) / int(v.q)
-        return mpmath.nstr(m, 17)
-
-
 def list_option(text: Any, option: str, most: int = 32) -> list[str]:
     """A comma-separated list given on the command line: no empty item, no repeated item, at most ``most``.
 
@@ -244,7 +222,6 @@ __all__ = [
     "check_construction_size",
     "check_output",
     "check_spec_size",
-    "decimal",
     "exact_option",
     "list_option",
     "positive_rational_option",

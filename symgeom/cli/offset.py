@@ -27,8 +27,9 @@ import argparse
 import sys
 from typing import Any
 
-from symgeom.cli._common import bounded_int, decimal, exact_option, positive_rational_option, write_output
+from symgeom.cli._common import bounded_int, exact_option, positive_rational_option, write_output
 from symgeom.errors import InputError
+from symgeom.exact.grammar import decimal
 
 COMMAND = "offset"
 

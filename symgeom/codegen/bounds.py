@@ -36,6 +36,9 @@ the de Casteljau bound gamma_3n sum |b_i| B_i(t).
 * :func:`pointwise_bound` (at one parameter point): the same rules with the exact values |z| for M_z, in
   exact rational arithmetic (arb balls of 192 bits when constants are algebraic). It is smaller, and the
   harness checks the measured error against it as well.
+
+>>> gamma(2) == 2 * U / (1 - 2 * U), U == fmpq(1, 2**53)
+(True, True)
 """
 
 from __future__ import annotations
@@ -280,9 +283,7 @@ def _denominator_subnets(piece: Piece, W: int, v: fmpq_mpoly | None, box, levels
     return {key: (degs, sub) for key, sub in subdivide_net(coeffs, degs, levels).items()}
 
 
-# ------------------------------------------------------------------------------------------------------------
-# pointwise
-# ------------------------------------------------------------------------------------------------------------
+# -- pointwise -----------------------------------------------------------------------------------------------
 class PointwiseAnalyzer:
     """Evaluates a program exactly at points and the running form of the error rules there."""
 

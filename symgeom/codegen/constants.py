@@ -12,6 +12,9 @@ Literals: C and CUDA get hexadecimal floating constants (C99 6.4.4.2: exact when
 compiler cannot change them); Rust and Python get the shortest decimal that round-trips (both languages parse
 decimals with correct rounding). Decimals for people (``decimal_string``) are correctly rounded to a given
 number of significant digits, from the exact value.
+
+>>> c_literal(0.1), decimal_literal(0.1), decimal_string(fmpq(1, 3), 5), to_double(fmpq(1, 3)) == 1 / 3
+('0x1.999999999999ap-4', '0.1', '3.3333e-01', True)
 """
 
 from __future__ import annotations
@@ -23,8 +26,9 @@ from typing import Any
 from flint import arb, fmpq
 from flint import ctx as flint_ctx
 
-from symgeom.errors import FieldError, InputError
+from symgeom.errors import FieldError, InputError, ResourceLimitError
 from symgeom.exact.field import FieldElement, Scalar, shrink
+from symgeom.exact.grammar import number_to_string
 
 UNIT_ROUNDOFF = fmpq(1, 2**53)
 """u = 2^-53, the unit roundoff of binary64 with round to nearest."""
@@ -98,8 +102,6 @@ def to_double(c: Scalar) -> float:
         try:
             return int(q.p) / int(q.q)
         except OverflowError:
-            from symgeom.errors import ResourceLimitError
-
             digits = len(str(abs(int(q.p)))) - len(str(int(q.q)))
             raise ResourceLimitError(f"a constant of about 10^{digits} is too large for a double") from None
     prec = 128
@@ -172,9 +174,7 @@ def _compare(q: fmpq, c: Scalar) -> int:
     return (diff > 0) - (diff < 0)
 
 
-# ------------------------------------------------------------------------------------------------------------
-# literals
-# ------------------------------------------------------------------------------------------------------------
+# -- literals ------------------------------------------------------------------------------------------------
 def c_literal(d: float) -> str:
     """A C99/C++17 literal of the double d: small integers as ``2.0``, everything else hexadecimal."""
     if d == 0:
@@ -196,9 +196,7 @@ def decimal_literal(d: float) -> str:
     return r
 
 
-# ------------------------------------------------------------------------------------------------------------
-# decimals for people
-# ------------------------------------------------------------------------------------------------------------
+# -- decimals for people -------------------------------------------------------------------------------------
 def _decimal_of_rational(q: fmpq, digits: int) -> str:
     if q == 0:
         return "0"
@@ -263,8 +261,6 @@ def _decimal_of_balls(f: Callable[[int], arb], digits: int) -> str:
 
 def exact_string(x: Any) -> str:
     """The exact value as a string (``p/q`` for rationals; a sympy expression for algebraic numbers)."""
-    from symgeom.exact.grammar import number_to_string
-
     return number_to_string(x)
 
 

@@ -24,18 +24,14 @@ from typing import Any
 
 from flint import fmpq, fmpq_mpoly
 
+from symgeom.codegen.backends.base import reserved_in
 from symgeom.codegen.ir import Program
 from symgeom.codegen.ranges import bernstein_coefficients, context, net_lower_bound
 from symgeom.codegen.strategies import scalar_program
-from symgeom.errors import (
-    DegenerateConfigurationError,
-    ExactnessError,
-    InputError,
-    NotRationalError,
-    ResourceLimitError,
-)
+from symgeom.errors import DegenerateConfigurationError, InputError, ResourceLimitError
 from symgeom.exact.field import FieldElement, exact, from_sympy, parse_expression
 from symgeom.exact.grammar import as_sympy
+from symgeom.exact.jsondata import number_from_json
 
 _IDENT = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")  # used with fullmatch: no "$" that would let "kern\n" through
 _IDENT_MAX = 63  # C99's significant length of an internal identifier
@@ -59,8 +55,6 @@ def check_identifier(name: str, what: str) -> str:
     symgeom.errors.InputError: --name 'free' is reserved: a keyword, standard-library or built-in name of C; \
 choose another name
     """
-    from symgeom.codegen.backends.base import reserved_in
-
     rule = f"use 1 to {_IDENT_MAX} ASCII letters, digits and _, not starting with a digit"
     if not isinstance(name, str):
         raise InputError(f"{what} must be a string ({rule}), got {type(name).__name__}")
@@ -121,13 +115,10 @@ class Expression:
         self.domain = tuple(box)
         self.sympy_exprs = []
         for e in expressions:
-            try:
-                se = parse_expression(e, what="expression") if isinstance(e, str) else as_sympy(e, "expression")
-            except ResourceLimitError:
-                raise
-            except InputError as err:
-                raise InputError(f"not a rational function of the variables: {err}") from None
+            se = _parse(e, "expression")
             if se.has(sympy.Float):
+                from symgeom.errors import ExactnessError
+
                 raise ExactnessError(f"{se} contains a floating point number; write it as an exact rational")
             free = {s.name for s in se.free_symbols}
             extra = free - set(vs)
@@ -146,6 +137,8 @@ class Expression:
 
     # -- exact values -------------------------------------------------------------------------------------
     def _fraction(self, e) -> tuple[fmpq_mpoly, fmpq_mpoly]:
+        from symgeom.errors import NotRationalError
+
         try:
             v = from_sympy(e)
         except NotRationalError:
@@ -247,11 +240,7 @@ Frac = tuple[int, int | None]
 
 
 def _mul_den(prog: Program, a: int | None, b: int | None) -> int | None:
-    if a is None:
-        return b
-    if b is None:
-        return a
-    return prog.mul(a, b)
+    return b if a is None else a if b is None else prog.mul(a, b)
 
 
 def _power(prog: Program, x: int, k: int) -> int:
@@ -280,9 +269,7 @@ def _lift(prog: Program, e: Any, env: dict) -> Frac:
         for a in e.args[1:]:
             n2, d2 = _lift(prog, a, env)
             n1, d1 = acc
-            if d1 is None and d2 is None:
-                acc = (prog.add(n1, n2), None)
-            elif d1 == d2:
+            if d1 == d2:
                 acc = (prog.add(n1, n2), d1)
             else:
                 x = prog.mul(n1, d2) if d2 is not None else n1
@@ -314,8 +301,6 @@ def _lift(prog: Program, e: Any, env: dict) -> Frac:
 def expression_from_json(d: dict) -> Expression:
     """The :class:`Expression` of its JSON form (see the module docstring); messages name the place as a JSON
     Pointer (``/expressions/1``, ``/domain/0/1``)."""
-    from symgeom.exact.jsondata import number_from_json
-
     for key in ("variables", "domain", "expressions"):
         if key not in d:
             raise InputError(f"/{key}: an expression input needs {key!r}")
@@ -343,16 +328,18 @@ def expression_from_json(d: dict) -> Expression:
         if not isinstance(iv, list) or len(iv) != 2:
             raise InputError(f"/domain/{k}: each domain interval must be [lo, hi]")
         domain.append([number_from_json(x, f"/domain/{k}/{j}") for j, x in enumerate(iv)])
-    vs = [str(v) for v in variables]
-    parsed = []
-    for i, e in enumerate(exprs):
-        try:
-            parsed.append(parse_expression(e, variables=vs, what=f"/expressions/{i}"))
-        except ResourceLimitError:
-            raise
-        except InputError as err:
-            raise InputError(f"not a rational function of the variables: {err}") from None
+    parsed = [_parse(e, f"/expressions/{i}", [str(v) for v in variables]) for i, e in enumerate(exprs)]
     return Expression(parsed, variables, domain, names)
+
+
+def _parse(e: Any, what: str, variables: list[str] | None = None) -> Any:
+    """The sympy expression of a text or a sympy object (InputError when it is not a rational function)."""
+    try:
+        return parse_expression(e, variables, what=what) if isinstance(e, str) else as_sympy(e, what)
+    except ResourceLimitError:
+        raise
+    except InputError as err:
+        raise InputError(f"not a rational function of the variables: {err}") from None
 
 
 def _at(where: str, fn, *args):

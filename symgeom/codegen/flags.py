@@ -31,11 +31,7 @@ The numpy target is not compiled and takes no flags.
 >>> check_flags(["-O2", "-fplugin=./evil.so"], "cc")
 Traceback (most recent call last):
 ...
-symgeom.errors.InputError: --flags: '-fplugin=./evil.so' is not an allowed flag for cc (allowed: -O0..-O3, \
--Os, -Oz, -Ofast, -Og, -march=/-mtune=/-mcpu=CPU, -g, -g0, -std=c99|c11|c17|gnu99|gnu11|gnu17, code-generation \
--f options (-ffast-math, -ffp-contract=..., -funroll-loops, -fPIC, ...), -DNAME[=VALUE], -IPATH, -Wall, -Wextra, \
--Werror, -w, -pedantic, -m64, -mavx, -mavx2, -mfma, -msse2, -msse4.2, -mavx512f, -mfpmath=sse; see \
-symgeom.codegen.flags)
+symgeom.errors.InputError: --flags: '-fplugin=./evil.so' is not an allowed flag for cc (allowed: -O0..-O3, ...)
 """
 
 from __future__ import annotations
@@ -63,22 +59,15 @@ _CC_EXACT = CC_F_OPTIONS | frozenset(
     """-O0 -O1 -O2 -O3 -Os -Oz -Ofast -Og -g -g0 -std=c99 -std=c11 -std=c17 -std=gnu99 -std=gnu11 -std=gnu17
     -Wall -Wextra -Werror -w -pedantic -m64 -mavx -mavx2 -mfma -msse2 -msse4.2 -mavx512f -mfpmath=sse""".split()
 )
-_CC_PATTERNS = (
-    re.compile(rf"-m(arch|tune|cpu)={_VALUE}"),
-    re.compile(r"-D" + _NAME_VALUE.pattern),
-    re.compile(r"-I" + _PATH.pattern),
-)
+_D_I = (re.compile(r"-D" + _NAME_VALUE.pattern), re.compile(r"-I" + _PATH.pattern))
+_CC_PATTERNS = (re.compile(rf"-m(arch|tune|cpu)={_VALUE}"), *_D_I)
 
 _NVCC_EXACT = frozenset(
     """-O0 -O1 -O2 -O3 -g -lineinfo -w --use_fast_math -std=c++11 -std=c++14 -std=c++17 -std=c++20
     -fmad=true -fmad=false -ftz=true -ftz=false -prec-div=true -prec-div=false -prec-sqrt=true
     -prec-sqrt=false""".split()
 )
-_NVCC_PATTERNS = (
-    re.compile(r"(-arch|--gpu-architecture)=(sm|compute)_[0-9]{2,3}[af]?"),
-    re.compile(r"-D" + _NAME_VALUE.pattern),
-    re.compile(r"-I" + _PATH.pattern),
-)
+_NVCC_PATTERNS = (re.compile(r"(-arch|--gpu-architecture)=(sm|compute)_[0-9]{2,3}[af]?"), *_D_I)
 
 _RUSTC_EXACT = frozenset("-O -g --edition=2015 --edition=2018 --edition=2021 --edition=2024".split())
 _RUSTC_CODEGEN = re.compile(

@@ -15,8 +15,12 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
+from symgeom.bezier import BezierCurve, BezierSurface
+from symgeom.bspline import BSplineCurve, BSplineSurface
 from symgeom.codegen.backends import backend
+from symgeom.codegen.expression import Expression
 from symgeom.codegen.kernel import build_kernel
+from symgeom.codegen.oracle import oracle
 
 
 @dataclass(frozen=True)
@@ -36,34 +40,18 @@ def _blend():
 
 
 def _quarter_circle():
-    from symgeom.bezier import BezierCurve
-
     return BezierCurve([[1, 1, 0], [1, 1, 1], [2, 0, 2]], rational=True)
 
 
 def _bspline_curve():
-    from symgeom.bspline import BSplineCurve
-
     return BSplineCurve(3, [0, 0, 0, 0, "1/3", "1/2", 1, 1, 1, 1], [[0, 0], [1, 2], [3, 1], [4, 4], [5, 0], [6, 1]])
 
 
 def _bspline_surface():
-    from symgeom.bspline import BSplineSurface
-
-    pts = [[[i, j, (i * j + i - j) % 3] for j in range(3)] for i in range(3)]
-    return BSplineSurface((2, 2), ([0, 0, 0, "1/2", 1, 1, 1], [0, 0, 0, "2/5", 1, 1, 1]), _pad(pts))
-
-
-def _pad(pts):
     # 4 x 4 control points for knot vectors with one interior knot at degree 2
-    out = []
-    for i in range(4):
-        row = []
-        for j in range(4):
-            a, b = min(i, 2), min(j, 2)
-            row.append([i, j, pts[a][b][2] + (i + j) % 2])
-        out.append(row)
-    return out
+    z = [[(a * b + a - b) % 3 for b in range(3)] for a in range(3)]
+    pts = [[[i, j, z[min(i, 2)][min(j, 2)] + (i + j) % 2] for j in range(4)] for i in range(4)]
+    return BSplineSurface((2, 2), ([0, 0, 0, "1/2", 1, 1, 1], [0, 0, 0, "2/5", 1, 1, 1]), pts)
 
 
 BICUBIC = [
@@ -74,15 +62,7 @@ BICUBIC = [
 ]
 
 
-def _bicubic():
-    from symgeom.bezier import BezierSurface
-
-    return BezierSurface(BICUBIC)
-
-
 def _expression():
-    from symgeom.codegen.expression import Expression
-
     return Expression(
         ["u**2 - 3*u*v + 1/3", "u*v/(1 + u**2 + v**2)"], ["u", "v"], [["0", "1"], ["-1/2", "2"]], ["f", "g"]
     )
@@ -95,14 +75,18 @@ CASES = {
         GoldenCase("quarter_circle", _quarter_circle, "point", "auto", ("c", "numpy"), ("point", "d1", "curvature")),
         GoldenCase("bspline_cubic", _bspline_curve, "point", "de-casteljau", ("c", "numpy", "rust")),
         GoldenCase("bspline_surface", _bspline_surface, "point", "horner", ("c",)),
-        GoldenCase("bicubic_knum", _bicubic, "gaussian-curvature-numerator", "factored", ("c",)),
+        GoldenCase("bicubic_knum", lambda: BezierSurface(BICUBIC), "gaussian-curvature-numerator", "factored", ("c",)),
         GoldenCase("expression_field", _expression, "point", "factored", ("c", "numpy")),
     ]
 }
 
 
 def render_case(name: str) -> dict[str, str]:
-    """{file name: text} of one golden case (every target, and the oracle when the case has one)."""
+    """{file name: text} of one golden case (every target, and the oracle when the case has one).
+
+    >>> sorted(render_case("bspline_cubic"))
+    ['bspline_cubic.c', 'bspline_cubic.h', 'bspline_cubic.py', 'bspline_cubic.rs']
+    """
     case = CASES[name]
     obj = case.make()
     kernel = build_kernel(obj, case.quantity, case.strategy)
@@ -110,10 +94,7 @@ def render_case(name: str) -> dict[str, str]:
     for t in case.targets:
         files.update(backend(t).render(kernel, name))
     if case.oracle:
-        from symgeom.codegen.oracle import oracle
-
-        data = oracle(obj, 8, 0, 20, case.oracle)
-        files["oracle.json"] = json.dumps(data, indent=1) + "\n"
+        files["oracle.json"] = json.dumps(oracle(obj, 8, 0, 20, case.oracle), indent=1) + "\n"
     return files
 
 

@@ -38,6 +38,8 @@ from typing import Any
 import numpy as np
 from flint import arb, fmpq
 
+from symgeom.codegen import toolchain
+from symgeom.codegen.backends import backend
 from symgeom.codegen.bounds import PointwiseAnalyzer, upper_of
 from symgeom.codegen.constants import arb_lower, arb_upper, double_to_fmpq, enclosure, to_double
 from symgeom.codegen.expression import check_identifier
@@ -106,7 +108,7 @@ MAX_SEED = 2**63 - 1
 def check_int(value: Any, what: str, lo: int, hi: int) -> int:
     """``value`` as an int if it is an integer (not a bool) in [lo, hi], else InputError naming ``what``."""
     try:
-        v = operator.index(value) if not isinstance(value, bool) else None
+        v = None if isinstance(value, bool) else operator.index(value)
     except TypeError:
         v = None
     if v is None or not lo <= v <= hi:
@@ -142,9 +144,6 @@ def compiled(kernel: Any, target: str, name: str, files: dict[str, str] | None =
     """(evaluator, toolchain description, flags) of the kernel on ``target``; evaluator is None (with the
     reason in place of the description) when the target's compiler is missing. The name and the flags are
     checked first (InputError)."""
-    from symgeom.codegen import toolchain
-    from symgeom.codegen.backends import backend
-
     be = backend(target)
     check_kernel_name(name, kernel, target)
     fl = check_flags(be.default_flags if flags is None else flags, be.toolchain_kind)
@@ -171,7 +170,13 @@ def verify(
     raise_on_failure: bool = True,
     keep_errors: bool = False,
 ) -> VerificationReport:
-    """Compile, run and check the kernel (see the module docstring)."""
+    """Compile, run and check the kernel (see the module docstring).
+
+    >>> from symgeom.bezier import BezierCurve
+    >>> from symgeom.codegen.kernel import build_kernel
+    >>> verify(build_kernel(BezierCurve([[0, 0], [1, 3]])), "numpy", "ramp", points=8, time_points=0).summary()
+    'numpy: passed on 8 points; max abs error 0.000e+00, max rel error 0.000e+00, max 0.00 ulps; ...'
+    """
     points = check_int(points, "points", 1, MAX_POINTS)
     time_points = check_int(time_points, "time_points", 0, MAX_TIME_POINTS)
     seed = check_int(seed, "seed", 0, MAX_SEED)
@@ -180,14 +185,10 @@ def verify(
         return VerificationReport(target, "skipped", reason=tool_desc, flags=fl)
     samples = sample_points(kernel.domain, points, seed, kernel.piecewise.breakpoints)
     X = [np.array([float(s.point[d]) for s in samples]) for d in range(len(kernel.inputs))]
-    nout = len(kernel.outputs)
-    out = np.empty((len(samples), nout))
+    out = np.empty((len(samples), len(kernel.outputs)))
     fn(X, out)
     rep = _compare(kernel, samples, out)
-    rep.target = target
-    rep.toolchain = tool_desc
-    rep.flags = fl
-    rep.seed = seed
+    rep.target, rep.toolchain, rep.flags, rep.seed = target, tool_desc, fl, seed
     if time_points:
         rep.timing = time_kernel(fn, kernel, time_points, repeat, seed)
     if keep_errors:

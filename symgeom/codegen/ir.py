@@ -29,6 +29,7 @@ from typing import Any
 
 from flint import fmpq
 
+from symgeom.codegen.constants import round_up
 from symgeom.errors import FieldError, InputError
 from symgeom.exact.coerce import is_float_like, refuse_float
 from symgeom.exact.field import FieldElement, Scalar, exact, shrink
@@ -365,8 +366,6 @@ class Piecewise:
 def selection_threshold(b: Scalar) -> float:
     """The double ``d`` with ``x >= d  <=>  x >= b`` for every double x: b itself when representable, else the
     next double above it. Kernels compare against it, so they pick the same piece as exact arithmetic."""
-    from symgeom.codegen.constants import round_up
-
     return round_up(b)
 
 

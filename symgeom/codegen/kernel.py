@@ -17,6 +17,10 @@ and returns a :class:`Kernel`:
    largest exact |value| on a 5 x 5 grid of every piece), is at most ``tolerance`` (default 1e-11: eleven
    digits relative to the output's scale); when none qualifies, the most accurate one. The candidates, their
    costs and bounds are recorded in ``kernel.choice``.
+
+>>> k = build_kernel(BezierCurve([[0, 0], [1, 3]]))
+>>> k.strategy, k.outputs, k.proof["program_equals_object"], [float(b) for b in k.absolute_bound]
+('de-casteljau', ('x', 'y'), True, [0.0, 3.3306690738754696e-16])
 """
 
 from __future__ import annotations
@@ -32,12 +36,13 @@ from symgeom.bezier import BezierCurve, BezierSurface
 from symgeom.bezier.form import BernsteinForm
 from symgeom.bspline import BSplineCurve, BSplineSurface
 from symgeom.codegen.bounds import PieceBound, uniform_bound
+from symgeom.codegen.constants import magnitude
 from symgeom.codegen.expression import Expression
 from symgeom.codegen.ir import Box, Piece, Piecewise, Program
 from symgeom.codegen.quantities import Quantity, factored_strategies, factored_sub_strategy, quantity
 from symgeom.codegen.strategies import BASIC_STRATEGIES, net_program, weight_grid
-from symgeom.errors import InputError, VerificationError
-from symgeom.exact.field import FieldElement, Scalar
+from symgeom.errors import InputError, ResourceLimitError, VerificationError
+from symgeom.exact.field import FieldElement, Scalar, exact
 
 STRATEGIES = ("auto", *BASIC_STRATEGIES, "factored", "factored-horner")
 MAX_PIECES = 1024
@@ -64,6 +69,11 @@ class Source:
     breakpoints: tuple[tuple[fmpq, ...], ...]
     pieces: list[SourcePiece]
     obj: Any
+
+    @property
+    def inputs(self) -> tuple[str, ...]:
+        """The kernel's parameter names: the expression's variables, ``t`` (curves) or ``u, v`` (surfaces)."""
+        return self.obj.variables if self.kind == "expression" else ("t",) if self.k == 1 else ("u", "v")
 
 
 def source_of(obj: Any) -> Source:
@@ -167,15 +177,7 @@ class Kernel:
         }
 
 
-# ------------------------------------------------------------------------------------------------------------
-# building
-# ------------------------------------------------------------------------------------------------------------
-def input_names(source: Source) -> tuple[str, ...]:
-    if source.kind == "expression":
-        return source.obj.variables
-    return ("t",) if source.k == 1 else ("u", "v")
-
-
+# -- building ------------------------------------------------------------------------------------------------
 def _local_parameters(prog: Program, box: Box) -> tuple[list[int], list[int]]:
     params, comps = [], []
     for d, (a, b) in enumerate(box):
@@ -187,7 +189,7 @@ def _local_parameters(prog: Program, box: Box) -> tuple[list[int], list[int]]:
 
 
 def _build_pieces(source: Source, q: Quantity | None, strategy: str) -> tuple[Piecewise, dict]:
-    inputs = input_names(source)
+    inputs = source.inputs
     pieces: dict[tuple[int, ...], Piece] = {}
     forms: dict[tuple[int, ...], Any] = {}
     outputs: tuple[str, ...] | None = None
@@ -235,8 +237,6 @@ def _cost(pw: Piecewise) -> int:
 
 def _output_scale(source: Source, forms: dict, pw: Piecewise) -> fmpq:
     """The largest exact |output| on a 5 x 5 grid of every piece (1 if the output vanishes there)."""
-    from symgeom.codegen.constants import magnitude
-
     best = fmpq(0)
     for idx, piece in pw.pieces.items():
         for p in _grid(piece.box, [4] * source.k):
@@ -259,8 +259,6 @@ def build_kernel(
     obj: Any, quantity_name: str = "point", strategy: str = "auto", prove: bool = True, tolerance: Any = None
 ) -> Kernel:
     """The kernel of ``quantity_name`` of ``obj`` with the given strategy (see the module docstring)."""
-    from symgeom.exact.field import exact
-
     tol = DEFAULT_TOLERANCE if tolerance is None else exact(tolerance)
     if isinstance(tol, FieldElement) or not tol > 0:
         raise InputError(f"the tolerance must be a positive rational, got {tolerance!r}")
@@ -275,8 +273,6 @@ def build_kernel(
         q = quantity(quantity_name)
         q.check(source.k, source.dimension, source.rational)
     if len(source.pieces) > MAX_PIECES:
-        from symgeom.errors import ResourceLimitError
-
         raise ResourceLimitError(
             f"{len(source.pieces)} pieces: kernels are straight-line per piece (at most {MAX_PIECES})"
         )
@@ -327,9 +323,7 @@ def build_kernel(
     return kernel
 
 
-# ------------------------------------------------------------------------------------------------------------
-# exact reference values
-# ------------------------------------------------------------------------------------------------------------
+# -- exact reference values ----------------------------------------------------------------------------------
 def _local(point: Sequence[fmpq], box: Box) -> list[fmpq]:
     return [(x - a) / (b - a) for x, (a, b) in zip(point, box)]
 
@@ -354,9 +348,7 @@ def _reference(kernel: Kernel, point: Sequence[fmpq]) -> list[Scalar]:
     return form.point(_local(point, box))
 
 
-# ------------------------------------------------------------------------------------------------------------
-# the proof
-# ------------------------------------------------------------------------------------------------------------
+# -- the proof -----------------------------------------------------------------------------------------------
 def _grid(box: Box, degrees: Sequence[int]) -> list[tuple[fmpq, ...]]:
     axes = []
     for (a, b), d in zip(box, degrees):
@@ -409,22 +401,18 @@ def prove_kernel(kernel: Kernel) -> dict:
         for o in prog.outputs:
             n = prog.nodes[o]
             X, W = n.args if n.op == "div" else (o, None)
-            dx = pdeg[X]
             dw = pdeg[W] if W is not None else (0,) * k
             parts.append((X, W))
-            bound = [max(b, x + rd, w + rn) for b, x, w, rd, rn in zip(bound, dx, dw, den_degs, num_degs)]
+            bound = [max(b, x + rd, w + rn) for b, x, w, rd, rn in zip(bound, pdeg[X], dw, den_degs, num_degs)]
         known = kernel.bounds[idx].values if idx in kernel.bounds else {}
         needed = {X for X, _W in parts} | {W for _X, W in parts if W is not None}
         symbolic = needed <= set(known)
         for p in _grid(piece.box, bound):
-            if symbolic:  # the program's exact value, computed symbolically over Q[x] by the analysis
-                vals = {j: known[j](*p) for j in needed}
-            else:
-                vals = prog.evaluate(list(p))
+            # the program's exact value: computed symbolically over Q[x] by the analysis, or evaluated here
+            vals = {j: known[j](*p) for j in needed} if symbolic else prog.evaluate(list(p))
             nums, dens = ref(p)
             for c, (X, W) in enumerate(parts):
-                wp = vals[W] if W is not None else 1
-                if not _equal(vals[X] * dens[c], nums[c] * wp):
+                if not _equal(vals[X] * dens[c], nums[c] * (vals[W] if W is not None else 1)):
                     raise VerificationError(
                         f"the program of piece {idx} differs from the exact {kernel.quantity} at "
                         f"{tuple(str(x) for x in p)} (output {kernel.outputs[c]})"
@@ -442,18 +430,7 @@ def prove_kernel(kernel: Kernel) -> dict:
 
 def _equal(a: Any, b: Any) -> bool:
     d = a - b
-    if isinstance(d, FieldElement):
-        return d.is_zero()
-    return d == 0
+    return d.is_zero() if isinstance(d, FieldElement) else d == 0
 
 
-__all__ = [
-    "MAX_PIECES",
-    "STRATEGIES",
-    "Kernel",
-    "Source",
-    "available_strategies",
-    "build_kernel",
-    "input_names",
-    "source_of",
-]
+__all__ = ["MAX_PIECES", "STRATEGIES", "Kernel", "Source", "available_strategies", "build_kernel", "source_of"]

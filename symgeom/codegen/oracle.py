@@ -21,6 +21,9 @@ digits. Quantities:
 
 Where a value is undefined (a weight zero: a point at infinity; |n| = 0 or |C'| = 0: no curvature) the
 column holds ``null`` and the sample's ``undefined`` names the reason.
+
+>>> oracle(BezierCurve([[0, 0], [1, 3]]), 2)["samples"][1]["values"]["y"]
+{'exact': '3', 'decimal': '3.0000000000000000e+00'}
 """
 
 from __future__ import annotations
@@ -35,7 +38,7 @@ from flint import arb, fmpq
 
 from symgeom.bezier import BezierCurve, BezierSurface
 from symgeom.codegen.constants import decimal_literal, decimal_string, enclosure, exact_string
-from symgeom.codegen.kernel import Source, _local, input_names, source_of
+from symgeom.codegen.kernel import Source, _local, source_of
 from symgeom.codegen.quantities import coordinate_names
 from symgeom.codegen.sampling import sample_points
 from symgeom.errors import InputError
@@ -129,7 +132,7 @@ def _out_names(source: Source) -> tuple[str, ...]:
 
 def _derivative_names(source: Source, order: int) -> list[tuple[tuple[int, ...], str]]:
     """(multi-index, its name such as ``u``, ``uv`` or ``tt``) of the derivatives of exactly ``order``."""
-    pn = input_names(source)
+    pn = source.inputs
     return [(key, "".join(pn[i] for i in key)) for key in _keys(source.k, order) if len(key) == order]
 
 
@@ -214,7 +217,7 @@ def oracle(
     return {
         "format": FORMAT,
         "object": source.description,
-        "parameters": list(input_names(source)),
+        "parameters": list(source.inputs),
         "domain": [[str(a), str(b)] for a, b in source.domain],
         "breakpoints": [[str(x) for x in b] for b in source.breakpoints],
         "seed": seed,

@@ -18,6 +18,9 @@ The derived quantities also have a ``factored`` strategy: the derivative patches
 basis and dot products, see :mod:`symgeom.codegen.strategies`; Horner for ``factored-horner``) and combined
 by the cross, dot and determinant formulas above, with shared subexpressions, instead of evaluating the
 high-degree product polynomial.
+
+>>> QUANTITIES["normal"].components(3, 2), quantity("derivative").components(2, 1)
+(('nx', 'ny', 'nz'), ('dx/dt', 'dy/dt'))
 """
 
 from __future__ import annotations
@@ -94,9 +97,7 @@ def curvature_numerator(C: BernsteinForm, widths: Sequence[fmpq] = (fmpq(1),)) -
     return w.dot(w)
 
 
-# ------------------------------------------------------------------------------------------------------------
-# factored builders
-# ------------------------------------------------------------------------------------------------------------
+# -- factored builders ---------------------------------------------------------------------------------------
 def _vector_nodes(prog: Program, obj: BernsteinForm, strategy: str, params, comps) -> list[int]:
     return vector_program(prog, obj.control_net(), obj.k, strategy, params, comps)
 

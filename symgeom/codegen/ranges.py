@@ -10,6 +10,10 @@ vanishes (a corner value of a sub-box has the wrong sign) or cannot be separated
 Coefficients in quadratic extensions are replaced by rational enclosures: with lo_k <= beta_k <= hi_k and
 B_k >= 0, the nets (lo_k) and (hi_k) bound the polynomial from below and above everywhere, and their own
 subdivisions are exact.
+
+>>> x = context(1).gens()[0]
+>>> upper_bound(x * (1 - x), [(fmpq(0), fmpq(1))])  # Bernstein coefficients 0, 1/2, 0
+1/2
 """
 
 from __future__ import annotations
@@ -86,9 +90,7 @@ def crude_upper_bound(P: fmpq_mpoly, box: Sequence[tuple[fmpq, fmpq]]) -> fmpq:
     return total
 
 
-# ------------------------------------------------------------------------------------------------------------
-# nets and subdivision
-# ------------------------------------------------------------------------------------------------------------
+# -- nets and subdivision ------------------------------------------------------------------------------------
 def net_from_nested(nested: Any, k: int) -> tuple[tuple[int, ...], dict[tuple[int, ...], Any]]:
     """A dense nested list (depth k) of scalars as (degrees, {index: scalar})."""
     degs: list[int] = []
@@ -109,18 +111,12 @@ def _split(net: Net, degs: tuple[int, ...], d: int) -> tuple[Net, Net]:
     others = _indices(tuple(x for j, x in enumerate(degs) if j != d))
     half = fmpq(1, 2)
     for o in others:
-
-        def key(i, o=o):
-            return (*o[:d], i, *o[d:])
-
-        row = [net[key(i)] for i in range(n + 1)]
-        levels = [row]
+        keys = [(*o[:d], i, *o[d:]) for i in range(n + 1)]
+        levels = [[net[key] for key in keys]]
         for _r in range(n):
-            row = [(x + y) * half for x, y in zip(row, row[1:])]
-            levels.append(row)
-        for i in range(n + 1):
-            left[key(i)] = levels[i][0]
-            right[key(i)] = levels[n - i][-1]
+            levels.append([(x + y) * half for x, y in zip(levels[-1], levels[-1][1:])])
+        for i, key in enumerate(keys):
+            left[key], right[key] = levels[i][0], levels[n - i][-1]
     return left, right
 
 
@@ -151,11 +147,9 @@ def net_lower_bound(nested: Any, k: int, what: str = "denominator", budget: int 
         degs, raw = nested
     else:
         degs, raw = net_from_nested(nested, k)
-    lo: Net = {}
-    hi: Net = {}
-    for idx, v in raw.items():
-        a, b = magnitude_interval(v)
-        lo[idx], hi[idx] = a, b
+    ends = {idx: magnitude_interval(v) for idx, v in raw.items()}
+    lo: Net = {idx: a for idx, (a, _b) in ends.items()}
+    hi: Net = {idx: b for idx, (_a, b) in ends.items()}
     corner = _corners(lo, degs)[0], _corners(hi, degs)[0]
     if corner[0] > 0:
         sign = 1

@@ -10,6 +10,9 @@ error / bound ratios, and the timing.
 the destination, which is renamed into place only when every file is written (an existing destination, which
 must be empty or an earlier output of ``symgeom codegen``, is moved aside first and removed afterwards). An
 error or an interrupt leaves the destination as it was and no temporary folder behind.
+
+>>> float_up(fmpq(1, 3)) == math.nextafter(1 / 3, 1), float_up(fmpq(1, 10)) == 0.1
+(True, True)
 """
 
 from __future__ import annotations
@@ -30,6 +33,7 @@ from typing import Any
 
 from flint import fmpq
 
+import symgeom
 from symgeom.codegen.backends import backend
 from symgeom.codegen.expression import check_identifier
 from symgeom.codegen.harness import VerificationReport, check_kernel_name, verify
@@ -72,13 +76,11 @@ class GeneratedKernel:
     verification: VerificationReport | None = None
 
     def report(self) -> dict:
-        from symgeom import __version__
-
         k = self.kernel
         be = backend(self.target)
         d = {
             "format": FORMAT,
-            "symgeom": __version__,
+            "symgeom": symgeom.__version__,
             "name": self.name,
             "target": self.target,
             "language": be.language,
@@ -274,17 +276,7 @@ def generate(
     files = be.render(kernel, name)
     rep = None
     if check:
-        rep = verify(
-            kernel,
-            target,
-            name,
-            files,
-            points=points,
-            seed=seed,
-            flags=flags,
-            time_points=time_points,
-            raise_on_failure=raise_on_failure,
-        )
+        rep = verify(kernel, target, name, files, points, seed, flags, time_points, raise_on_failure=raise_on_failure)
     return GeneratedKernel(kernel, target, name, files, rep)
 
 

@@ -27,15 +27,6 @@ class Sample:
     point: tuple[fmpq, ...]
     kind: str  # "corner" | "breakpoint" | "edge" | "interior"
 
-    def as_floats(self) -> tuple[float, ...]:
-        return tuple(float(x) for x in self.point)
-
-
-def _clamp_double(x: fmpq, lo: float, hi: float) -> fmpq:
-    d = to_double(x)
-    d = min(max(d, lo), hi)
-    return double_to_fmpq(d)
-
 
 def sample_points(
     domain: Sequence[tuple[fmpq, fmpq]],
@@ -44,7 +35,12 @@ def sample_points(
     breakpoints: Sequence[Sequence[fmpq]] = (),
 ) -> list[Sample]:
     """``n`` distinct test points (fewer only when the domain has fewer doubles), in the order corners,
-    breakpoint neighbours, boundary, interior."""
+    breakpoint neighbours, boundary, interior.
+
+    >>> pts = sample_points([(fmpq(0), fmpq(1))], 4, breakpoints=[[fmpq(1, 3)]])
+    >>> [(s.kind, s.point[0] < fmpq(1, 3)) for s in pts]  # the doubles next to the breakpoint 1/3
+    [('corner', True), ('corner', False), ('breakpoint', True), ('breakpoint', False)]
+    """
     if not isinstance(n, int) or n < 1:
         raise InputError(f"the number of points must be a positive int, got {n!r}")
     if n > 10**7:
@@ -53,9 +49,8 @@ def sample_points(
     k = len(domain)
     lo = [round_up(a) for a, _b in domain]
     hi = [round_down(b) for _a, b in domain]
-    for d in range(k):
-        if lo[d] > hi[d]:
-            raise InputError("the domain contains no double")
+    if any(a > b for a, b in zip(lo, hi)):
+        raise InputError("the domain contains no double")
     out: list[Sample] = []
     seen: set = set()
 
@@ -63,7 +58,7 @@ def sample_points(
         a, b = domain[d]
         p = rng.randint(1, 53)
         m = rng.randint(0, 2**p)
-        return _clamp_double(a + (b - a) * fmpq(m, 2**p), lo[d], hi[d])
+        return double_to_fmpq(min(max(to_double(a + (b - a) * fmpq(m, 2**p)), lo[d]), hi[d]))
 
     def add(pt: tuple[fmpq, ...], kind: str) -> None:
         if len(out) < n and pt not in seen:

@@ -18,6 +18,11 @@ surface, in the local parameters s, r of its box) is written as a program in one
 
 Quotients (rational objects, weight first) divide once per Cartesian coordinate at the end; ``factored``
 strategies for derived quantities (normals, curvature numerators) live in :mod:`symgeom.codegen.quantities`.
+
+>>> p = Program(["t"])
+>>> p.outputs = [de_casteljau_1d(p, [p.const(c) for c in (0, 1, 4)], p.sub(p.const(1), p.input(0)), p.input(0))]
+>>> p.evaluate_outputs([2])  # 0 (1 - t)^2 + 1 * 2 t (1 - t) + 4 t^2 at t = 2
+[12]
 """
 
 from __future__ import annotations

@@ -34,6 +34,12 @@ from symgeom.errors import VerificationError
 
 @dataclass(frozen=True)
 class Toolchain:
+    """A compiler found on this machine.
+
+    >>> Toolchain("cc", "/usr/bin/cc", "cc (GCC) 13.2.0").describe()
+    '/usr/bin/cc (cc (GCC) 13.2.0)'
+    """
+
     kind: str  # "cc" | "nvcc" | "rustc"
     path: str
     version: str
@@ -76,17 +82,9 @@ def find(kind: str) -> Toolchain | None:
         paths.append(words[0])
     paths += [p for p in (shutil.which(n) for n in names) if p]
     paths += [p for p in extra if os.path.exists(p)]
-    result = None
-    for p in paths:
-        exe = shutil.which(p) or (p if os.path.exists(p) else None)
-        if not exe:
-            continue
-        v = _version(exe)
-        if v is not None:
-            result = Toolchain(kind, exe, v)
-            break
-    _FOUND[kind] = result
-    return result
+    found = ((exe, _version(exe)) for p in paths if (exe := shutil.which(p) or (p if os.path.exists(p) else None)))
+    _FOUND[kind] = next((Toolchain(kind, exe, v) for exe, v in found if v is not None), None)
+    return _FOUND[kind]
 
 
 _WORKDIR: str | None = None
@@ -113,8 +111,7 @@ def build_shared(tool: Toolchain, files: dict[str, str], source: str, flags: lis
             raise VerificationError(f"internal: {k!r} is not a plain file name")
     if Path(source).name != source or source not in files:
         raise VerificationError(f"internal: the source {source!r} is not one of the files")
-    h = hashlib.sha256()
-    h.update(tool.path.encode())
+    h = hashlib.sha256(tool.path.encode())
     for k in sorted(files):
         h.update(k.encode())
         h.update(files[k].encode())
@@ -127,12 +124,8 @@ def build_shared(tool: Toolchain, files: dict[str, str], source: str, flags: lis
     for k, text in files.items():
         (d / k).write_text(text)
     lib = d / f"lib{Path(source).stem}.so"
-    if tool.kind == "cc":
-        cmd = [tool.path, *flags, "-shared", "-fPIC", source, "-o", str(lib)]
-    elif tool.kind == "nvcc":
-        cmd = [tool.path, *flags, "-shared", "-Xcompiler", "-fPIC", source, "-o", str(lib)]
-    else:
-        cmd = [tool.path, *flags, "--crate-type", "cdylib", source, "-o", str(lib)]
+    link = {"cc": ["-shared", "-fPIC"], "nvcc": ["-shared", "-Xcompiler", "-fPIC"], "rustc": ["--crate-type", "cdylib"]}
+    cmd = [tool.path, *flags, *link[tool.kind], source, "-o", str(lib)]
     try:
         r = subprocess.run(cmd, cwd=d, capture_output=True, text=True, timeout=600)
     except subprocess.TimeoutExpired:

@@ -9,6 +9,11 @@
 * :mod:`.blend` -- PN blends of cones and planes (sec. 5.6); :mod:`.moebius` -- isotropic Moebius geometry (ch. 6).
 
 Layer rule: this package uses :mod:`symgeom.exact`, :mod:`symgeom.bezier` and :mod:`symgeom.laguerre` only.
+
+
+>>> from symgeom.isotropic import dual_surface
+>>> dual_surface(["s", "t", "s**2 + t**2"]).surface.affine_sympy()  # the i-M sphere z = x^2 + y^2: a sphere
+[-2*s/(s**2 + t**2 + 1), -2*t/(s**2 + t**2 + 1), -2*(s**2 + t**2)/(s**2 + t**2 + 1)]
 """
 
 from symgeom.isotropic.circles import IMCircle, classify_curve, is_im_circle

@@ -39,7 +39,11 @@ def blaschke_form(y: Sequence[Any]) -> Scalar:
 
 
 def sigma(x: Sequence[Any]) -> tuple[Scalar, ...]:
-    """(1.13) at a homogeneous point (x_0, x_1, x_2, x_3) of P^3 (weight first)."""
+    """(1.13) at a homogeneous point (x_0, x_1, x_2, x_3) of P^3 (weight first).
+
+    >>> sigma((1, 2, -3, 5)), blaschke_form(sigma((1, 2, -3, 5)))
+    ((1, 2, -3, 5, 13/2), 0)
+    """
     if len(x) != 4:
         raise InputError("points of P^3 have four homogeneous coordinates (x_0, x_1, x_2, x_3)")
     a = [exact(v) for v in x]
@@ -67,13 +71,4 @@ def sigma_map(F: PolyVector) -> PolyVector:
     return F.like(out).primitive()
 
 
-def pullback_of_hyperplane(h: Sequence[Any]):
-    """The quadratic polynomial h . sigma(x) in x, y, z (affine, x_0 = 1) as an exact scalar."""
-    if len(h) != 5:
-        raise InputError("a hyperplane of P^4 has five coefficients (h_0, h_1, h_2, h_3, h_inf)")
-    x, y, z = exact("x"), exact("y"), exact("z")
-    a = [exact(v) for v in h]
-    return shrink(a[0] + a[1] * x + a[2] * y + a[3] * z + a[4] * (x * x + y * y) / 2)
-
-
-__all__ = ["INFINITY", "VERTEX", "blaschke_form", "pi", "pullback_of_hyperplane", "sigma", "sigma_map"]
+__all__ = ["INFINITY", "VERTEX", "blaschke_form", "pi", "sigma", "sigma_map"]

@@ -100,7 +100,14 @@ def arc(
     """The arc of ``circle`` from ``start`` (u = 0) to ``end`` (u = 1) as a homogeneous quadratic in u: the
     parametrization composed with the Moebius map (1 - u) (1, s_a) + k u (1, s_b). ``through`` (a point of the
     circle) selects the arc and the speed (k with u = 1/2 there); default k = 1. The weight is made positive at
-    u = 0."""
+    u = 0.
+
+    >>> from symgeom.isotropic.circles import ellipse
+    >>> c = ellipse((1, 2), 4, (1, "1/2", 3))
+    >>> A = arc(c, c.curve.point(0), c.curve.point(2))
+    >>> A.point(1) == c.curve.point(2), A.bidegree(), parameter_of(c, c.curve.point(2))
+    (True, (2,), 2)
+    """
     # homogeneous parameters (1, s), (0, 1) for s = infinity
     va, vb = (_homogeneous(parameter_of(circle, p)) for p in (start, end))
     k = fmpq(1)

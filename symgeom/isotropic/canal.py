@@ -24,7 +24,7 @@ from flint import fmpq
 
 from symgeom.errors import VerificationError
 from symgeom.exact.field import Scalar, exact, shrink
-from symgeom.exact.vectors import cross
+from symgeom.exact.vectors import cross, sub
 from symgeom.exact.vectors import sign as sign_of
 from symgeom.isotropic.circles import classify_curve
 from symgeom.isotropic.families import CircleFamily, Sign
@@ -48,8 +48,7 @@ class SphereFamily:
 
 def tangent_sphere_family(Q: Quadric, family: CircleFamily) -> SphereFamily | None:
     """The family of i-M spheres touching Q along the members of ``family`` (None if there is none)."""
-    member = family.generic_member()
-    test = classify_curve(member)
+    test = classify_curve(family.generic_member())
     if test.circle is None:  # pragma: no cover - families are verified
         raise VerificationError("the generic member is not an i-M circle")
     h, g = test.circle.pencil
@@ -66,16 +65,12 @@ def tangent_sphere_family(Q: Quadric, family: CircleFamily) -> SphereFamily | No
     # the hyperplanes with their denominators cleared (multiples by functions of t)
     hs, gs = (clear_denominators([poly_of(exact(x), K) for x in hyp], K)[1] for hyp in (h, g))
     Xh, Xg = cross(grad, sphere_grad(hs)), cross(grad, sphere_grad(gs))
-    rows = []
-    for a, b in zip(Xh, Xg):
-        va = PolyVector(K, C.variables, [a, b])
-        rows += coefficient_rows(va, C.variables[0])
+    rows = [r for a, b in zip(Xh, Xg) for r in coefficient_rows(PolyVector(K, C.variables, [a, b]), C.variables[0])]
     ns = nullspace(rows, 2)
     if not ns:
         return None
     lam, mu = ns[0]
-    el = lambda p: Cv.element(p)  # noqa: E731
-    hyp = tuple(shrink(lam * el(x) + mu * el(y)) for x, y in zip(hs, gs))
+    hyp = tuple(shrink(lam * Cv.element(x) + mu * Cv.element(y)) for x, y in zip(hs, gs))
     if hyp[3] == 0:
         return None  # tangent along the members to a vertical cylinder or plane: not a sphere
     S = IMSphere.from_hyperplane(hyp)
@@ -126,12 +121,13 @@ def _points(curve: PolyVector, count: int) -> list[tuple[Scalar, ...]]:
     return out
 
 
-def _mink(a, b) -> Scalar:
-    return shrink(minkowski_product(a, b))
-
-
 def conic_class(curve: PolyVector, sign: Sign = sign_of) -> ConicClass:
-    """Describe a rational curve of R^{3,1} given homogeneously (w, w x_1, ..., w x_4): see the module docs."""
+    """Describe a rational curve of R^{3,1} given homogeneously (w, w x_1, ..., w x_4): see the module docs.
+
+    >>> circle = PolyVector.from_functions(["1 + t**2", "1 - t**2", "0", "0", "2*t"], ("t",), homogeneous=True)
+    >>> conic_class(circle).label  # in the plane of x_1 and the radius: a Lorentzian plane
+    '(+-) ellipse'
+    """
     rows = coefficient_rows(curve, curve.variables[0])
     r = rank(rows)
     if r <= 2:
@@ -142,15 +138,9 @@ def conic_class(curve: PolyVector, sign: Sign = sign_of) -> ConicClass:
         return ConicClass(r - 1, "-", "not planar", None, None, "a curve spanning more than a plane", None)
     P = _points(curve, 8)
     P0 = P[0]
-    v1 = [shrink(a - b) for a, b in zip(P[1], P0)]
-    v2 = None
-    for Pk in P[2:]:
-        cand = [shrink(a - b) for a, b in zip(Pk, P0)]
-        if rank([v1, cand]) == 2:
-            v2 = cand
-            break
-    assert v2 is not None
-    G = [[_mink(v1, v1), _mink(v1, v2)], [_mink(v2, v1), _mink(v2, v2)]]
+    v1 = sub(P[1], P0)
+    v2 = next(v for v in (sub(Pk, P0) for Pk in P[2:]) if rank([v1, v]) == 2)
+    G = [[shrink(minkowski_product(a, b)) for b in (v1, v2)] for a in (v1, v2)]
     det = shrink(G[0][0] * G[1][1] - G[0][1] ** 2)
     tr = shrink(G[0][0] + G[1][1])
     sd, st = sign(det), sign(tr)
@@ -161,22 +151,11 @@ def conic_class(curve: PolyVector, sign: Sign = sign_of) -> ConicClass:
     else:
         sig = "(+0)" if st > 0 else "(-0)" if st < 0 else "(00)"
     # plane coordinates of the points: P = P0 + a v1 + b v2
-    coords = []
-    idx = None
-    for i in range(4):
-        for j in range(i + 1, 4):
-            if shrink(v1[i] * v2[j] - v1[j] * v2[i]) != 0:
-                idx = (i, j)
-                break
-        if idx:
-            break
-    i, j = idx
+    i, j = next((i, j) for i in range(4) for j in range(i + 1, 4) if shrink(v1[i] * v2[j] - v1[j] * v2[i]) != 0)
     det2 = shrink(v1[i] * v2[j] - v1[j] * v2[i])
-    for Pk in P:
-        d = [shrink(a - b) for a, b in zip(Pk, P0)]
-        a = shrink((d[i] * v2[j] - d[j] * v2[i]) / det2)
-        b = shrink((v1[i] * d[j] - v1[j] * d[i]) / det2)
-        coords.append((a, b))
+    coords = []
+    for d in (sub(Pk, P0) for Pk in P):
+        coords.append((shrink((d[i] * v2[j] - d[j] * v2[i]) / det2), shrink((v1[i] * d[j] - v1[j] * d[i]) / det2)))
     mat = [[a * a, a * b, b * b, a, b, fmpq(1)] for a, b in coords]
     kern = nullspace(mat, 6)
     if len(kern) != 1:  # pragma: no cover - a conic through 8 points in general position

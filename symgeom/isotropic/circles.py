@@ -21,8 +21,9 @@ from typing import Any
 
 from symgeom.errors import DegenerateConfigurationError, InputError
 from symgeom.exact.field import Scalar, exact, shrink, sqrt_of
-from symgeom.exact.vectors import sign
-from symgeom.isotropic.blaschke import sigma_map
+from symgeom.exact.grammar import number_to_string as ns
+from symgeom.exact.vectors import add, sign, sub
+from symgeom.isotropic.blaschke import sigma, sigma_map
 from symgeom.isotropic.linalg import coefficient_rows, nullspace, rank
 from symgeom.isotropic.polymap import PolyVector
 from symgeom.isotropic.spheres import IMSphere
@@ -43,10 +44,7 @@ class IMCircle:
     # -- the pencil ------------------------------------------------------------------------------------------
     def spheres(self) -> tuple[IMSphere, IMSphere]:
         """Two distinct i-M spheres through the circle (members of the pencil with h_3 != 0)."""
-        h, g = self.pencil
-        cands = [h, g, tuple(shrink(a + b) for a, b in zip(h, g)), tuple(shrink(a - b) for a, b in zip(h, g))]
-        good = [c for c in cands if c[3] != 0]
-        return IMSphere.from_hyperplane(good[0]), IMSphere.from_hyperplane(good[1])
+        return _sphere_pair(*self.pencil)
 
     def member(self, lam: Any, mu: Any) -> tuple[Scalar, ...]:
         h, g = self.pencil
@@ -97,8 +95,6 @@ class IMCircle:
         return s1.contains(x) and s2.contains(x)
 
     def describe(self) -> dict:
-        from symgeom.exact.grammar import number_to_string as ns
-
         d: dict[str, Any] = {"kind": self.kind}
         if self.kind == "ellipse":
             (cx, cy), r2 = self.top_view()
@@ -150,7 +146,11 @@ def _as_curve(C: Any, variable: str = "s") -> PolyVector:
 
 
 def classify_curve(C: Any, variable: str = "s") -> CurveTest:
-    """Is the rational curve C an i-M circle, and of which kind? (See the module docstring.)"""
+    """Is the rational curve C an i-M circle, and of which kind? (See the module docstring.)
+
+    >>> classify_curve(["s", "s", "s**2"]).circle.kind, is_im_circle(["s", "s**2", "s**3"])
+    ('parabola', False)
+    """
     Cv = _as_curve(C, variable)
     if Cv.coords[0].is_zero() and all(c.is_zero() for c in Cv.coords):
         raise InputError("the zero vector is not a curve")
@@ -275,16 +275,18 @@ def through_points(p1: Sequence[Any], p2: Sequence[Any], p3: Sequence[Any], vari
                     "two of the points lie on a vertical line: no i-M circle passes through them"
                 )
     # the i-M spheres through the three points: hyperplanes h with h . sigma(p_i) = 0
-    from symgeom.isotropic.blaschke import sigma
-
     rows = [list(sigma([1, *p])) for p in P]
     hyp = nullspace(rows, 5)
     if len(hyp) != 2:  # pragma: no cover - distinct top views give independent conditions
         raise DegenerateConfigurationError("the points do not determine an i-M circle")
-    h, g = hyp
-    cands = [h, g, [a + b for a, b in zip(h, g)], [a - b for a, b in zip(h, g)]]
+    return from_spheres(*_sphere_pair(*hyp), variable)
+
+
+def _sphere_pair(h: Sequence[Scalar], g: Sequence[Scalar]) -> tuple[IMSphere, IMSphere]:
+    """Two distinct i-M spheres of the pencil of hyperplanes h, g (members with h_3 != 0)."""
+    cands = [h, g, add(h, g), sub(h, g)]
     good = [c for c in cands if c[3] != 0]
-    return from_spheres(IMSphere.from_hyperplane(good[0]), IMSphere.from_hyperplane(good[1]), variable)
+    return IMSphere.from_hyperplane(good[0]), IMSphere.from_hyperplane(good[1])
 
 
 __all__ = [

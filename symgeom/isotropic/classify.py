@@ -562,26 +562,17 @@ class TypeLeaf:
 
 
 def _leaf_representatives() -> list[tuple[tuple, str]]:
-    reps: list[tuple[tuple, str]] = []
     sq = {(2, 0): "x**2 + y**2", (1, 1): "x**2 - y**2", (0, 2): "-x**2 - y**2"}
-    for pn, quad in sq.items():
-        for s0 in (-1, 0, 1):
-            reps.append((("I", 2, pn, s0), f"{quad} + z**2 + ({s0})"))
+    reps = [(("I", 2, pn, s0), f"{quad} + z**2 + ({s0})") for pn, quad in sq.items() for s0 in (-1, 0, 1)]
     for lam in (1, -1):
         reps.append((("I", 1, lam, "linear"), f"({lam})*y**2 + z**2 + x"))
-        for s0 in (-1, 0, 1):
-            reps.append((("I", 1, lam, s0), f"({lam})*y**2 + z**2 + ({s0})"))
+        reps += [(("I", 1, lam, s0), f"({lam})*y**2 + z**2 + ({s0})") for s0 in (-1, 0, 1)]
     reps.append((("I", 0, "linear"), "z**2 + x"))
-    for s0 in (-1, 0, 1):
-        reps.append((("I", 0, s0), f"z**2 + ({s0})"))
-    for s0 in (-1, 0, 1):
-        reps.append((("II", "alpha", s0), f"y**2 + x*z - ({s0})"))
-    reps.append((("II", "no-alpha", "linear"), "x*z - y"))
-    reps.append((("II", "no-alpha", "const"), "x*z - 1"))
-    reps.append((("II", "no-alpha", "zero"), "x*z"))
-    reps.append((("III", "z", "definite"), "x**2 + y**2 - z"))
-    reps.append((("III", "z", "indefinite"), "x**2 - y**2 - z"))
-    reps.append((("III", "z", "rank 1"), "x**2 - z"))
+    reps += [(("I", 0, s0), f"z**2 + ({s0})") for s0 in (-1, 0, 1)]
+    reps += [(("II", "alpha", s0), f"y**2 + x*z - ({s0})") for s0 in (-1, 0, 1)]
+    reps += [(("II", "no-alpha", k), eq) for k, eq in (("linear", "x*z - y"), ("const", "x*z - 1"), ("zero", "x*z"))]
+    for k, eq in (("definite", "x**2 + y**2 - z"), ("indefinite", "x**2 - y**2 - z"), ("rank 1", "x**2 - z")):
+        reps.append((("III", "z", k), eq))
     for name, eq in (
         ("ellipse", "x**2 + y**2 - 1"),
         ("imaginary ellipse", "x**2 + y**2 + 1"),

@@ -19,10 +19,11 @@ from dataclasses import dataclass
 from typing import Any
 
 from symgeom.errors import DegenerateConfigurationError, VerificationError
-from symgeom.exact.field import Scalar, exact
+from symgeom.exact.field import Scalar, exact, to_sympy
+from symgeom.exact.grammar import number_to_string as ns
 from symgeom.isotropic.circles import IMCircle, classify_curve
 from symgeom.isotropic.duality import DualSurface, plane_coefficients, weight
-from symgeom.isotropic.polymap import PolyVector, content_free, field_with, poly_of, polynomial_of
+from symgeom.isotropic.polymap import PolyVector, _move, content_free, field_with, poly_of, polynomial_of
 from symgeom.laguerre.minkowski import OrientedSphere
 from symgeom.laguerre.surfaces import Cone
 
@@ -48,6 +49,12 @@ class TangentCone:
         vec = PolyVector(F, XS, [content_free(poly, XS, F)])
         return vec.element(vec.coords[0])
 
+    def equation_text(self) -> str:
+        """The equation with its denominators cleared, as text (``... = 0``)."""
+        import sympy
+
+        return sympy.sstr(sympy.fraction(sympy.together(to_sympy(self.equation())))[0]) + " = 0"
+
     def apex(self):
         return None if self.is_cylinder else self.cone.apex()
 
@@ -55,15 +62,10 @@ class TangentCone:
         return self.cone.axis_direction()
 
     def to_json(self) -> dict:
-        import sympy
-
-        from symgeom.exact.field import to_sympy
-        from symgeom.exact.grammar import number_to_string as ns
-
         ap = self.apex()
         return {
             "kind": "cylinder" if self.is_cylinder else "cone",
-            "equation": sympy.sstr(sympy.fraction(sympy.together(to_sympy(self.equation())))[0]) + " = 0",
+            "equation": self.equation_text(),
             "apex": [ns(x) for x in ap] if ap is not None else None,
             "axis": [ns(x) for x in self.axis()],
             "spheres": [self.cone.p0.to_json(), self.cone.p1.to_json()],
@@ -71,7 +73,13 @@ class TangentCone:
 
 
 def tangent_cone(circle: IMCircle | Any) -> TangentCone:
-    """The tangent cone of an i-M circle (an :class:`IMCircle` or a curve that is one)."""
+    """The tangent cone of an i-M circle (an :class:`IMCircle` or a curve that is one).
+
+    >>> from symgeom.isotropic.circles import ellipse
+    >>> T = tangent_cone(ellipse((0, 0), 1, (0, 0, 2)))  # a horizontal circle: its planes touch a cylinder
+    >>> T.is_cylinder, T.equation_text()
+    (True, 'X1**2 + X2**2 - 4 = 0')
+    """
     c = circle if isinstance(circle, IMCircle) else classify_curve(circle).circle
     if c is None:
         raise VerificationError("the curve is not an i-M circle, so it has no tangent cone")
@@ -84,10 +92,8 @@ def _homogeneous_equation(T: TangentCone, G: PolyVector):
     E = T.equation()
     poly, F = polynomial_of(E, XS)
     K = F.join(G.field)
-    Gv = G.embed(K) if G.field is not K else G
+    Gv, p = G.embed(K), PolyVector(F, XS, [poly]).embed(K).coords[0]
     names = K.ctx.names()
-    P = PolyVector(F, XS, [poly]).embed(K) if F is not K else PolyVector(F, XS, [poly])
-    p = P.coords[0]
     # homogenize: degree 2 in X
     W, X1, X2, X3 = Gv.coords
     total = K.ctx.constant(0)
@@ -134,7 +140,7 @@ def verify_tangency(
         vals = [*sph.center, sph.radius]
         K = field_with(Fm.variables, *vals).join(Fm.field)
         cc = c.embed(K)
-        Dk = _move_poly(D, K)
+        Dk = _move(D, K)
         acc = cc.coords[0]
         parts = [poly_of(v, K) for v in vals]
         den = K.ctx.constant(1)
@@ -150,12 +156,6 @@ def verify_tangency(
     on = _homogeneous_equation(cone, Gm).is_zero()
     curve = PolyVector(Gm.field, (member_variable,), Gm.coords).primitive()
     return TangencyCheck(ok, on, max(curve.bidegree()[0], 0))
-
-
-def _move_poly(p, K):
-    from symgeom.isotropic.polymap import _move
-
-    return _move(p, K)
 
 
 def family_cone(F: PolyVector, t_value: Any = None) -> TangentCone:

@@ -186,7 +186,12 @@ def dual_surface(F: Any, variables: Sequence[str] = ("s", "t"), check: bool = Tr
     the planes c, c_s, c_t (``dahl2014.eq1.10``).
     Raises :class:`DegenerateConfigurationError` when TF_012 = 0 identically (the top view of F is a curve: F is
     a vertical cylinder, or not a surface) or when the dual is not a surface (e.g. a cone with its vertex at
-    the origin, whose dual is a circle). With ``check`` the PN certificate is verified exactly."""
+    the origin, whose dual is a circle). With ``check`` the PN certificate is verified exactly.
+
+    >>> d = dual_surface(["s", "t", "s*t"])
+    >>> d.bidegree, d.bound, d.certificate().passed
+    ((3, 3), (3, 3), True)
+    """
     Fv = _as_isotropic(F, variables)
     if len(Fv.variables) != 2 or len(Fv) != 4:
         raise InputError("the dual needs a surface: four homogeneous coordinates in two variables")
@@ -262,7 +267,7 @@ def pn_certificate(F: PolyVector, G: PolyVector) -> PNCertificate:
     G is proportional to c(F), and |pi_123|^2 = (pi_123 . c_123 / D)^2 with D = F_0^2 + F_1^2 + F_2^2."""
     s, t = F.variables
     c = plane_coefficients(F)
-    Gv = G.embed(F.field) if G.field is not F.field else G
+    Gv = G.embed(F.field)
     dot = lambda a, b: Gv.reduce(sum((Gv.mul(x, y) for x, y in zip(a, b)), Gv.field.ctx.constant(0)))  # noqa: E731
     env = all(dot(v.coords, Gv.coords).is_zero() for v in (c, c.derivative(s), c.derivative(t)))
     pi = tangent_plane(Gv)
@@ -278,9 +283,7 @@ def pn_certificate(F: PolyVector, G: PolyVector) -> PNCertificate:
             if r.is_zero() and Gv.reduce(q * q - nsq).is_zero():
                 norm = q
         else:  # exact division in the field (radicals reduce modulo rho^2 - d)
-            qe = Gv.element(proj) / Gv.element(D)
-            qe = qe.shrink() if hasattr(qe, "shrink") else qe
-            num, den = poly_of(qe, Gv.field)
+            num, den = poly_of(shrink(Gv.element(proj) / Gv.element(D)), Gv.field)
             if den.is_constant():
                 q = num / den.leading_coefficient()
                 if Gv.reduce(q * q - nsq).is_zero():

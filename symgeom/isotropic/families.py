@@ -33,11 +33,13 @@ from flint import fmpq
 
 from symgeom.errors import DegenerateConfigurationError, FieldError, InputError, NotRationalError, VerificationError
 from symgeom.exact.field import FieldElement, Scalar, exact, shrink, sqrt_of
+from symgeom.exact.grammar import number_to_string as ns
+from symgeom.exact.vectors import norm2
 from symgeom.exact.vectors import sign as sign_of
 from symgeom.isotropic.circles import classify_curve
-from symgeom.isotropic.linalg import echelon, nullspace
+from symgeom.isotropic.linalg import echelon, identity, nullspace
 from symgeom.isotropic.polymap import PolyVector, polynomial_of
-from symgeom.isotropic.quadric import Quadric, inertia, matrix_rank
+from symgeom.isotropic.quadric import Quadric, binary_form, inertia, matrix_rank
 
 Sign = Callable[[Scalar], int]
 
@@ -89,17 +91,15 @@ class CircleFamily:
     def verify(self, Q: Quadric) -> None:
         """Exact: F lies on Q, and the generic member (and, for two-parameter families, the generic curve
         s = const) is an i-M circle of this kind."""
-        if not Q.contains_map(self.parametrization):
+        F = self.parametrization
+        if not Q.contains_map(F):
             raise VerificationError(f"the parametrization of the {self.kind} family does not lie on {Q}")
-        test = classify_curve(self.generic_member())
-        if test.circle is None or test.circle.kind != self.kind:
-            raise VerificationError(f"the generic member of the {self.kind} family is not one: {test.reason}")
-        if self.dimension == 2:
-            F = self.parametrization
-            other = PolyVector(F.field, ("t",), F.coords)
-            test2 = classify_curve(other, "t")
-            if test2.circle is None or test2.circle.kind != self.kind:
-                raise VerificationError("the other isoparametric curves of the two-parameter family are not members")
+        for v in ("s", "t")[: self.dimension]:
+            test = classify_curve(PolyVector(F.field, (v,), F.coords), v)
+            if test.circle is None or test.circle.kind != self.kind:
+                bad = f"the generic member of the {self.kind} family is not one: {test.reason}"
+                other = "the other isoparametric curves of the two-parameter family are not members"
+                raise VerificationError(bad if v == "s" else other)
 
     def to_json(self) -> dict:
         return {
@@ -142,13 +142,9 @@ def ldl(M: list[list[Scalar]]) -> list[tuple[Scalar, list[Scalar]]]:
         A = [[shrink(A[p][q] - (ra[p] * rb[q] + rb[p] * ra[q]) / m) for q in range(n)] for p in range(n)]
 
 
-def _identity(n: int) -> list[list[Scalar]]:
-    return [[fmpq(1) if i == j else fmpq(0) for j in range(n)] for i in range(n)]
-
-
 def _inverse(T: list[list[Scalar]]) -> list[list[Scalar]]:
     n = len(T)
-    aug = [list(T[i]) + row for i, row in enumerate(_identity(n))]
+    aug = [list(T[i]) + row for i, row in enumerate(identity(n))]
     R, piv = echelon(aug)
     if piv[:n] != list(range(n)):
         raise DegenerateConfigurationError("singular change of coordinates")
@@ -197,7 +193,7 @@ def ruling_families(Q: Quadric, sign: Sign = sign_of) -> list[CircleFamily]:
         if kernel[0] == 0 and kernel[1] == 0 and kernel[2] == 0:
             return []  # a cylinder with vertical rulings: isotropic lines are not i-M circles
         (p1, U1, U2), (p2, L2, _) = _factors(Mm, sign)
-        W = next(e for e in _identity(4) if matrix_rank([U1, U2, L2, e]) == 4)
+        W = next(e for e in identity(4) if matrix_rank([U1, U2, L2, e]) == 4)
         F = _poly_from_forms(_inverse([U1, U2, L2, W]), [t * t, shrink(-p2 / p1), t, s])
         return [CircleFamily("line", 1, f"rulings of the {'cone' if kernel[0] != 0 else 'cylinder'}", F)]
     return []
@@ -319,9 +315,8 @@ def ellipse_families(Q: Quadric, sign: Sign = sign_of) -> list[CircleFamily]:
             for (mj, _vj), (mi, vi) in (((m1, v1), (m2, v2)), ((m2, v2), (m1, v1))):
                 k = shrink((mj - mi) / g)
                 if sign(k) > 0 and mj != 0:
-                    nv = shrink(vi[0] ** 2 + vi[1] ** 2)
                     try:
-                        root, _ = sqrt_of(shrink(k / nv))
+                        root, _ = sqrt_of(shrink(k / norm2(vi)))
                     except NotRationalError:
                         raise FieldError(
                             "the circle directions need a nested radical; use the canonical form"
@@ -361,18 +356,8 @@ def ellipse_families(Q: Quadric, sign: Sign = sign_of) -> list[CircleFamily]:
         Y = cyt * w + rhot * 2 * s
         Z = p * X + q * Y + rt * w
         F = PolyVector.from_functions([w, X, Y, Z], ("s", "t"), homogeneous=True).primitive()
-        from symgeom.exact.grammar import number_to_string as ns
-
-        desc = f"sections by the planes z = {ns(p)}*x + {ns(q)}*y + r"
-        fams.append(
-            CircleFamily(
-                "ellipse",
-                1,
-                desc,
-                F,
-                {"direction": (p, q), "lambda": lam, "centre": (cx, cy), "radius_squared": rad2, "r_of_t": rt},
-            )
-        )
+        data = {"direction": (p, q), "lambda": lam, "centre": (cx, cy), "radius_squared": rad2, "r_of_t": rt}
+        fams.append(CircleFamily("ellipse", 1, f"sections by the planes z = {ns(p)}*x + {ns(q)}*y + r", F, data))
     return fams
 
 
@@ -392,41 +377,27 @@ def parabola_families(Q: Quadric, sign: Sign = sign_of) -> list[CircleFamily]:
     if g != 0:
         return []
     s, t = exact("s"), exact("t")
-    e, f = Q.linear, Q.constant
-
-    def quad(d):
-        return shrink(A[0][0] * d[0] ** 2 + 2 * A[0][1] * d[0] * d[1] + A[1][1] * d[1] ** 2)
-
+    e = Q.linear
     if b[0] != 0 or b[1] != 0:
         d = (shrink(-b[1]), b[0])
-        if quad(d) == 0:
+        if binary_form(A, d) == 0:
             return []
-        nb = shrink(b[0] ** 2 + b[1] ** 2)
+        nb = norm2(b)
         x = shrink(t * b[0] / nb + s * d[0])
         y = shrink(t * b[1] / nb + s * d[1])
-        num = shrink(A[0][0] * x * x + 2 * A[0][1] * x * y + A[1][1] * y * y + e[0] * x + e[1] * y + f)
-        z = shrink(-num / (2 * t + e[2]))
+        z = shrink(-Q((x, y, 0)) / (2 * t + e[2]))
         F = PolyVector.from_functions([x, y, z], ("s", "t")).primitive()
         return [CircleFamily("parabola", 1, "sections by the vertical planes b . (x, y) = t", F, {"direction": d})]
     if e[2] == 0:
         return []
     cands = [(1, 0), (0, 1), (1, 1), (1, -1), (1, 2), (2, 1)]
-    good = [tuple(fmpq(c) for c in d) for d in cands if quad(tuple(fmpq(c) for c in d)) != 0]
-    d1, d2 = good[0], good[1]
+    d1, d2 = [d for d in (tuple(fmpq(c) for c in d) for d in cands) if binary_form(A, d) != 0][:2]
     x = shrink(t * d1[0] + s * d2[0])
     y = shrink(t * d1[1] + s * d2[1])
-    z = shrink(-(A[0][0] * x * x + 2 * A[0][1] * x * y + A[1][1] * y * y + e[0] * x + e[1] * y + f) / e[2])
-    F = PolyVector.from_functions([x, y, z], ("s", "t")).primitive()
-    return [
-        CircleFamily(
-            "parabola",
-            2,
-            "sections by every vertical plane whose direction d has d^T A d != 0 "
-            f"(here the directions {d2} along members and {d1} across)",
-            F,
-            {"directions": (d1, d2)},
-        )
-    ]
+    F = PolyVector.from_functions([x, y, shrink(-Q((x, y, 0)) / e[2])], ("s", "t")).primitive()
+    desc = "sections by every vertical plane whose direction d has d^T A d != 0 "
+    desc += f"(here the directions {d2} along members and {d1} across)"
+    return [CircleFamily("parabola", 2, desc, F, {"directions": (d1, d2)})]
 
 
 # ------------------------------------------------------------------------------------------------------------
@@ -465,7 +436,11 @@ class Families:
 
 
 def im_circle_families(Q: Any, sign: Sign = sign_of, verify: bool = True) -> Families:
-    """All families of i-M circles on Q (see the module docstring); each verified exactly unless told not to."""
+    """All families of i-M circles on Q (see the module docstring); each verified exactly unless told not to.
+
+    >>> im_circle_families("x**2/4 + y**2 - z**2 - 1").counts()  # a one-sheet hyperboloid
+    {'line': 2, 'parabola': 0, 'ellipse': 2, 'total_one_parameter': 4, 'two_parameter': False}
+    """
     Qq = Q if isinstance(Q, Quadric) else Quadric.parse(Q)
     A = Qq.A
     circular = Qq.gamma == 0 and Qq.b == [0, 0] and A[0][1] == 0 and A[0][0] == A[1][1]

@@ -139,126 +139,122 @@ def _numbered(**cases: tuple[dict, ...]) -> tuple[CanonicalForm, ...]:
 
 
 _VERTICAL = {"name_status": "not in seed", "isotropic": True, "notes": "isotropic: every ruling is vertical; no dual"}
-FORMS: tuple[CanonicalForm, ...] = _numbered(
-    I=(
-        _f(
-            "ellipsoid",
-            "x**2/A2 + y**2/B2 + z**2 - 1",
-            "A2 >= B2 > 0 (semi-axes A, B of the top view)",
-            (25, 9),
-            {"sphere": (1, 1)},
-            notes="A2 = B2 is the sphere x^2 + y^2 + z^2 = A^2 up to vertical scaling",
-        ),
-        _f(
-            "vertical one-sheet hyperboloid",
-            "x**2/A2 + y**2/B2 - z**2 - 1",
-            "A2 >= B2 > 0",
-            (25, 9),
-            {"rotational (a = 1)": (1, 1)},
-        ),
-        _f(
-            "vertical two-sheet hyperboloid",
-            "x**2/A2 + y**2/B2 - z**2 + 1",
-            "A2 >= B2 > 0",
-            (25, 9),
-            {"rotational (a = 1)": (1, 1)},
-        ),
-        _f(
-            "vertical cone",
-            "x**2 + y**2/B2 - z**2",
-            "0 < B2 <= 1 (the vertical scaling normalizes the x semi-axis to 1)",
-            ("9/25",),
-            {"vertical circular cone": (1,)},
-            notes="vertex at the origin; its dual is degenerate there (a conic), so duals are taken after lifting the "
-            "vertex to (0, 0, 1)",
-        ),
-        _f("horizontal one-sheeted hyperboloid", "x**2/A2 - y**2/B2 + z**2 - 1", "A2 > 0, B2 > 0 (axis y)", (9, 16)),
-        _f("horizontal two-sheeted hyperboloid", "x**2/A2 - y**2/B2 + z**2 + 1", "A2 > 0, B2 > 0 (axis y)", (9, 16)),
-        _f(
-            "horizontal cone",
-            "x**2 - y**2/B2 + z**2",
-            "B2 > 0 (axis y)",
-            ("9/16",),
-            notes="vertex at the origin; duals are taken with the vertex lifted to (0, 0, 1)",
-        ),
-        _f("horizontal elliptic paraboloid", "y**2 + z**2 - 2*p*x", "p > 0 (axis x)", (1,)),
-        _f("horizontal hyperbolic paraboloid", "y**2 - z**2 - 2*p*x", "p > 0 (axis x)", (1,)),
-        _f("horizontal elliptic cylinder", "y**2/B2 + z**2 - 1", "B2 > 0 (rulings parallel to x)", (4,)),
-        _f(
-            "upright hyperbolic cylinder",
-            "y**2/B2 - z**2 - 1",
-            "B2 > 0 (rulings parallel to x, transverse axis y horizontal)",
-            (4,),
-            name_status="decided",
-            notes="the two sheets are upright walls; limit of the horizontal two-sheeted hyperboloid",
-        ),
-        _f(
-            "horizontal hyperbolic cylinder",
-            "z**2 - y**2/B2 - 1",
-            "B2 > 0 (rulings parallel to x, transverse axis vertical)",
-            (4,),
-            name_status="decided",
-            notes="the two sheets lie above and below the plane z = 0",
-        ),
-        _f(
-            "horizontal parabolic cylinder",
-            "z**2 - x",
-            "no parameter (the vertical scaling absorbs it; rulings parallel to y)",
-        ),
+_CASE_I = (
+    _f(
+        "ellipsoid",
+        "x**2/A2 + y**2/B2 + z**2 - 1",
+        "A2 >= B2 > 0 (semi-axes A, B of the top view)",
+        (25, 9),
+        {"sphere": (1, 1)},
+        notes="A2 = B2 is the sphere x^2 + y^2 + z^2 = A^2 up to vertical scaling",
     ),
-    II=(
-        _f(
-            "semi-vertical one-sheeted hyperboloid",
-            "y**2 + x*z - d",
-            "d > 0",
-            (1,),
-            notes="contains the two vertical lines x = 0, y = +-sqrt(d)",
-        ),
-        _f("semi-vertical two-sheeted hyperboloid", "y**2 + x*z + d", "d > 0", (1,)),
-        _f(
-            "semi-vertical cone",
-            "y**2 + x*z",
-            "no parameter",
-            name_status="not in seed",
-            notes="contains the vertical ruling x = y = 0; vertex at the origin, duals taken with the vertex lifted to "
-            "(0, 0, 1)",
-        ),
-        _f(
-            "semi-vertical hyperbolic paraboloid",
-            "x*z - y",
-            "no parameter",
-            name_status="not in seed",
-            notes="not named anywhere in the seed; contains the vertical line x = y = 0",
-        ),
-        _f("semi-vertical hyperbolic cylinder", "x*z - 1", "no parameter (rulings parallel to y)"),
+    _f(
+        "vertical one-sheet hyperboloid",
+        "x**2/A2 + y**2/B2 - z**2 - 1",
+        "A2 >= B2 > 0",
+        (25, 9),
+        {"rotational (a = 1)": (1, 1)},
     ),
-    III=(
-        _f(
-            "vertical elliptic paraboloid",
-            "x**2 + a*y**2 - z",
-            "0 < a <= 1",
-            ("1/2",),
-            {"paraboloid of revolution (an i-M sphere)": (1,)},
-        ),
-        _f(
-            "vertical hyperbolic paraboloid",
-            "x**2 - a*y**2 - z",
-            "0 < a <= 1 (a and 1/a are isometric)",
-            ("1/2",),
-        ),
-        _f("upright parabolic cylinder", "x**2 - z", "no parameter (rulings parallel to y)"),
-        _f(
-            "vertical elliptic cylinder",
-            "x**2/A2 + y**2/B2 - 1",
-            "A2 >= B2 > 0",
-            (4, 1),
-            {"vertical circular cylinder": (1, 1)},
-            **_VERTICAL,
-        ),
-        _f("vertical hyperbolic cylinder", "x**2/A2 - y**2/B2 - 1", "A2 > 0, B2 > 0", (4, 1), **_VERTICAL),
-        _f("vertical parabolic cylinder", "y**2 - 2*p*x", "p > 0", (1,), **_VERTICAL),
+    _f(
+        "vertical two-sheet hyperboloid",
+        "x**2/A2 + y**2/B2 - z**2 + 1",
+        "A2 >= B2 > 0",
+        (25, 9),
+        {"rotational (a = 1)": (1, 1)},
+    ),
+    _f(
+        "vertical cone",
+        "x**2 + y**2/B2 - z**2",
+        "0 < B2 <= 1 (the vertical scaling normalizes the x semi-axis to 1)",
+        ("9/25",),
+        {"vertical circular cone": (1,)},
+        notes="vertex at the origin; its dual is degenerate there (a conic), so duals are taken after lifting the "
+        "vertex to (0, 0, 1)",
+    ),
+    _f("horizontal one-sheeted hyperboloid", "x**2/A2 - y**2/B2 + z**2 - 1", "A2 > 0, B2 > 0 (axis y)", (9, 16)),
+    _f("horizontal two-sheeted hyperboloid", "x**2/A2 - y**2/B2 + z**2 + 1", "A2 > 0, B2 > 0 (axis y)", (9, 16)),
+    _f(
+        "horizontal cone",
+        "x**2 - y**2/B2 + z**2",
+        "B2 > 0 (axis y)",
+        ("9/16",),
+        notes="vertex at the origin; duals are taken with the vertex lifted to (0, 0, 1)",
+    ),
+    _f("horizontal elliptic paraboloid", "y**2 + z**2 - 2*p*x", "p > 0 (axis x)", (1,)),
+    _f("horizontal hyperbolic paraboloid", "y**2 - z**2 - 2*p*x", "p > 0 (axis x)", (1,)),
+    _f("horizontal elliptic cylinder", "y**2/B2 + z**2 - 1", "B2 > 0 (rulings parallel to x)", (4,)),
+    _f(
+        "upright hyperbolic cylinder",
+        "y**2/B2 - z**2 - 1",
+        "B2 > 0 (rulings parallel to x, transverse axis y horizontal)",
+        (4,),
+        name_status="decided",
+        notes="the two sheets are upright walls; limit of the horizontal two-sheeted hyperboloid",
+    ),
+    _f(
+        "horizontal hyperbolic cylinder",
+        "z**2 - y**2/B2 - 1",
+        "B2 > 0 (rulings parallel to x, transverse axis vertical)",
+        (4,),
+        name_status="decided",
+        notes="the two sheets lie above and below the plane z = 0",
+    ),
+    _f(
+        "horizontal parabolic cylinder",
+        "z**2 - x",
+        "no parameter (the vertical scaling absorbs it; rulings parallel to y)",
     ),
 )
+
+_CASE_II = (
+    _f(
+        "semi-vertical one-sheeted hyperboloid",
+        "y**2 + x*z - d",
+        "d > 0",
+        (1,),
+        notes="contains the two vertical lines x = 0, y = +-sqrt(d)",
+    ),
+    _f("semi-vertical two-sheeted hyperboloid", "y**2 + x*z + d", "d > 0", (1,)),
+    _f(
+        "semi-vertical cone",
+        "y**2 + x*z",
+        "no parameter",
+        name_status="not in seed",
+        notes="contains the vertical ruling x = y = 0; vertex at the origin, duals taken with the vertex lifted to "
+        "(0, 0, 1)",
+    ),
+    _f(
+        "semi-vertical hyperbolic paraboloid",
+        "x*z - y",
+        "no parameter",
+        name_status="not in seed",
+        notes="not named anywhere in the seed; contains the vertical line x = y = 0",
+    ),
+    _f("semi-vertical hyperbolic cylinder", "x*z - 1", "no parameter (rulings parallel to y)"),
+)
+
+_CASE_III = (
+    _f(
+        "vertical elliptic paraboloid",
+        "x**2 + a*y**2 - z",
+        "0 < a <= 1",
+        ("1/2",),
+        {"paraboloid of revolution (an i-M sphere)": (1,)},
+    ),
+    _f("vertical hyperbolic paraboloid", "x**2 - a*y**2 - z", "0 < a <= 1 (a and 1/a are isometric)", ("1/2",)),
+    _f("upright parabolic cylinder", "x**2 - z", "no parameter (rulings parallel to y)"),
+    _f(
+        "vertical elliptic cylinder",
+        "x**2/A2 + y**2/B2 - 1",
+        "A2 >= B2 > 0",
+        (4, 1),
+        {"vertical circular cylinder": (1, 1)},
+        **_VERTICAL,
+    ),
+    _f("vertical hyperbolic cylinder", "x**2/A2 - y**2/B2 - 1", "A2 > 0, B2 > 0", (4, 1), **_VERTICAL),
+    _f("vertical parabolic cylinder", "y**2 - 2*p*x", "p > 0", (1,), **_VERTICAL),
+)
+FORMS: tuple[CanonicalForm, ...] = _numbered(I=_CASE_I, II=_CASE_II, III=_CASE_III)
 BY_KEY = {f.key: f for f in FORMS}
 BY_NUMBER = {f.number: f for f in FORMS}
 

@@ -14,6 +14,7 @@ So the returned degree is exact (lower bound plus a verified equation of that de
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 from flint import fmpq, fmpq_mpoly, fmpq_mpoly_ctx, fmpz, nmod_mat
@@ -51,10 +52,7 @@ def _integer_polys(G: PolyVector) -> list[dict[tuple[int, int], int]]:
         raise FieldError("the implicit equation is computed for surfaces with rational coefficients only")
     names = G.field.ctx.names()
     si, ti = names.index(G.variables[0]), names.index(G.variables[1])
-    den = 1
-    for c in G.coords:
-        for q in c.coeffs():
-            den = den * int(q.q) // _gcd(den, int(q.q))
+    den = math.lcm(*(int(q.q) for c in G.coords for q in c.coeffs()))
     out = []
     for c in G.coords:
         d = {}
@@ -62,12 +60,6 @@ def _integer_polys(G: PolyVector) -> list[dict[tuple[int, int], int]]:
             d[(int(mono[si]), int(mono[ti]))] = int(q.p) * (den // int(q.q))
         out.append(d)
     return out
-
-
-def _gcd(a: int, b: int) -> int:
-    import math
-
-    return math.gcd(a, b)
 
 
 def _evaluate(polys: list[dict], s: int, t: int) -> list[int]:
@@ -115,38 +107,31 @@ def _sample_values(polys: list[dict], count: int, seed: int = 1) -> list[list[in
 
 
 def _rows(vals: list[list[int]], monos, p: int | None = None):
+    maxd = max(sum(m) for m in monos)
     rows = []
     for v in vals:
-        pw = [[1] for _ in range(4)]
-        maxd = max(sum(m) for m in monos)
-        for k in range(4):
-            for _ in range(maxd):
-                nxt = pw[k][-1] * v[k]
-                pw[k].append(nxt % p if p else nxt)
-        row = []
-        for m in monos:
-            x = pw[0][m[0]] * pw[1][m[1]] * pw[2][m[2]] * pw[3][m[3]]
-            row.append(x % p if p else x)
-        rows.append(row)
+        pw = [[pow(x, e, p) if p else x**e for e in range(maxd + 1)] for x in v]
+        row = [pw[0][m[0]] * pw[1][m[1]] * pw[2][m[2]] * pw[3][m[3]] for m in monos]
+        rows.append([x % p for x in row] if p else row)
     return rows
 
 
-def _kernel_mod(vals, monos, p: int):
+def _matrix_mod(vals, monos, p: int) -> nmod_mat:
     rows = _rows(vals, monos, p)
-    M = nmod_mat(len(rows), len(monos), [x for r in rows for x in r], p)
-    X, nullity = M.nullspace()
+    return nmod_mat(len(rows), len(monos), [x for r in rows for x in r], p)
+
+
+def _kernel_mod(vals, monos, p: int):
+    X, nullity = _matrix_mod(vals, monos, p).nullspace()
     return [[int(X[i, j]) for i in range(len(monos))] for j in range(nullity)]
 
 
 def _rank_mod(vals, monos, p: int) -> int:
-    rows = _rows(vals, monos, p)
-    return nmod_mat(len(rows), len(monos), [x for r in rows for x in r], p).rank()
+    return _matrix_mod(vals, monos, p).rank()
 
 
 def _ratrecon(a: int, m: int) -> fmpq | None:
     """Rational reconstruction of a mod m with |num|, den <= sqrt(m/2)."""
-    import math
-
     bound = math.isqrt(m // 2)
     r0, r1 = m, a % m
     s0, s1 = 0, 1
@@ -160,7 +145,12 @@ def _ratrecon(a: int, m: int) -> fmpq | None:
 
 
 def implicit_equation(G: PolyVector, max_degree: int = 12) -> ImplicitResult:
-    """The implicit equation (a polynomial in X1, X2, X3 over Q) and the exact implicit degree of the surface G."""
+    """The implicit equation (a polynomial in X1, X2, X3 over Q) and the exact implicit degree of the surface G.
+
+    >>> r = implicit_equation(PolyVector.from_functions(["s", "t", "s**2 + t**2"]))
+    >>> r.degree, r.to_sympy()
+    (2, X1**2 + X2**2 - X3)
+    """
     polys = _integer_polys(G)
     p0 = PRIMES[0]
     for d in range(1, max_degree + 1):
@@ -179,10 +169,6 @@ def implicit_equation(G: PolyVector, max_degree: int = 12) -> ImplicitResult:
     raise ResourceLimitError(f"the implicit degree exceeds {max_degree}")
 
 
-def implicit_degree(G: PolyVector, max_degree: int = 12) -> int:
-    return implicit_equation(G, max_degree).degree
-
-
 def _lift(G: PolyVector, polys, vals, monos, d: int) -> ImplicitResult:
     residues: list[list[int]] = []
     primes: list[int] = []
@@ -197,18 +183,11 @@ def _lift(G: PolyVector, polys, vals, monos, d: int) -> ImplicitResult:
         v = [x * inv % p for x in v]
         residues.append(v)
         primes.append(p)
-        # CRT
-        m = 1
-        for q in primes:
-            m *= q
-        combined = []
-        for i in range(len(monos)):
-            x = 0
-            for r, q in zip(residues, primes):
-                mi = m // q
-                x += r[i] * mi * pow(mi, -1, q)
-            combined.append(x % m)
-        cand = [_ratrecon(x, m) for x in combined]
+        m = math.prod(primes)  # the Chinese remainder theorem
+        crt = [
+            sum(r[i] * (m // q) * pow(m // q, -1, q) for r, q in zip(residues, primes)) % m for i in range(len(monos))
+        ]
+        cand = [_ratrecon(x, m) for x in crt]
         if any(c is None for c in cand):
             continue
         if cand == last or len(primes) >= 2:
@@ -223,16 +202,8 @@ def _lift(G: PolyVector, polys, vals, monos, d: int) -> ImplicitResult:
 
 def _integer_primitive(p: fmpq_mpoly) -> fmpq_mpoly:
     """p scaled to coprime integer coefficients with a positive leading coefficient."""
-    import math
-
-    den = 1
-    for c in p.coeffs():
-        den = den * int(c.q) // math.gcd(den, int(c.q))
-    q = p * den
-    g = 0
-    for c in q.coeffs():
-        g = math.gcd(g, int(c.p))
-    q = q / g
+    q = p * math.lcm(*(int(c.q) for c in p.coeffs()))
+    q = q / math.gcd(*(int(c.p) for c in q.coeffs()))
     return q if q.leading_coefficient() > 0 else -q
 
 
@@ -246,4 +217,4 @@ def _vanishes(P: fmpq_mpoly, G: PolyVector) -> bool:
     return P.compose(*G.coords, ctx=ctx).is_zero()
 
 
-__all__ = ["ImplicitResult", "implicit_degree", "implicit_equation"]
+__all__ = ["ImplicitResult", "implicit_equation"]

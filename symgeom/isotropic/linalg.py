@@ -31,7 +31,7 @@ def echelon(rows: Sequence[Sequence[Any]]) -> tuple[list[list[Scalar]], list[int
         out = [[R[i, j] for j in range(ncols)] for i in range(rank)]
         piv = [next(j for j in range(ncols) if out[i][j] != 0) for i in range(rank)]
         return out, piv
-    A = [[shrink(x) if isinstance(x, FieldElement) else x for x in row] for row in A]
+    A = [[shrink(x) for x in row] for row in A]
     piv = []
     r = 0
     for c in range(ncols):
@@ -40,7 +40,7 @@ def echelon(rows: Sequence[Sequence[Any]]) -> tuple[list[list[Scalar]], list[int
             continue
         A[r], A[p] = A[p], A[r]
         inv = 1 / A[r][c]
-        A[r] = [shrink(x * inv) if isinstance(x * inv, FieldElement) else x * inv for x in A[r]]
+        A[r] = [shrink(x * inv) for x in A[r]]
         for i in range(len(A)):
             if i != r and A[i][c] != 0:
                 f = A[i][c]
@@ -57,7 +57,11 @@ def rank(rows: Sequence[Sequence[Any]]) -> int:
 
 
 def nullspace(rows: Sequence[Sequence[Any]], ncols: int | None = None) -> list[list[Scalar]]:
-    """A basis of {v : rows . v = 0} (one vector per free column, with a 1 there)."""
+    """A basis of {v : rows . v = 0} (one vector per free column, with a 1 there).
+
+    >>> rank([[1, 2], [2, 4]]), nullspace([[1, 2], [2, 4]])
+    (1, [[-2, 1]])
+    """
     R, piv = echelon(rows)
     n = ncols if ncols is not None else (len(rows[0]) if rows else 0)
     free = [j for j in range(n) if j not in piv]
@@ -71,6 +75,11 @@ def nullspace(rows: Sequence[Sequence[Any]], ncols: int | None = None) -> list[l
     return basis
 
 
+def identity(n: int) -> list[list[Scalar]]:
+    """The n x n identity matrix (exact)."""
+    return [[fmpq(1) if i == j else fmpq(0) for j in range(n)] for i in range(n)]
+
+
 def coefficient_rows(vec, variable: str) -> list[list[Scalar]]:
     """The coefficient matrix of a one-variable PolyVector: row k = the coefficients of variable^k in every
     coordinate (each coordinate is a column). Coefficients are exact scalars of the field without the
@@ -80,4 +89,4 @@ def coefficient_rows(vec, variable: str) -> list[list[Scalar]]:
     return [[d.get((k,), fmpq(0)) for d in cols] for k in range(deg + 1)]
 
 
-__all__ = ["coefficient_rows", "echelon", "nullspace", "rank"]
+__all__ = ["coefficient_rows", "echelon", "identity", "nullspace", "rank"]

@@ -30,15 +30,21 @@ from flint import fmpq, fmpq_mpoly
 
 from symgeom.errors import DegenerateConfigurationError, InputError, VerificationError
 from symgeom.exact.field import FieldElement, Scalar, exact, shrink
+from symgeom.isotropic.blaschke import sigma_map
+from symgeom.isotropic.linalg import identity
 from symgeom.isotropic.polymap import PolyVector, _move, apply_matrix, field_with, poly_of, polynomial_of
-from symgeom.isotropic.quadric import mat_mul
+from symgeom.isotropic.quadric import mat_mul, transpose
 
 J = [[0, 0, 0, 0, -1], [0, 1, 0, 0, 0], [0, 0, 1, 0, 0], [0, 0, 0, 0, 0], [-1, 0, 0, 0, 0]]
 """The matrix of the Blaschke form x_1^2 + x_2^2 - 2 x_0 x_inf on (x_0, x_1, x_2, x_3, x_inf)."""
 
 
-def _ident(n: int = 5) -> list[list[Scalar]]:
-    return [[fmpq(1) if i == j else fmpq(0) for j in range(n)] for i in range(n)]
+def _beta(entries: dict[tuple[int, int], Any]) -> list[list[Scalar]]:
+    """The 5 x 5 identity with the given entries changed."""
+    B = identity(5)
+    for (i, j), x in entries.items():
+        B[i][j] = x
+    return B
 
 
 @dataclass
@@ -57,9 +63,7 @@ class IMTransformation:
     @classmethod
     def translation(cls, t1: Any, t2: Any, t3: Any) -> IMTransformation:
         a, b, c = (exact(v) for v in (t1, t2, t3))
-        B = _ident()
-        B[1][0], B[2][0], B[3][0] = a, b, c
-        B[4][0], B[4][1], B[4][2] = shrink((a * a + b * b) / 2), a, b
+        B = _beta({(1, 0): a, (2, 0): b, (3, 0): c, (4, 0): shrink((a * a + b * b) / 2), (4, 1): a, (4, 2): b})
         return cls(B, f"translation by ({a}, {b}, {c})")
 
     @classmethod
@@ -67,43 +71,31 @@ class IMTransformation:
         lm = exact(lam)
         if lm == 0:
             raise InputError("a uniform scaling needs a nonzero factor")
-        B = _ident()
-        for i in (1, 2, 3):
-            B[i][i] = lm
-        B[4][4] = shrink(lm * lm)
-        return cls(B, f"uniform scaling by {lm}")
+        return cls(_beta({(1, 1): lm, (2, 2): lm, (3, 3): lm, (4, 4): shrink(lm * lm)}), f"uniform scaling by {lm}")
 
     @classmethod
     def inversion(cls) -> IMTransformation:
         """x -> x / (x_1^2 + x_2^2) (the inversion in the vertical unit cylinder about the z axis)."""
-        B = [[fmpq(0)] * 5 for _ in range(5)]
-        B[0][4] = fmpq(2)
-        B[4][0] = fmpq(1, 2)
-        for i in (1, 2, 3):
-            B[i][i] = fmpq(1)
+        B = _beta({(0, 0): 0, (4, 4): 0, (0, 4): 2, (4, 0): fmpq(1, 2)})
         return cls(B, "inversion x -> x / (x_1^2 + x_2^2)")
 
     @classmethod
     def vertical_reflection(cls) -> IMTransformation:
-        B = _ident()
-        B[3][3] = fmpq(-1)
-        return cls(B, "reflection z -> -z")
+        return cls(_beta({(3, 3): -1}), "reflection z -> -z")
 
     @classmethod
     def from_isometry(cls, g) -> IMTransformation:
         """An isotropic isometry as an i-M transformation (rotation, shear and vertical scaling act on x_3)."""
         R, t, (a, b), c, d = g.rotation, g.translation, g.shear, g.scale, g.lift
-        lin = _ident()
-        lin[1][1], lin[1][2], lin[2][1], lin[2][2] = R[0][0], R[0][1], R[1][0], R[1][1]
-        lin[3][1], lin[3][2], lin[3][3] = a, b, c
+        lin = _beta(
+            {(1, 1): R[0][0], (1, 2): R[0][1], (2, 1): R[1][0], (2, 2): R[1][1], (3, 1): a, (3, 2): b, (3, 3): c}
+        )
         return cls.translation(t[0], t[1], d) * IMTransformation(lin, "linear isometry")
 
     @classmethod
     def add_paraboloid(cls, k: Any) -> IMTransformation:
         """z -> z + k (x^2 + y^2): an i-M map that is not an isometry (x_3 -> x_3 + 2 k x_inf)."""
-        B = _ident()
-        B[3][4] = shrink(2 * exact(k))
-        return cls(B, f"z -> z + {k} (x^2 + y^2)")
+        return cls(_beta({(3, 4): shrink(2 * exact(k))}), f"z -> z + {k} (x^2 + y^2)")
 
     @classmethod
     def inversion_at(cls, p: Sequence[Any]) -> IMTransformation:
@@ -117,27 +109,19 @@ class IMTransformation:
 
     def preserves_blaschke(self) -> Scalar | None:
         """c with beta^T J beta = c J (None if beta does not preserve B)."""
-        Bt = [list(r) for r in zip(*self.beta)]
-        P = mat_mul(Bt, mat_mul(J, self.beta))
+        P = mat_mul(transpose(self.beta), mat_mul(J, self.beta))
         c = shrink(P[1][1])
-        for i in range(5):
-            for j in range(5):
-                if shrink(P[i][j] - c * J[i][j]) != 0:
-                    return None
+        if any(shrink(P[i][j] - c * J[i][j]) != 0 for i in range(5) for j in range(5)):
+            return None
         return c if c != 0 else None
 
     def apply(self, F: PolyVector) -> PolyVector:
         """pi o beta o sigma of a homogeneous map F = (F_0, F_1, F_2, F_3) (curve or surface), made primitive."""
-        from symgeom.isotropic.blaschke import sigma_map
-
-        S = sigma_map(F)
-        Y = apply_matrix(self.beta, S)
+        Y = apply_matrix(self.beta, sigma_map(F))
         return Y.like(Y.coords[:4]).primitive()
 
     def point(self, p: Sequence[Any]) -> tuple[Scalar, ...]:
-        F = PolyVector.from_functions([exact(v) for v in p], ("s",))
-        G = self.apply(F)
-        return G.point(0)
+        return self.apply(PolyVector.from_functions([exact(v) for v in p], ("s",))).point(0)
 
 
 def explicit_map(name: str, x: Sequence[Any], **kw: Any) -> tuple[Scalar, ...]:

@@ -19,8 +19,8 @@ from typing import Any
 
 from flint import fmpq, fmpq_mpoly
 
-from symgeom.errors import InputError
-from symgeom.exact.field import Field, FieldElement, Scalar, exact, reduce_radicals, shrink
+from symgeom.errors import DegenerateConfigurationError, InputError
+from symgeom.exact.field import Field, FieldElement, Scalar, exact, reduce_radicals, shrink, to_sympy
 from symgeom.exact.guards import check_degrees, mpoly_degrees
 
 
@@ -234,17 +234,12 @@ class PolyVector:
         if len(params) != len(self.variables):
             raise InputError(f"expected {len(self.variables)} values for {self.variables}")
         vals = {v: exact(p) for v, p in zip(self.variables, params)}
-        out = []
-        for c in self.coords:
-            out.append(self.element(_subs_any(c, vals, self.field)))
-        return out
+        return [self.element(_subs_any(c, vals, self.field)) for c in self.coords]
 
     def point(self, *params: Any) -> tuple[Scalar, ...]:
         """The affine point ``(P_1/P_0, ...)`` at exact parameter values."""
         h = self.at(*params)
         if h[0] == 0:
-            from symgeom.errors import DegenerateConfigurationError
-
             raise DegenerateConfigurationError(f"the point at {params} is at infinity (weight 0)")
         return tuple(shrink(x / h[0]) for x in h[1:])
 
@@ -252,28 +247,18 @@ class PolyVector:
         """A polynomial of the context as an exact scalar (a FieldElement in the variables)."""
         return shrink(self.field.from_polynomials(p, self.field.ctx.constant(1)))
 
-    def affine(self) -> list[Scalar]:
-        """The affine coordinates ``P_i / P_0`` as exact rational functions (FieldElements)."""
-        w = self.element(self.coords[0])
-        if w == 0:
-            raise InputError("the weight coordinate is identically zero")
-        return [shrink(self.element(c) / w) for c in self.coords[1:]]
-
     def proportional(self, other: PolyVector) -> bool:
         """Do both vectors define the same projective point for every parameter value?"""
         if len(self) != len(other):
             return False
-        o = other.embed(self.field.join(other.field)) if other.field is not self.field else other
-        me = self.embed(o.field) if o.field is not self.field else self
+        o = other.embed(self.field.join(other.field))
+        me = self.embed(o.field)
         k = next((i for i, c in enumerate(me.coords) if not c.is_zero()), None)
         if k is None:
             return o.is_zero()
         if o.coords[k].is_zero():
             return False
-        for a, b in zip(me.coords, o.coords):
-            if not me.reduce(a * o.coords[k] - b * me.coords[k]).is_zero():
-                return False
-        return True
+        return all(me.reduce(a * o.coords[k] - b * me.coords[k]).is_zero() for a, b in zip(me.coords, o.coords))
 
     # -- conversion --------------------------------------------------------------------------------------
     def split(self, p: fmpq_mpoly) -> tuple[dict[tuple[int, ...], Scalar], Field]:
@@ -306,8 +291,7 @@ class PolyVector:
         from symgeom.bezier import BezierCurve, BezierSurface
 
         dicts = [self.split(c)[0] for c in self.coords]
-        degs = self.bidegree()
-        degs = tuple(max(d, 0) for d in degs)
+        degs = tuple(max(d, 0) for d in self.bidegree())
         if len(self.variables) == 2:
             if rational:
                 return BezierSurface.from_monomial(dicts, degs, rational=True)
@@ -323,8 +307,6 @@ class PolyVector:
         raise InputError("only curves and surfaces convert to Bezier objects")
 
     def to_sympy(self) -> list:
-        from symgeom.exact.field import to_sympy
-
         return [to_sympy(self.element(c)) for c in self.coords]
 
     def affine_sympy(self) -> list:

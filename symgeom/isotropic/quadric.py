@@ -21,6 +21,7 @@ from flint import fmpq
 from symgeom.errors import InputError
 from symgeom.exact.field import FieldElement, Scalar, exact, shrink, to_sympy
 from symgeom.exact.vectors import sign as sign_of
+from symgeom.isotropic.linalg import identity, rank
 from symgeom.isotropic.polymap import PolyVector, apply_matrix, polynomial_of
 from symgeom.isotropic.space import IsotropicIsometry
 
@@ -56,21 +57,6 @@ class Quadric:
 
     # -- construction ------------------------------------------------------------------------------------
     @classmethod
-    def from_coefficients(cls, A: Sequence[Sequence[Any]], b: Sequence[Any], gamma: Any, e: Sequence[Any], f: Any):
-        A_ = [[exact(x) for x in r] for r in A]
-        b_ = [exact(x) for x in b]
-        e_ = [exact(x) for x in e]
-        g, ff = exact(gamma), exact(f)
-        half = fmpq(1, 2)
-        M = [
-            [ff, e_[0] * half, e_[1] * half, e_[2] * half],
-            [e_[0] * half, A_[0][0], A_[0][1], b_[0]],
-            [e_[1] * half, A_[1][0], A_[1][1], b_[1]],
-            [e_[2] * half, b_[0], b_[1], g],
-        ]
-        return cls(M)
-
-    @classmethod
     def parse(cls, expr: Any) -> Quadric:
         """From a polynomial of degree 2 in x, y, z (a string, sympy expression or exact scalar); other
         symbols are parameters of the coefficients. '=' is allowed: 'lhs = rhs' means lhs - rhs."""
@@ -80,42 +66,17 @@ class Quadric:
                 raise InputError(f"cannot read {expr!r} as an equation 'lhs = rhs'")
             expr = f"({parts[0]}) - ({parts[1]})"
         p, F = polynomial_of(expr, VARS)
-        names = F.ctx.names()
-        idx = [names.index(v) for v in VARS]
-        terms: dict[tuple[int, int, int], Any] = {}
-        rest_vars = [i for i in range(len(names)) if i not in idx]
-        for mono, c in zip(p.monoms(), p.coeffs()):
-            key = tuple(int(mono[i]) for i in idx)
-            if sum(key) > 2:
-                raise InputError(f"{expr} has degree {sum(key)} > 2 in x, y, z: not a quadric")
-            terms.setdefault(key, []).append((tuple(int(mono[i]) for i in rest_vars), c))
-        rest_names = [names[i] for i in rest_vars]
-        from symgeom.exact.field import Field
+        coeffs = PolyVector(F, VARS, [p]).split(p)[0]
+        deg = next((sum(k) for k in coeffs if sum(k) > 2), 0)
+        if deg:
+            raise InputError(f"{expr} has degree {deg} > 2 in x, y, z: not a quadric")
+        unit = ((0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1))
 
-        rest = Field.get([n for n in F.params if n not in VARS], F.radicals)
+        def entry(i: int, j: int) -> Scalar:
+            c = coeffs.get(tuple(a + b for a, b in zip(unit[i], unit[j])), fmpq(0))
+            return c if i == j else c * fmpq(1, 2)
 
-        def coeff(key):
-            lst = terms.get(key)
-            if not lst:
-                return fmpq(0)
-            d = {}
-            for mono, c in lst:
-                e = [0] * len(rest.ctx.names())
-                for n, k in zip(rest_names, mono):
-                    if k:
-                        e[rest.ctx.names().index(n)] = k
-                d[tuple(e)] = c
-            return shrink(rest.from_polynomials(rest.ctx.from_dict(d), rest.ctx.constant(1)))
-
-        half = fmpq(1, 2)
-        c = coeff
-        M = [
-            [c((0, 0, 0)), c((1, 0, 0)) * half, c((0, 1, 0)) * half, c((0, 0, 1)) * half],
-            [c((1, 0, 0)) * half, c((2, 0, 0)), c((1, 1, 0)) * half, c((1, 0, 1)) * half],
-            [c((0, 1, 0)) * half, c((1, 1, 0)) * half, c((0, 2, 0)), c((0, 1, 1)) * half],
-            [c((0, 0, 1)) * half, c((1, 0, 1)) * half, c((0, 1, 1)) * half, c((0, 0, 2))],
-        ]
-        return cls(M)
+        return cls([[entry(i, j) for j in range(4)] for i in range(4)])
 
     # -- coefficients ------------------------------------------------------------------------------------
     @property
@@ -229,7 +190,7 @@ def binary_form(A: Sequence[Sequence[Scalar]], v: Sequence[Any]) -> Scalar:
 def characteristic_polynomial(M: Sequence[Sequence[Scalar]]) -> list[Scalar]:
     """Coefficients [c_0, ..., c_n] of det(lambda I - M) (Faddeev-LeVerrier, exact)."""
     n = len(M)
-    ident = [[fmpq(1) if i == j else fmpq(0) for j in range(n)] for i in range(n)]
+    ident = identity(n)
     coeffs: list[Scalar] = [fmpq(0)] * (n + 1)
     coeffs[n] = fmpq(1)
     Mk = [[fmpq(0)] * n for _ in range(n)]
@@ -245,7 +206,11 @@ def characteristic_polynomial(M: Sequence[Sequence[Scalar]]) -> list[Scalar]:
 def inertia(M: Sequence[Sequence[Scalar]], sign=None) -> tuple[int, int, int]:
     """(positive, negative, zero) eigenvalue counts of a real symmetric matrix, exactly: the characteristic
     polynomial of a symmetric matrix has only real roots, so Descartes' rule of signs counts them exactly.
-    ``sign`` decides signs of symbolic entries (default: exact signs of numbers)."""
+    ``sign`` decides signs of symbolic entries (default: exact signs of numbers).
+
+    >>> inertia(Quadric.parse("x**2 + y**2 - z**2 - 1").M), inertia([[2, 1], [1, 2]])
+    ((2, 2, 0), (2, 0, 0))
+    """
     sg = sign or sign_of
     cs = characteristic_polynomial(M)
     n = len(M)
@@ -262,8 +227,6 @@ def _variations(signs: list[int]) -> int:
 
 
 def matrix_rank(M: Sequence[Sequence[Scalar]]) -> int:
-    from symgeom.isotropic.linalg import rank
-
     return rank(M)
 
 

@@ -26,6 +26,7 @@ from typing import Any
 
 from symgeom.errors import InputError
 from symgeom.exact.field import Scalar, exact, shrink
+from symgeom.exact.grammar import number_to_string
 from symgeom.exact.vectors import sign
 
 
@@ -38,7 +39,11 @@ def isotropic_product(v: Sequence[Any], w: Sequence[Any]) -> Scalar:
 
 
 def isotropic_distance_squared(p: Sequence[Any], q: Sequence[Any]) -> Scalar:
-    """|p - q|^2 = (p_x - q_x)^2 + (p_y - q_y)^2 (eq. (1.8)): the distance of the top views."""
+    """|p - q|^2 = (p_x - q_x)^2 + (p_y - q_y)^2 (eq. (1.8)): the distance of the top views.
+
+    >>> isotropic_distance_squared((0, 0, 5), (3, 4, -1)), IsotropicIsometry.rational_rotation(2)((1, 0, 7))
+    (25, (-3/5, 4/5, 7))
+    """
     d = [exact(a) - exact(b) for a, b in zip(p, q)]
     return isotropic_product(d, d)
 
@@ -77,14 +82,11 @@ class IsotropicIsometry:
         R = tuple(tuple(exact(x) for x in row) for row in rotation)
         if len(R) != 2 or any(len(r) != 2 for r in R):
             raise InputError("the rotation block of an isotropic isometry is a 2 x 2 matrix")
-        for i in range(2):
-            for j in range(2):
-                s = R[0][i] * R[0][j] + R[1][i] * R[1][j]
-                if s != (1 if i == j else 0):
-                    raise InputError(
-                        "the horizontal part must be orthogonal exactly (R^T R = I); use rational rotations such "
-                        "as ((3/5, -4/5), (4/5, 3/5)) or radicals like sqrt(2)/2"
-                    )
+        if [[R[0][i] * R[0][j] + R[1][i] * R[1][j] for j in range(2)] for i in range(2)] != [[1, 0], [0, 1]]:
+            raise InputError(
+                "the horizontal part must be orthogonal exactly (R^T R = I); use rational rotations such "
+                "as ((3/5, -4/5), (4/5, 3/5)) or radicals like sqrt(2)/2"
+            )
         t = tuple(exact(x) for x in translation)
         sh = tuple(exact(x) for x in shear)
         if len(t) != 2 or len(sh) != 2:
@@ -92,11 +94,8 @@ class IsotropicIsometry:
         c = exact(scale)
         if c == 0:
             raise InputError("the vertical scale c of an isotropic isometry must be nonzero")
-        object.__setattr__(self, "rotation", R)
-        object.__setattr__(self, "translation", t)
-        object.__setattr__(self, "shear", sh)
-        object.__setattr__(self, "scale", c)
-        object.__setattr__(self, "lift", exact(lift))
+        for name, value in (("rotation", R), ("translation", t), ("shear", sh), ("scale", c), ("lift", exact(lift))):
+            object.__setattr__(self, name, value)
 
     # -- the generators of sec. 1.2.1 ----------------------------------------------------------------------
     @classmethod
@@ -214,8 +213,7 @@ class IsotropicIsometry:
         )
 
     def to_json(self) -> dict:
-        from symgeom.exact.grammar import number_to_string as s
-
+        s = number_to_string
         return {
             "rotation": [[s(x) for x in row] for row in self.rotation],
             "translation": [s(x) for x in self.translation],

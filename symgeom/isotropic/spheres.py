@@ -29,7 +29,12 @@ from symgeom.laguerre.minkowski import OrientedSphere, as_sphere
 
 @dataclass(frozen=True)
 class IMSphere:
-    """The i-M sphere ``z = k (x^2 + y^2) + alpha x + beta y + gamma0`` (exact coefficients)."""
+    """The i-M sphere ``z = k (x^2 + y^2) + alpha x + beta y + gamma0`` (exact coefficients).
+
+    >>> S = IMSphere(1, 0, 0, 0)  # z = x^2 + y^2: the tangent planes of the sphere |X - (0, 0, -1)| = 1
+    >>> S.contains((1, 2, 5)), S.oriented_sphere()
+    (True, OrientedSphere((0, 0, -1); -1))
+    """
 
     k: Any
     alpha: Any
@@ -40,10 +45,6 @@ class IMSphere:
         for name, v in (("k", k), ("alpha", alpha), ("beta", beta), ("gamma0", gamma0)):
             object.__setattr__(self, name, exact(v))
 
-    @property
-    def is_plane(self) -> bool:
-        return self.k == 0
-
     def height(self, x: Any, y: Any) -> Scalar:
         xx, yy = exact(x), exact(y)
         return shrink(self.k * (xx * xx + yy * yy) + self.alpha * xx + self.beta * yy + self.gamma0)
@@ -51,11 +52,6 @@ class IMSphere:
     def contains(self, p: Sequence[Any]) -> bool:
         x, y, z = (exact(v) for v in p)
         return self.height(x, y) == z
-
-    def equation(self):
-        """k (x^2 + y^2) + alpha x + beta y + gamma0 - z as an exact polynomial in x, y, z."""
-        x, y, z = exact("x"), exact("y"), exact("z")
-        return shrink(self.k * (x * x + y * y) + self.alpha * x + self.beta * y + self.gamma0 - z)
 
     def hyperplane(self) -> tuple[Scalar, ...]:
         """Its hyperplane (h_0, h_1, h_2, h_3, h_inf) of P^4: h . sigma(x) = x_0^2 (equation)."""

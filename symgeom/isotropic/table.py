@@ -24,12 +24,14 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from symgeom.errors import DegenerateConfigurationError
+from symgeom.exact.field import exact, sqrt_of
 from symgeom.isotropic.canal import conic_class, swapped, tangent_sphere_family
 from symgeom.isotropic.cones import family_cone, verify_tangency
 from symgeom.isotropic.duality import dual_surface
 from symgeom.isotropic.families import CircleFamily, im_circle_families
 from symgeom.isotropic.forms import FORMS, CanonicalForm, form
 from symgeom.isotropic.implicit import implicit_equation
+from symgeom.isotropic.polymap import PolyVector
 from symgeom.isotropic.space import IsotropicIsometry
 
 MEMBER_T = "1/3"
@@ -105,12 +107,8 @@ def _family_report(Q, fam: CircleFamily, with_cones: bool) -> FamilyReport:
     cone_eq = cone_kind = None
     tang = None
     if with_cones and d is not None:
-        import sympy
-
-        from symgeom.exact.field import to_sympy
-
         T = family_cone(F)
-        cone_eq = sympy.sstr(sympy.fraction(sympy.together(to_sympy(T.equation())))[0]) + " = 0"
+        cone_eq = T.equation_text()
         cone_kind = "cylinder" if T.is_cylinder else "cone"
         try:
             Tm = family_cone(F, MEMBER_T)
@@ -141,20 +139,15 @@ def _family_report(Q, fam: CircleFamily, with_cones: bool) -> FamilyReport:
 
 def vertical_cylinder_parametrization(F: CanonicalForm, vals: dict):
     """A rational parametrization (s along the top-view conic, t vertical) of a vertical cylinder form."""
-    from symgeom.exact.field import exact, sqrt_of
-    from symgeom.isotropic.polymap import PolyVector
-
     s, t = exact("s"), exact("t")
     if F.key == "vertical-parabolic-cylinder":
         p = exact(vals["p"])
         return PolyVector.from_functions([s * s / (2 * p), s, t], ("s", "t"))
     a, _ = sqrt_of(exact(vals["A2"]))
     b, _ = sqrt_of(exact(vals["B2"]))
-    if F.key == "vertical-elliptic-cylinder":
-        w = 1 + s * s
-        return PolyVector.from_functions([w, a * (1 - s * s), b * 2 * s, t * w], ("s", "t"), homogeneous=True)
-    w = 1 - s * s
-    return PolyVector.from_functions([w, a * (1 + s * s), b * 2 * s, t * w], ("s", "t"), homogeneous=True)
+    e = 1 if F.key == "vertical-elliptic-cylinder" else -1  # the rational ellipse or hyperbola
+    w = 1 + e * s * s
+    return PolyVector.from_functions([w, a * (1 - e * s * s), b * 2 * s, t * w], ("s", "t"), homogeneous=True)
 
 
 def form_report(
@@ -164,7 +157,12 @@ def form_report(
     implicit: bool = False,
     with_cones: bool = True,
 ) -> FormReport:
-    """The Table 5.2 row of one canonical form at ``values`` (default: its sample values)."""
+    """The Table 5.2 row of one canonical form at ``values`` (default: its sample values).
+
+    >>> row = summary_row(form_report("vertical-cone", with_cones=False))
+    >>> row["L"], row["E"], row["dual bidegree"], row["canal"]
+    (1, 2, (4, 2), 'yes')
+    """
     F = key if isinstance(key, CanonicalForm) else form(key)
     vals = dict(F.sample if values is None else values)
     Q = F.quadric(vals)
@@ -175,10 +173,7 @@ def form_report(
         position = f"vertex lifted to (0, 0, {F.dual_lift})"
     fams = im_circle_families(Q)
     reports = [_family_report(Q, f, with_cones and not F.isotropic) for f in fams.families]
-    best = None
-    for r in reports:
-        if r.dual_bidegree and (best is None or sum(r.dual_bidegree) < sum(best.dual_bidegree)):
-            best = r
+    best = min((r for r in reports if r.dual_bidegree), key=lambda r: sum(r.dual_bidegree), default=None)
     impl = None
     if F.isotropic:
         G = vertical_cylinder_parametrization(F, vals)
@@ -191,15 +186,9 @@ def form_report(
             notes.append(f"isotropic cylinder, its rulings are vertical; dual: {err}")
     elif best is not None and implicit:
         impl = implicit_equation(dual_surface(best.family.parametrization).surface).degree
-    classes, symbols = [], []
-    n_canal = 0
-    for r in reports:
-        if r.canal:
-            for c in r.canal:
-                n_canal += 1
-                classes.append(c["curve_class"])
-                if c["thesis_symbol"]:
-                    symbols.append(c["thesis_symbol"])
+    entries = [c for r in reports for c in r.canal or []]
+    n_canal, classes = len(entries), [c["curve_class"] for c in entries]
+    symbols = [c["thesis_symbol"] for c in entries if c["thesis_symbol"]]
     if any("a point" == c for c in classes):
         canal = "a single sphere (the quadric is an i-M sphere)"
     elif n_canal >= 2:

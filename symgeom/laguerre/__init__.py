@@ -5,6 +5,9 @@ isotropic hypersurfaces, Lemma 2.4 and Cor. 2.5 (:mod:`.surfaces`), touching cur
 (:mod:`.contact`), focal spheres (:mod:`.dandelin`), curves of spheres with their Minkowski and Euclidean
 Frenet invariants (:mod:`.curves`, Dahl 2014 sec. 3.3) and the exact regularity tests of pipe and canal surfaces
 (3.45)-(3.47), Thms 3.25-3.26 (:mod:`.regularity`).
+
+>>> causal_character((3, 0, 0, 5)), OrientedSphere((0, 0, 1), 1).tangential_distance_squared((0, 0, -1, -1))
+('time-like', 0)
 """
 
 from symgeom.laguerre.contact import contact_residual, point_residual, touching_curve

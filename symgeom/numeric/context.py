@@ -17,7 +17,18 @@ from symgeom.errors import InputError
 Vec = tuple
 
 
-class FloatContext:
+class _Context:
+    """What both number systems share: cached constants."""
+
+    def const(self, s: str):
+        """A constant given as an exact string ("1e-4", "1/3"), converted once and cached."""
+        v = self._consts.get(s)
+        if v is None:
+            v = self._consts[s] = self.num(s)
+        return v
+
+
+class FloatContext(_Context):
     """IEEE double precision (Python floats and ``math``)."""
 
     name = "float"
@@ -39,16 +50,6 @@ class FloatContext:
         """An exact or float value as a float (fmpq, FieldElement with radicals, Fraction, int, str, mpf)."""
         return float(_to_python_number(x, self))
 
-    def const(self, s: str) -> float:
-        """A constant given as an exact string ("1e-4", "1/3"), converted once and cached."""
-        v = self._consts.get(s)
-        if v is None:
-            v = self._consts[s] = self.num(s)
-        return v
-
-    def to_float(self, x: Any) -> float:
-        return float(x)
-
     def is_mp(self) -> bool:
         return False
 
@@ -56,8 +57,13 @@ class FloatContext:
         return "FloatContext()"
 
 
-class MPContext:
-    """mpmath at ``dps`` decimal digits (a private mpmath context)."""
+class MPContext(_Context):
+    """mpmath at ``dps`` decimal digits (a private mpmath context).
+
+    >>> ctx = MPContext(40)
+    >>> ctx.num("1/3") * 3 == 1, ctx.sqrt(ctx.num(2)) ** 2 - 2 < ctx.eps * 4
+    (True, True)
+    """
 
     name = "mpmath"
 
@@ -70,30 +76,15 @@ class MPContext:
         self.mp.dps = int(dps)
         self.dps = int(dps)
         self.eps = self.mp.mpf(2) ** (-self.mp.prec)
-        self.sqrt = self.mp.sqrt
-        self.acos = self.mp.acos
-        self.atan2 = self.mp.atan2
-        self.sin = self.mp.sin
-        self.cos = self.mp.cos
-        self.tan = self.mp.tan
-        self.pi = self.mp.pi
+        for name in ("sqrt", "acos", "atan2", "sin", "cos", "tan", "pi"):
+            setattr(self, name, getattr(self.mp, name))
         self._consts: dict = {}
-
-    def const(self, s: str):
-        """A constant given as an exact string ("1e-4", "1/3"), converted once and cached."""
-        v = self._consts.get(s)
-        if v is None:
-            v = self._consts[s] = self.num(s)
-        return v
 
     def num(self, x: Any):
         v = _to_python_number(x, self)
         if isinstance(v, Fraction):
             return self.mp.mpf(v.numerator) / v.denominator
         return self.mp.mpf(v)
-
-    def to_float(self, x: Any) -> float:
-        return float(x)
 
     def is_mp(self) -> bool:
         return True
@@ -215,11 +206,6 @@ def scale(s: Any, a: Vec) -> Vec:
     return (s * a[0], s * a[1], s * a[2])
 
 
-def axpy(s: Any, a: Vec, b: Vec) -> Vec:
-    """s a + b."""
-    return (s * a[0] + b[0], s * a[1] + b[1], s * a[2] + b[2])
-
-
 def dot(a: Vec, b: Vec):
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 
@@ -279,7 +265,6 @@ __all__ = [
     "MPContext",
     "add",
     "angle",
-    "axpy",
     "context_for",
     "cross",
     "dist",

@@ -165,9 +165,4 @@ def _polish(pair: Pair, x, tol) -> Assignment | None:
         return None
 
 
-def nearest(points: list[Assignment], target: tuple) -> Assignment:
-    """The edge point closest to ``target``."""
-    return min(points, key=lambda a: sum((float(x) - float(y)) ** 2 for x, y in zip(a.p, target)))
-
-
-__all__ = ["edge_points", "nearest"]
+__all__ = ["edge_points"]

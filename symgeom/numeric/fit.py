@@ -228,6 +228,14 @@ class FittedBranch:
     def evaluate(self, name: str, xs: Any, deriv: int = 0) -> np.ndarray:
         return evaluate_spline(self.knots, self.ctrl[name], np.asarray(xs, dtype=float), deriv)
 
+    def frames(self, xs: Any) -> tuple:
+        """(spine, trimline 1, trimline 2, trimline 1', trimline 2') at the parameters xs: what the normals of the
+        eq. (5) blend need (:func:`blend_normal_angles`)."""
+        return (
+            *(self.evaluate(k, xs) for k in ("spine", "trim1", "trim2")),
+            *(self.evaluate(k, xs, 1) for k in ("trim1", "trim2")),
+        )
+
     @property
     def domain(self) -> tuple[float, float]:
         return float(self.lam[0]), float(self.lam[-1])
@@ -244,15 +252,7 @@ class FittedBranch:
                 n = len(self.lam) - 1
                 lamx = [exact_decimal(x) for x in self.lam]
                 Lx = lamx[-1] - lamx[0]
-                ks = [
-                    lamx[n - 3] - Lx,
-                    lamx[n - 2] - Lx,
-                    lamx[n - 1] - Lx,
-                    *lamx,
-                    lamx[1] + Lx,
-                    lamx[2] + Lx,
-                    lamx[3] + Lx,
-                ]
+                ks = [*(x - Lx for x in lamx[n - 3 : n]), *lamx, *(x + Lx for x in lamx[1:4])]
             pts = [[exact_decimal(x) for x in row] for row in self.ctrl[name]]
             if self.closed:
                 pts = pts[:-3] + pts[:3]  # the repeated control points exactly equal
@@ -341,11 +341,7 @@ def _midpoint_errors(pair: Pair, law: Any, fb: FittedBranch, ptol: Any):
     ctx = pair.ctx
     lam = fb.lam
     mids = (lam[:-1] + lam[1:]) / 2
-    C = fb.evaluate("spine", mids)
-    A = fb.evaluate("trim1", mids)
-    B = fb.evaluate("trim2", mids)
-    dA = fb.evaluate("trim1", mids, 1)
-    dB = fb.evaluate("trim2", mids, 1)
+    C, A, B, dA, dB = fb.frames(mids)
     e_s = e_1 = e_2 = g_1 = g_2 = 0.0
     inserts = []
     for i, x in enumerate(mids):

@@ -1,9 +1,12 @@
 """The marching algorithm end to end: starting point on the edge, Algorithm Spine, tracing in both directions,
-and (optionally) every further component of the edge.
+and (optionally) every further component of the edge. The radius is a constant ("1/2"), a law ("arc-length:1",
+r = 1/theta) or 0 (the intersection curve, SSI):
 
-    >>> result = march(face1, face2, "1/2")                     # constant radius
-    >>> result = march(face1, face2, "arc-length:1")            # r = 1/theta
-    >>> result = march(face1, face2, 0)                         # the intersection curve (SSI)
+>>> from symgeom.laguerre import OrientedPlane, SphereSurface
+>>> plane = face_from(OrientedPlane((0, 0, 1), 0), bounds=((-2, -2, -2), (2, 2, 2)))
+>>> result = march(plane, face_from(SphereSurface((0, 0, 0, -1))), 0)          # plane z = 0 and the unit sphere
+>>> result.branches[0].closed, max(abs(x * x + y * y - 1) + abs(z) for x, y, z in result.points()) < 1e-12
+(True, True)
 
 The faces are :class:`~symgeom.numeric.faces.Face` objects (:func:`face_from` builds them from Laguerre
 quadrics and Bezier / B-spline surfaces). The result holds the traced branches; :mod:`symgeom.numeric.fit` and

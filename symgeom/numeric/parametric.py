@@ -283,12 +283,7 @@ class ParametricFace(Face):
         for fixed, value in ((0, u0), (0, u1), (1, v0), (1, v1)):
             lo, hi = (v0, v1) if fixed == 0 else (u0, u1)
             xs = np.linspace(lo, hi, 33)
-            vals = []
-            for x in xs:
-                uv = (value, x) if fixed == 0 else (x, value)
-                q = self.ev.point(uv[0], uv[1], FLOAT)
-                vals.append(sum((float(a) - float(b)) ** 2 for a, b in zip(q, p)))
-            k = int(np.argmin(vals))
+            k = int(np.argmin([self._dist2(p, fixed, value, x) for x in xs]))
             a, b = xs[max(k - 1, 0)], xs[min(k + 1, len(xs) - 1)]
             for _ in range(60):  # golden section on the bracket
                 m1, m2 = a + (b - a) * 0.381966, a + (b - a) * 0.618034

@@ -71,9 +71,6 @@ class PlaneFace(_QuadricFace):
 
     kind = "plane"
 
-    def __init__(self, surface: OrientedPlane, bounds: tuple | None = None, label: str | None = None):
-        super().__init__(surface, bounds, label)
-
     def _make_data(self, ctx):
         n = vec(ctx, self.surface.normal)
         h = ctx.num(self.surface.h)
@@ -126,9 +123,6 @@ class SphereFace(_QuadricFace):
     (polar angle, azimuth) of the direction from the centre."""
 
     kind = "sphere"
-
-    def __init__(self, surface: SphereSurface, bounds: tuple | None = None, label: str | None = None):
-        super().__init__(surface, bounds, label)
 
     def _make_data(self, ctx):
         s = self.surface.sphere
@@ -187,7 +181,6 @@ class ConeFace(_QuadricFace):
         dc = vec(ctx, self.surface.direction[:3])
         dr = ctx.num(self.surface.direction[3])
         dc2 = dot(dc, dc)
-        N = dc2 - dr * dr
         e = scale(1 / ctx.sqrt(dc2), dc)
         e1, e2 = _frame(ctx, e)
         return {
@@ -196,8 +189,6 @@ class ConeFace(_QuadricFace):
             "dc": dc,
             "dr": dr,
             "dc2": dc2,
-            "N": N,
-            "sN": ctx.sqrt(N),
             "e": e,
             "e1": e1,
             "e2": e2,

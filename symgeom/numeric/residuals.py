@@ -77,11 +77,7 @@ def point_residuals(
 def fitted_residuals(pair: Pair, law: Any, fb: FittedBranch, per_interval: int = 2) -> dict:
     """Residuals of the fitted spine, trimlines and blend normals at points between the samples."""
     xs = _check_params(fb, per_interval)
-    C = fb.evaluate("spine", xs)
-    A = fb.evaluate("trim1", xs)
-    B = fb.evaluate("trim2", xs)
-    dA = fb.evaluate("trim1", xs, 1)
-    dB = fb.evaluate("trim2", xs, 1)
+    C, A, B, dA, dB = fb.frames(xs)
     f1, f2 = pair.faces
     # nearest samples give the hints for the local projections
     idx = np.clip(np.searchsorted(fb.lam, xs) - 1, 0, len(fb.samples) - 1)
@@ -124,11 +120,7 @@ def fitted_residuals(pair: Pair, law: Any, fb: FittedBranch, per_interval: int =
 def normal_angles(pair: Pair, law: Any, fb: FittedBranch, count: int = 400) -> dict:
     """Arrays for the continuity plots (Fig. 12): lambda and the angles between blend and base normals."""
     xs = np.linspace(*fb.domain, count)
-    C = fb.evaluate("spine", xs)
-    A = fb.evaluate("trim1", xs)
-    B = fb.evaluate("trim2", xs)
-    dA = fb.evaluate("trim1", xs, 1)
-    dB = fb.evaluate("trim2", xs, 1)
+    C, A, B, dA, dB = fb.frames(xs)
     idx = np.clip(np.searchsorted(fb.lam, xs) - 1, 0, len(fb.samples) - 1)
     out = {"lambda": xs, "angle1": np.zeros(count), "angle2": np.zeros(count), "radius": np.zeros(count)}
     f1, f2 = pair.faces

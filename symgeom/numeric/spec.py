@@ -23,6 +23,7 @@ from __future__ import annotations
 from typing import Any
 
 from symgeom.errors import InputError
+from symgeom.exact.jsondata import number_from_json
 from symgeom.laguerre.surfaces import Cone, NaturalQuadric, OrientedPlane, SphereSurface, quadric_from_json
 from symgeom.numeric.context import real_value
 from symgeom.numeric.faces import Face, parse_bounds
@@ -126,7 +127,7 @@ def law_from_spec(spec: dict, radius: Any = None, radius_law: Any = None) -> Rad
     if radius is not None and radius_law is not None:
         raise InputError("give either --radius or --radius-law, not both")
     if radius is not None:
-        return ConstantRadius(_exact_string(radius, "--radius"))
+        return ConstantRadius(number_from_json(radius, "--radius"))
     if radius_law is not None:
         return parse_radius_law(radius_law, "--radius-law")
     if "radius" in spec and "radius_law" in spec:
@@ -134,23 +135,19 @@ def law_from_spec(spec: dict, radius: Any = None, radius_law: Any = None) -> Rad
     if "radius_law" in spec:
         return parse_radius_law(spec["radius_law"], "/radius_law")
     if "radius" in spec:
-        return ConstantRadius(_exact_string(spec["radius"], "/radius"))
+        return ConstantRadius(number_from_json(spec["radius"], "/radius"))
     raise InputError("no radius: give 'radius' or 'radius_law' in the spec, or --radius / --radius-law")
 
 
-def _exact_string(v: Any, what: str):
-    """An exact number of the spec (strings such as "1/2" or "0.5"; JSON floats are refused, as everywhere in
-    the geometry schema)."""
-    from symgeom.exact.jsondata import number_from_json
-
-    return number_from_json(v, what)
-
-
 def options_from_spec(spec: dict) -> dict:
-    out: dict = {}
     """The marcher's options of a spec (``tolerance``, ``start``, ``components``, ``angle_tolerance``,
     ``precision``), read and checked; the ranges that depend on the precision are checked by
-    :func:`symgeom.numeric.march.march`."""
+    :func:`symgeom.numeric.march.march`.
+
+    >>> options_from_spec({"tolerance": "1e-6", "start": ["1", "0", "0"], "precision": "30"})
+    {'tolerance': 1e-06, 'start': [1.0, 0.0, 0.0], 'precision': 30}
+    """
+    out: dict = {}
     if "tolerance" in spec:
         out["tolerance"] = real_value(spec["tolerance"], "/tolerance")
     if "start" in spec:

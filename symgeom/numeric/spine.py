@@ -96,17 +96,12 @@ class Pair:
             try:
                 hint = (near.f1, near.f2)[k] if near is not None else None
                 feet.append(face.foot(p, self.ctx, hint))
-            except FootError as err:
+            except (FootError, ZeroDivisionError) as err:
+                on = f"surface {k + 1} ({face.label})"
+                what = f"no foot point on {on} at" if isinstance(err, FootError) else f"the foot point on {on} of"
                 raise MarchingError(
                     "foot-undefined",
-                    f"no foot point on surface {k + 1} ({face.label}) at {_fmt(p)}: {err}",
-                    where={"point": to_floats(p), "surface": k + 1},
-                    state=near.state() if near is not None else None,
-                ) from None
-            except ZeroDivisionError as err:
-                raise MarchingError(
-                    "foot-undefined",
-                    f"the foot point on surface {k + 1} ({face.label}) of {_fmt(p)} is undefined: {err}",
+                    f"{what} {_fmt(p)}{'' if isinstance(err, FootError) else ' is undefined'}: {err}",
                     where={"point": to_floats(p), "surface": k + 1},
                     state=near.state() if near is not None else None,
                 ) from None

@@ -32,7 +32,7 @@ from symgeom.errors import MarchingError
 from symgeom.numeric.context import add, angle, cross, dist, dot, norm, scale, sub, to_floats
 from symgeom.numeric.faces import Face
 from symgeom.numeric.radius import RadiusLaw
-from symgeom.numeric.spine import Assignment, Pair, check_concave_radius, correct_law
+from symgeom.numeric.spine import Assignment, Pair, _fmt, check_concave_radius, correct_law
 
 
 @dataclass
@@ -136,9 +136,6 @@ class Tracer:
             return None
         t = scale(1 / nr, raw)
         return t if dot(t, ref) >= 0 else scale(-1, t)
-
-    def check_curvature(self, a: Assignment, R: Any) -> None:
-        check_concave_radius(self.pair, a, R)
 
     def check_global(self, a: Assignment, R: Any, last_good: Sample) -> None:
         for k, (face, ft) in enumerate(zip(self.pair.faces, (a.f1, a.f2))):
@@ -264,7 +261,7 @@ class Tracer:
                     ),
                     nodes,
                 )
-            self.check_curvature(a, R)
+            check_concave_radius(self.pair, a, R)
             count += 1
             if opts.global_check_every and count % opts.global_check_every == 0:
                 self.check_global(a, R, cur)
@@ -315,10 +312,6 @@ class Tracer:
         return best
 
 
-def _fmt(p) -> str:
-    return "(" + ", ".join(f"{float(x):.6g}" for x in p) + ")"
-
-
 def trace_branch(
     pair: Pair,
     law: RadiusLaw,
@@ -329,7 +322,7 @@ def trace_branch(
 ) -> Branch:
     """Trace the spine through ``first`` in both directions (one direction if it closes)."""
     tr = Tracer(pair, law, opts, progress)
-    tr.check_curvature(first, R)
+    check_concave_radius(pair, first, R)
     tr.check_global(first, R, Sample(0.0, first, R, (0, 0, 0)))
     t0 = tr.oriented(first, _raw_tangent(first))
     if t0 is None:

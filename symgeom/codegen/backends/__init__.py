@@ -11,15 +11,17 @@ target     files                    contract                               built
 
 Adding a backend (compare SymForce's ``codegen/backends/README.md``):
 
-1. write ``symgeom/codegen/backends/<target>.py`` with a class having ``name``, ``language``,
-   ``toolchain_kind`` (a key of :func:`symgeom.codegen.toolchain.find`, or None), ``default_flags``,
-   ``files(name)``, ``compile_hint(name)``, ``render(kernel, name) -> {filename: text}`` and
-   ``build(tool, files, name, flags, ninputs)`` returning ``call(inputs, out)``;
-2. print programs with :func:`symgeom.codegen.backends.base.print_program` and the target's literal function
+1. write ``symgeom/codegen/backends/<target>.py`` with a :class:`~symgeom.codegen.backends.base.Backend`
+   subclass: ``name``, ``language``, ``toolchain_kind`` (a key of :func:`symgeom.codegen.toolchain.find`, or
+   None), ``default_flags``, ``extensions``, ``hint`` and ``render(kernel, name) -> {filename: text}``;
+2. print programs with :func:`~symgeom.codegen.backends.base.print_program` and the target's literal function
    (exact: hexadecimal, or a decimal the target parses with correct rounding), one IEEE operation per
-   statement, and select pieces with :func:`symgeom.codegen.ir.selection_threshold`;
+   statement, and select pieces with :func:`~symgeom.codegen.backends.base.piece_switch`;
 3. register it in :data:`BACKENDS` below, and add a golden case in :mod:`symgeom.codegen.golden`;
 4. refuse (``#error``) compilation modes that reassociate floating point, since the bound would not hold.
+
+>>> sorted(BACKENDS), backend("cuda").files("blend")
+(['c', 'cuda', 'numpy', 'rust'], ('blend.cu', 'blend.cuh'))
 """
 
 from __future__ import annotations

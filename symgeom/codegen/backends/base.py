@@ -9,6 +9,8 @@ inline by the target's literal function, and the outputs are stored at the end.
 
 from __future__ import annotations
 
+import builtins
+import keyword
 import textwrap
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -16,6 +18,7 @@ from typing import Any
 
 from symgeom.codegen.constants import to_double
 from symgeom.codegen.ir import Piecewise, Program, selection_threshold
+from symgeom.codegen.toolchain import batch_function, build_shared
 
 
 def _words(text: str) -> frozenset[str]:
@@ -153,9 +156,6 @@ RUST_NAMES = _words(
 
 def _python_names() -> frozenset[str]:
     """Python's keywords, soft keywords and builtins (as of the running interpreter, plus ``type``)."""
-    import builtins
-    import keyword
-
     return frozenset(keyword.kwlist) | frozenset(keyword.softkwlist) | frozenset(dir(builtins)) | {"type"}
 
 
@@ -277,8 +277,6 @@ class Backend:
         return self.hint.format(name=name)
 
     def build(self, tool, files: dict[str, str], name: str, flags: list[str], ninputs: int):
-        from symgeom.codegen.toolchain import batch_function, build_shared
-
         return batch_function(build_shared(tool, files, self.files(name)[0], list(flags)), name, ninputs)
 
 

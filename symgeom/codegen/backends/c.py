@@ -101,9 +101,9 @@ class CBackend(Backend):
 
     >>> from symgeom.bezier import BezierCurve
     >>> from symgeom.codegen.kernel import build_kernel
-    >>> files = CBackend().render(build_kernel(BezierCurve([[0, 0], [1, 2]])), "line")
-    >>> sorted(files), "const double t2 = t * 2.0;" in files["line.c"], "void line(size_t n," in files["line.h"]
-    (['line.c', 'line.h'], True, True)
+    >>> files = CBackend().render(build_kernel(BezierCurve([[0, 0], [1, 2]])), "ramp")
+    >>> sorted(files), "const double t2 = t * 2.0;" in files["ramp.c"], "void ramp(size_t n," in files["ramp.h"]
+    (['ramp.c', 'ramp.h'], True, True)
     """
 
     name = "c"

@@ -77,9 +77,9 @@ class CudaBackend(CBackend):
 
     >>> from symgeom.bezier import BezierCurve
     >>> from symgeom.codegen.kernel import build_kernel
-    >>> files = CudaBackend().render(build_kernel(BezierCurve([[0, 0], [1, 2]])), "line")
-    >>> sorted(files), "__global__ void line_kernel(" in files["line.cuh"]
-    (['line.cu', 'line.cuh'], True)
+    >>> files = CudaBackend().render(build_kernel(BezierCurve([[0, 0], [1, 2]])), "ramp")
+    >>> sorted(files), "__global__ void ramp_kernel(" in files["ramp.cuh"]
+    (['ramp.cu', 'ramp.cuh'], True)
     """
 
     name = "cuda"

@@ -89,12 +89,7 @@ def _py_piece(fname: str, prog, inputs) -> tuple[str, list[str]]:
     preallocated registers (rows of one array) reused once dead, and BLAS for the dot families."""
     nodes = prog.nodes
     families = _dot_families(prog)
-    in_family = {}
-    for k, (dots, xs) in enumerate(families):
-        for j, x in enumerate(xs):
-            in_family[x] = (k, j)
-        for row, d in enumerate(dots):
-            in_family[d] = (k, row)
+    in_family = {x: (k, j) for k, (_ds, xs) in enumerate(families) for j, x in enumerate(xs)}  # values, not dots
     uses: dict[int, list[int]] = {i: [] for i in range(len(nodes))}
     for i, n in enumerate(nodes):
         for a in n.args:
@@ -106,19 +101,14 @@ def _py_piece(fname: str, prog, inputs) -> tuple[str, list[str]]:
     fam_first = {min(d): k for k, (d, _xs) in enumerate(families)}
     dot_rows = {d: (k, row) for k, (ds, _xs) in enumerate(families) for row, d in enumerate(ds)}
     consts: list[str] = []
-    last_use = {i: max(uses[i]) if uses[i] else -1 for i in range(len(nodes))}
-    for o in prog.outputs:
-        last_use[o] = len(nodes)
-    names: dict[int, str] = {i: inputs[i] for i in range(len(inputs))}
+    last_use = {i: max(u, default=-1) for i, u in uses.items()} | {o: len(nodes) for o in prog.outputs}
+    names: dict[int, str] = dict(enumerate(inputs))
     free: list[str] = []
     nreg = 0
     lines: list[str] = []
 
     def operand(j: int) -> str:
-        n = nodes[j]
-        if n.op == "const":
-            return decimal_literal(to_double(n.value))
-        return names[j]
+        return decimal_literal(to_double(nodes[j].value)) if nodes[j].op == "const" else names[j]
 
     def release(i: int) -> None:
         for a in set(nodes[i].args):
@@ -166,17 +156,15 @@ def _py_piece(fname: str, prog, inputs) -> tuple[str, list[str]]:
         else:
             target = None
         release(i)
-        if target is None:
-            if free:
-                target = free.pop()
-            else:
-                target = f"r{nreg}"
-                nreg += 1
+        if target is None and free:
+            target = free.pop()
+        elif target is None:
+            target, nreg = f"r{nreg}", nreg + 1
         names[i] = target
         if n.op == "neg":
             lines.append(f"    np.negative({operand(n.args[0])}, out={target})")
         elif n.op == "dot":
-            terms = [f"{operand(n.args[t])} * {operand(n.args[t + 1])}" for t in range(0, len(n.args), 2)]
+            terms = [f"{operand(a)} * {operand(b)}" for a, b in zip(n.args[::2], n.args[1::2])]
             lines.append(f"    {target}[...] = " + " + ".join(terms))
         else:
             lines.append(f"    {UFUNCS[n.op]}({operand(n.args[0])}, {operand(n.args[1])}, out={target})")
@@ -213,8 +201,8 @@ class NumpyBackend(Backend):
     >>> from symgeom.bezier import BezierCurve
     >>> from symgeom.codegen.kernel import build_kernel
     >>> be = NumpyBackend()
-    >>> files = be.render(build_kernel(BezierCurve([[0, 0], [1, 2]])), "line")
-    >>> be.build(None, files, "line", [], 1).function(np.array([0.0, 0.25]))
+    >>> files = be.render(build_kernel(BezierCurve([[0, 0], [1, 2]])), "ramp")
+    >>> be.build(None, files, "ramp", [], 1).function(np.array([0.0, 0.25]))
     array([[0.  , 0.  ],
            [0.25, 0.5 ]])
     """

@@ -69,8 +69,8 @@ class RustBackend(Backend):
 
     >>> from symgeom.bezier import BezierCurve
     >>> from symgeom.codegen.kernel import build_kernel
-    >>> text = RustBackend().render(build_kernel(BezierCurve([[0, 0], [1, 2]])), "line")["line.rs"]
-    >>> "pub fn line_slice(t: &[f64], out: &mut [f64])" in text
+    >>> text = RustBackend().render(build_kernel(BezierCurve([[0, 0], [1, 2]])), "ramp")["ramp.rs"]
+    >>> "pub fn ramp_slice(t: &[f64], out: &mut [f64])" in text
     True
     """
 
