@@ -1,10 +1,7 @@
-"""The configurations of the closed-form blends of Dahl 2014, sec. 2.6, in the thesis's canonical placements,
-with the spines as printed (2.8), (2.16), (2.19), (2.69), (2.74)-(2.75), (2.80), as exact data.
-
-Each function returns a :class:`Configuration`: the two surfaces (u = 0 on the first), the radius, the spine
-as exact rational functions of t, and the claimed minimal bidegree. :func:`build` runs Alg. 2.13 on it
-(:func:`symgeom.canal.blend_from_curve`), which derives X, Y and lambda independently of the printed closed
-forms; the derivations compare the two.
+"""The closed-form blends of Dahl 2014, sec. 2.6, in the thesis's canonical placements, with the spines as printed
+(2.8), (2.16), (2.19), (2.69), (2.74)-(2.75), (2.80): each function returns a :class:`Configuration` (surfaces,
+u = 0 on the first, radius, spine as exact rational functions of t, claimed minimal bidegree); :func:`build` runs
+Alg. 2.13 on it, which derives X, Y and lambda independently of the printed closed forms (the derivations compare).
 
 >>> conf = quadratic_cone_cone("parabolic", 1, None, "1/4", 1, 2)
 >>> conf.name, conf.spine, conf.bidegree_minimal
@@ -17,8 +14,10 @@ from dataclasses import dataclass
 from typing import Any
 
 from symgeom.bezier.convert import curve_from_functions
+from symgeom.blends.plane_cone import focal_distance, spine_functions
 from symgeom.blends.spine import square_root as _sqrt
-from symgeom.canal.patch import BlendPatch
+from symgeom.canal.algorithm import ball_curve, blend_from_curve
+from symgeom.canal.patch import BlendPatch, check_spine_poles, parameter_interval
 from symgeom.errors import DegenerateConfigurationError, InputError
 from symgeom.exact.field import exact, shrink
 from symgeom.laguerre.surfaces import Cone, NaturalQuadric, SphereSurface
@@ -48,8 +47,6 @@ def _nonzero(*items: tuple[str, Any, str]) -> None:
 def quadratic_cone_cone(spine: str, a: Any, b: Any, R: Any, v0: Any, v1: Any) -> Configuration:
     """Thms 2.16-2.18: cones of the two families through the spine conic (2.50)-(2.51), (2.61)-(2.62),
     (2.65)-(2.66); u = 0 on the cone P (parameter v0), u = 1 on the cone Q (parameter v1)."""
-    from symgeom.blends.plane_cone import focal_distance, spine_functions
-
     a, R, v0, v1 = exact(a), exact(R), exact(v0), exact(v1)
     b = exact(b) if b is not None else None
     _nonzero(
@@ -198,9 +195,6 @@ def viviani(r: Any, R: Any) -> Configuration:
 
 def build(conf: Configuration, t0: Any = -1, t1: Any = 1) -> BlendPatch:
     """Alg. 2.13 on the configuration's spine over t in [t0, t1]."""
-    from symgeom.canal.algorithm import ball_curve, blend_from_curve
-    from symgeom.canal.patch import check_spine_poles, parameter_interval
-
     t0, t1 = parameter_interval(t0, t1)
     check_spine_poles(conf.spine, t0, t1)
     f = ball_curve(conf.spine_curve(t0, t1), conf.radius)

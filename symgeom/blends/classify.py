@@ -1,21 +1,17 @@
 """Which pairs of natural quadrics have rational rolling-ball blends (Dahl 2014, sec. 2.5, Thm 2.15).
 
-Two surfaces can be blended rationally at fixed radius R iff their R-offsets meet in a rational curve; for every R
-that happens for the *rationally stable* pairs (Sec. 1.1.1): a plane and a cone (a conic); two cones with two
-touching points (two conics); two cones with one touching point (a quartic with a node, the Steiner-surface
-case); a cone and a sphere with one touching point; and the elementary pairs plane/plane (a line),
-plane/sphere and sphere/sphere (circles).
-
-For cones p(u) = p0 + u p01, q(v) = q0 + v q01, Thm 2.15 substitutes q(v) into the isotropic quadric of P:
+At fixed radius R two surfaces blend rationally iff their R-offsets meet in a rational curve, which for every R holds
+for the *rationally stable* pairs (Sec. 1.1.1): plane/cone (a conic), two cones with two touching points (two
+conics), or with one (a nodal quartic, the Steiner case), cone/sphere with one touching point, and plane/plane,
+plane/sphere, sphere/sphere (a line, circles). For cones p(u) = p0 + u p01, q(v) = q0 + v q01, Thm 2.15 puts q(v)
+into the isotropic quadric of P:
 
     (2.48)  A v^2 + 2 B v + C = 0,   A = <q01, p01>^2 - ||q01||^2 ||p01||^2,
             B = <q0 - p0, p01><q01, p01> - <q0 - p0, q01> ||p01||^2,  C = <q0 - p0, p01>^2 - ||q0 - p0||^2 ||p01||^2;
 
-the cones are in oriented contact iff the discriminant B^2 - A C vanishes, at v0 = -B / A (2.49). With p(u0) the
-sphere of P touching q(v0): r(p(u0)) = r(q(v0)): two touching points (the lines meet in a common sphere);
-r(p(u0)) r(q(v0)) < 0: an isolated point; otherwise one touching point. **Degenerate case** (dahl_blends.md
-sec. 2.2.5): A = 0 (the plane spanned by p01, q01 is light-like) makes (2.49) divide by zero; if also B = C = 0,
-every sphere of Q touches P.
+they are in oriented contact iff B^2 - A C = 0, at v0 = -B / A (2.49). With p(u0) the sphere of P touching q(v0):
+equal radii, two touching points; radii of opposite signs, an isolated point; else one touching point. A = 0 (a
+light-like plane of p01, q01; dahl_blends.md sec. 2.2.5) is degenerate; if also B = C = 0 every sphere of Q touches P.
 """
 
 from __future__ import annotations

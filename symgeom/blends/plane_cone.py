@@ -1,8 +1,7 @@
 """Rolling-ball blends between a plane and a cone (Dahl 2014, sec. 2.3, Thms 2.6, 2.8, 2.9, eq. (2.15)).
 
-**Canonical placement** (the thesis's): the R-offsets of the plane and the cone meet in the spine conic in the
-plane z = 0; the plane is z = -R with unit normal n = (0, 0, 1) (oriented plane n . x = -R), and the cone is the
-member v = v0 of the family of cones through the offsets of the focal spheres of the spine:
+**Canonical placement** (the thesis's): the R-offsets meet in the spine conic in z = 0; the plane is z = -R with
+unit normal (0, 0, 1), and the cone the member v = v0 of the family through the offset focal spheres:
 
 * elliptic (2.8)-(2.9): spine (a 2t/(1+t^2), b (1-t^2)/(1+t^2), 0), 0 < b < a, c = sqrt(a^2 - b^2),
   p0 = (c, 0, v; R - v), p1 = (-c, 0, -b^2/v; R - b^2/v);
@@ -10,17 +9,12 @@ member v = v0 of the family of cones through the offsets of the focal spheres of
   p0 = (c, 0, v; R - v), p1 = (-c, 0, b^2/v; R + b^2/v);
 * parabolic (2.19)-(2.20): spine (t^2/a, 2t, 0), p0 = (a, 0, v; R - v), p1 = (a - v^2/a, 0, 2v; R).
 
-Nothing below types in the thesis's closed forms: the touching curve on the cone is *derived* by Lemma 2.4 from
-the rolling ball (spine(t); R) and the cone with symbolic v, which gives the whole family B(t, v) of (2.13),
-(2.18), (2.21) as a rational surface of bidegree (4, 2). The patch is then the reparametrization and basis change
-of sec. 2.3.1: t = 2 t~ - 1 (the inner quarter t in [-1, 1]; other t-intervals for the hyperbolic and parabolic
-spines), v = k v~ / (1 - v~) (k = b, or a for the parabolic spine), a Moebius map, and the subdivision at
-v~0 = v0 / (v0 + k), so that u = 0 is the touching curve on the plane and u = 1 the one on the cone.
-
-**General position**: :func:`plane_cone_blend_general` takes any oriented plane and cone (two inscribed oriented
-spheres) and a radius, finds the spine conic from the focal (Dandelin) spheres of the offsets, the rigid motion
-to the canonical placement (exactly, in a quadratic extension when the data need square roots), and maps the
-canonical patch back.
+No closed form is typed in: Lemma 2.4 *derives* the touching curves on the cones of symbolic v from the ball
+(spine(t); R), the family B(t, v) of (2.13), (2.18), (2.21), of bidegree (4, 2); then sec. 2.3.1: t = 2 t~ - 1,
+v = k v~ / (1 - v~) (k = b, or a for the parabolic spine) and the subdivision at v~0 = v0 / (v0 + k), so that u = 0
+is on the plane and u = 1 on the cone. **General position** (:func:`plane_cone_blend_general`): the spine conic from
+the focal (Dandelin) spheres of the offsets, the rigid motion to the canonical placement (exactly, in a quadratic
+extension when needed), and the canonical patch mapped back.
 """
 
 from __future__ import annotations
@@ -137,11 +131,9 @@ def _validate(spine: str, a: Any, b: Any, R: Any, v0: Any):
 
 @cache
 def symbolic_family(spine: str) -> BezierSurface:
-    """The family B(t, v) = [T_v(t)] of Thms 2.6, 2.8, 2.9 with symbolic a, b, c, R (c a free symbol: the
-    ball's contact with the cone holds modulo c^2 = a^2 -+ b^2, so Lemma 2.4 runs with check=False), derived
-    once by Lemma 2.4 with symbolic t and v and cached; a rational Bezier surface of bidegree (4, 2) in (t, v)
-    whose coefficients are polynomials in a, b, c, R. Working with free symbols means no denominator is ever
-    rationalized, which would double the degree when a, b or c are irrational numbers."""
+    """The family B(t, v) = [T_v(t)] of Thms 2.6, 2.8, 2.9 with symbolic a, b, c, R, derived once by Lemma 2.4 (with
+    check=False: the ball's contact holds modulo c^2 = a^2 -+ b^2) and cached, of bidegree (4, 2) in (t, v); free
+    symbols never rationalize a denominator, which would double the degree for irrational a, b or c."""
     a, b, c, R, v = (exact(x) for x in ("a", "b", "c", "R", "v"))
     ball = OrientedSphere(spine_functions(spine, a, b), R)
     cone = family_cone(spine, a, b, R, v, c=c) if spine != "parabolic" else family_cone(spine, a, b, R, v)
@@ -219,9 +211,7 @@ def _canonical_blend(spine: str, a: Any, b: Any, R: Any, v0: Any, t0: Any, t1: A
     return BlendPatch(surf, sp, R, surfaces, f"plane/cone, {spine} spine", (4, 2), params)
 
 
-# ----------------------------------------------------------------------------------------------------------
-# general position
-# ----------------------------------------------------------------------------------------------------------
+# -- general position ----------------------------------------------------------------------------------------
 
 
 def coaxial_message(cone: Cone) -> str:

@@ -1,13 +1,11 @@
-"""The blend spec of ``symgeom blend --spec``: two surfaces as Laguerre data and a radius (or a spine).
+"""The blend spec of ``symgeom blend --spec``: two surfaces as Laguerre data and a radius (or a spine),
 
     {"surfaces": [{"type": "plane", "normal": [nx, ny, nz], "offset": h},
                   {"type": "cone", "spheres": [[x, y, z, r], [x, y, z, r]]}],
-     "radius": "1",
-     "parameter_interval": ["-1", "1"]}                 (optional)
+     "radius": "1", "parameter_interval": ["-1", "1"]}                 (the interval is optional)
 
-Surface types: ``plane`` (oriented plane n . x = h, n a unit vector), ``sphere`` ({"sphere": [x, y, z, r]}),
-``cone`` / ``cylinder`` ({"spheres": two inscribed oriented spheres}). The patch has u = 0 on the first surface
-and u = 1 on the second.
+with the surface types ``plane`` (n . x = h, n a unit vector), ``sphere`` ({"sphere": [x, y, z, r]}), ``cone`` and
+``cylinder`` ({"spheres": two inscribed oriented spheres}); u = 0 on the first surface, u = 1 on the second.
 
 >>> plane = {"type": "plane", "normal": ["0", "0", "1"], "offset": "0"}
 >>> patch = blend_from_spec({"surfaces": [plane, {**plane, "normal": ["0", "1", "0"]}], "radius": "1"})
@@ -18,13 +16,27 @@ and u = 1 on the second.
 from __future__ import annotations
 
 import dataclasses
+from math import gcd, lcm
 from typing import Any
 
+from flint import fmpq_poly
+
+from symgeom import io
+from symgeom.bezier import BezierCurve
+from symgeom.bezier.convert import curve_from_functions
+from symgeom.bezier.zeros import isolate_roots
+from symgeom.blends.catalogue import build, quadratic_cone_cone
+from symgeom.blends.classify import classify
+from symgeom.blends.plane_cone import DEFAULT_T_RANGE, canonical_frame, plane_cone_blend_general
+from symgeom.blends.spine import find_spine, normalize_parameter, spine_components, square_root
+from symgeom.canal.algorithm import ball_curve, blend_from_curve
 from symgeom.canal.patch import BlendPatch, check_spine_poles, parameter_interval
 from symgeom.errors import DegenerateConfigurationError, FieldError, InputError, NotRationalError, SymgeomError
 from symgeom.exact.field import FieldElement, exact, shrink
+from symgeom.exact.jsondata import number_from_json
 from symgeom.exact.vectors import cross, dot3, sign, sub
 from symgeom.laguerre.curves import value_at
+from symgeom.laguerre.regularity import describe_root, pipe_radius_is_regular
 from symgeom.laguerre.surfaces import Cone, OrientedPlane, quadric_from_json
 
 
@@ -33,15 +45,9 @@ def _check_curve_poles(f: Any, t0: Any, t1: Any) -> None:
     infinity inside the blend), exactly (Bernstein root isolation of the weight)."""
     if not f.rational:
         return
-    from flint import fmpq_poly
-
-    from symgeom.laguerre.regularity import describe_root
-
     mono = f.to_monomial()[0]  # the weight, in the curve's own parameter
     if any(isinstance(c, FieldElement) for c in (*mono, t0, t1)):
         return  # irrational or symbolic data: the exact patch verification still applies
-    from symgeom.bezier.zeros import isolate_roots
-
     roots = isolate_roots(fmpq_poly(list(mono)), min(t0, t1), max(t0, t1))
     if roots:
         raise DegenerateConfigurationError(
@@ -93,8 +99,6 @@ def _swap(patch: BlendPatch) -> BlendPatch:
 
 def blend_from_spec(spec: Any) -> BlendPatch:
     """Build the blend described by a spec dict (see the module docstring)."""
-    from symgeom.exact.jsondata import number_from_json
-
     if not isinstance(spec, dict):
         raise InputError("a blend spec is a JSON object")
     surfs = spec.get("surfaces")
@@ -111,10 +115,6 @@ def blend_from_spec(spec: Any) -> BlendPatch:
     if "radius" in spec and "spine" in spec:
         raise InputError("give either 'radius' (fixed radius) or 'spine' (variable radius), not both")
     if "spine" in spec:
-        from symgeom import io
-        from symgeom.bezier import BezierCurve
-        from symgeom.canal.algorithm import blend_from_curve
-
         f = io.from_dict(spec["spine"])
         if not isinstance(f, BezierCurve) or f.dimension != 4:
             raise InputError("'spine' must be a bezier-curve of dimension 4: spheres (x, y, z; r) in R^{3,1}")
@@ -126,12 +126,8 @@ def blend_from_spec(spec: Any) -> BlendPatch:
         raise InputError("the spec needs 'radius' (fixed radius) or 'spine' (a curve of spheres, variable radius)")
     R = number_from_json(spec["radius"], "/radius")
     if isinstance(s0, OrientedPlane) and isinstance(s1, Cone):
-        from symgeom.blends.plane_cone import plane_cone_blend_general
-
         return plane_cone_blend_general(s0, s1, R, t0, t1)
     if isinstance(s0, Cone) and isinstance(s1, OrientedPlane):
-        from symgeom.blends.plane_cone import plane_cone_blend_general
-
         return _swap(plane_cone_blend_general(s1, s0, R, t0, t1))
     return blend_two_surfaces(s0, s1, R, t0, t1)
 
@@ -139,12 +135,6 @@ def blend_from_spec(spec: Any) -> BlendPatch:
 def blend_two_surfaces(s0, s1, R, t0=None, t1=None) -> BlendPatch:
     """Fixed-radius blend of any rationally stable pair: classification (Thm 2.15), the spine as a rational
     curve (:mod:`symgeom.blends.spine`), Alg. 2.13."""
-    from symgeom.bezier.convert import curve_from_functions
-    from symgeom.blends.classify import classify
-    from symgeom.blends.spine import find_spine, normalize_parameter
-    from symgeom.canal.algorithm import ball_curve, blend_from_curve
-    from symgeom.laguerre.regularity import pipe_radius_is_regular
-
     R = exact(R)
     if sign(R) <= 0:
         raise InputError(f"the radius must be positive, got {R}")
@@ -200,12 +190,9 @@ def _check_common_apex(patch: BlendPatch, cl: Any) -> BlendPatch:
 
 
 def _two_point_cones_canonical(P, Q, R, t0, t1) -> BlendPatch | None:
-    """Cones with two touching points (Thm 2.15, case 1) in general position: the offsets meet in a conic; move
-    it to the canonical placement of Thms 2.16-2.18 (plane/cone frame of the conic's plane), identify the two
-    cones as members v0, v1 of the two families, build the closed-form configuration there (minimal bidegree
-    (6, 2)) and move the patch back. Returns None when the data do not fit (the generic path is used)."""
-    from symgeom.blends.spine import spine_components
-
+    """Cones with two touching points (Thm 2.15, case 1) in general position: the conic of the offsets moved to the
+    canonical placement of Thms 2.16-2.18, the cones identified in the two families (v0, v1), the closed form built
+    there (bidegree (6, 2)) and moved back; None when the data do not fit (the generic path is used)."""
     best = None
     try:
         for sp in spine_components(P, Q, R):
@@ -222,12 +209,6 @@ def _two_point_cones_canonical(P, Q, R, t0, t1) -> BlendPatch | None:
 
 
 def _canonical_from_conic(sp, P, Q, R, t0, t1) -> BlendPatch | None:
-    from math import gcd, lcm
-
-    from symgeom.blends.catalogue import build, quadratic_cone_cone
-    from symgeom.blends.plane_cone import DEFAULT_T_RANGE, canonical_frame
-    from symgeom.blends.spine import square_root
-
     try:
         pts = [[value_at(x, "t", tv) for x in sp] for tv in ("0", "1", "-1")]
         n = cross(sub(pts[1], pts[0]), sub(pts[2], pts[0]))

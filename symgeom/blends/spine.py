@@ -1,28 +1,30 @@
 """The spine of a fixed-radius blend as a rational curve: the intersection of the R-offsets of two natural
-quadrics (Dahl 2014, Rem. 2.1; the section x4 = R of the bisector surface, Sec. 2.5).
+quadrics (Dahl 2014, Rem. 2.1; the section x4 = R of the bisector surface, Sec. 2.5), exactly (in a quadratic
+extension when a square root is unavoidable):
 
-Methods, all exact (in a quadratic extension when a square root is unavoidable):
-
-* plane/plane: the line of the two offset planes;
-* plane/sphere, sphere/sphere: the circle (centre, radius and an orthonormal frame of its plane);
-* one touching point (cone/cone case 3, cone/sphere, cylinders): the offsets are tangent at the node P of
-  their intersection. The member K = F0 - lambda F1 of the pencil of the two offset quadrics with
-  grad K(P) = 0 is a quadratic cone with vertex P containing the curve; its generators P + s d, with d on the
-  conic d^T K d = 0, meet the first quadric once more at s = -grad F0(P) . d / (d^T A0 d). A rational point on
-  the direction conic gives a rational parametrization of d, hence of the spine (degree 4);
-* two touching points (cone/cone case 1): the pencil contains a pair of planes; each cuts the first quadric in a
-  conic through a touching point, parametrized by the lines through it.
+* plane/plane: the line of the offset planes; plane/sphere, sphere/sphere: the circle;
+* one touching point (cone/cone case 3, cone/sphere, cylinders): the offsets are tangent at the node P. The member
+  K = F0 - lambda F1 of their pencil with grad K(P) = 0 is a quadratic cone with vertex P through the curve; its
+  generators P + s d, d on the conic d^T K d = 0, meet the first quadric again at s = -grad F0(P) . d / (d^T A0 d),
+  and a rational point of the direction conic parametrizes d, hence the spine (degree 4);
+* two touching points (cone/cone case 1): a pair of planes in the pencil cuts the first quadric in two conics
+  through the touching points, parametrized by the lines through a point.
 """
 
 from __future__ import annotations
 
 from itertools import product
+from math import lcm
 from typing import Any
 
+from flint import fmpq
+
+from symgeom.blends.classify import classify
 from symgeom.errors import DegenerateConfigurationError, NotRationalError
-from symgeom.exact.field import Field, FieldElement, exact, shrink, sqrt_of
+from symgeom.exact.field import FieldElement, exact, field_of, shrink, sqrt_of, to_sympy
+from symgeom.exact.upoly import UPoly
 from symgeom.exact.vectors import cross, dot3, sign
-from symgeom.laguerre.minkowski import OrientedSphere
+from symgeom.isotropic.linalg import rank
 from symgeom.laguerre.surfaces import NaturalQuadric, OrientedPlane, SphereSurface
 
 
@@ -36,44 +38,25 @@ def square_root(x):
 
 
 def quadric_form(surface: NaturalQuadric) -> tuple[list[list[Any]], list[Any], Any]:
-    """(A, g, c) with the implicit equation F(X) = X^T A X + 2 g . X + c of the surface (point spheres in
-    oriented contact); A = 0 for planes."""
-    xs = [exact(n) for n in ("x1", "x2", "x3")]
-    F = surface.isotropic_value(OrientedSphere(xs, 0))
-    A = [[exact(0)] * 3 for _ in range(3)]
-    g = [exact(0)] * 3
-    c = exact(0)
-    if not isinstance(F, FieldElement) or not set(F.field.params) & {"x1", "x2", "x3"}:
-        return A, g, F
-    Fd = F.field
-    idx = [Fd.nrad + Fd.params.index(n) if n in Fd.params else None for n in ("x1", "x2", "x3")]
-    rest = Field.get([p for p in Fd.params if p not in ("x1", "x2", "x3")], Fd.radicals)
-    for mono, coef in zip(F.num.monoms(), F.num.coeffs()):
-        e = [int(mono[i]) if i is not None else 0 for i in idx]
-        other = {n: int(mono[Fd.nrad + j]) for j, n in enumerate(Fd.params) if n not in ("x1", "x2", "x3")}
-        rad = [int(mono[j]) for j in range(Fd.nrad)]
-        term = coef
-        for j, k in enumerate(rad):
-            if k:
-                term = term * rest.radical(Fd.radicals[j]) ** k
-        for n, k in other.items():
-            if k:
-                term = term * rest.param(n) ** k
-        term = shrink(term / F.den.leading_coefficient()) if F.den.is_constant() else term
-        deg = sum(e)
-        if deg == 2:
-            i = [k for k in range(3) for _ in range(e[k])]
-            if i[0] == i[1]:
-                A[i[0]][i[0]] = shrink(A[i[0]][i[0]] + term)
-            else:
-                A[i[0]][i[1]] = shrink(A[i[0]][i[1]] + term / 2)
-                A[i[1]][i[0]] = shrink(A[i[1]][i[0]] + term / 2)
-        elif deg == 1:
-            k = e.index(1)
-            g[k] = shrink(g[k] + term / 2)
-        else:
-            c = shrink(c + term)
-    return A, g, c
+    """(A, g, c) with the implicit equation F(X) = X^T A X + 2 g . X + c of the surface (the point spheres (X; 0)
+    in oriented contact): A = 0 for planes, I for spheres, dc dc^T - ||d||^2 I for the cone of Cor. 2.5.
+
+    >>> quadric_form(SphereSurface((1, 2, 3, 1)))
+    ([[1, 0, 0], [0, 1, 0], [0, 0, 1]], [-1, -2, -3], 13)
+    """
+    if isinstance(surface, OrientedPlane):
+        zero = exact(0)
+        return [[zero] * 3 for _ in range(3)], [shrink(x / 2) for x in surface.normal], shrink(-surface.h)
+    if isinstance(surface, SphereSurface):
+        c, r = surface.sphere.center, surface.sphere.radius
+        A = [[exact(int(i == j)) for j in range(3)] for i in range(3)]
+        return A, [shrink(-x) for x in c], shrink(dot3(c, c) - r * r)
+    # the cone: <X - p0, d>^2 - ||X - p0||^2 ||d||^2 with X = (x; 0), <X - p0, d> = x . dc - k0
+    c0, r0, dc, dr, D = surface.p0.center, surface.p0.radius, surface.direction[:3], surface.direction[3], surface.norm2
+    k0 = shrink(dot3(c0, dc) - r0 * dr)
+    A = [[shrink(dc[i] * dc[j] - (D if i == j else 0)) for j in range(3)] for i in range(3)]
+    g = [shrink(D * c0[i] - k0 * dc[i]) for i in range(3)]
+    return A, g, shrink(k0 * k0 - D * (dot3(c0, c0) - r0 * r0))
 
 
 def _grad(A, g, P):
@@ -88,22 +71,6 @@ def _bil(A, d, e):
     return shrink(sum(A[i][j] * d[i] * e[j] for i in range(3) for j in range(3)))
 
 
-def _det3(M):
-    return dot3(M[0], cross(M[1], M[2]))
-
-
-def _rank3(M) -> int:
-    if _det3(M) != 0:
-        return 3
-    for i in range(3):
-        for j in range(3):
-            for k in range(i + 1, 3):
-                for l in range(j + 1, 3):
-                    if shrink(M[i][j] * M[k][l] - M[i][l] * M[k][j]) != 0:
-                        return 2
-    return 1 if any(M[i][j] != 0 for i in range(3) for j in range(3)) else 0
-
-
 def rational_conic_point(K) -> list | None:
     """A nonzero rational d with d^T K d = 0 for a rational symmetric 3 x 3 K, or None if there is none
     (Legendre's theorem; solved by sympy's ternary quadratic Diophantine solver)."""
@@ -112,8 +79,6 @@ def rational_conic_point(K) -> list | None:
 
     if any(isinstance(K[i][j], FieldElement) for i in range(3) for j in range(3)):
         return None
-    from math import lcm
-
     den = 1
     for i in range(3):
         for j in range(3):
@@ -160,17 +125,11 @@ def conic_point(K) -> list:
 
 
 def _complement(d0) -> tuple[list, list]:
-    basis = [[1, 0, 0], [0, 1, 0], [0, 0, 1]]
-    out = []
-    for e in basis:
-        M = [d0, *out, e]
-        if len(M) == 2:
-            if any(x != 0 for x in cross(d0, e)):
-                out.append(e)
-        elif len(M) == 3 and _det3(M) != 0:
+    """Two unit coordinate vectors completing d0 to a basis."""
+    out: list = []
+    for e in ([1, 0, 0], [0, 1, 0], [0, 0, 1]):
+        if len(out) < 2 and rank([d0, *out, e]) == len(out) + 2:
             out.append(e)
-        if len(out) == 2:
-            break
     return out[0], out[1]
 
 
@@ -186,7 +145,7 @@ def node_spine(Q0, Q1, P) -> list:
     if any(shrink(G0[i] - lam * G1[i]) != 0 for i in range(3)):
         raise DegenerateConfigurationError("the offsets are not tangent at the computed touching point")
     K = [[shrink(A0[i][j] - lam * A1[i][j]) for j in range(3)] for i in range(3)]
-    rk = _rank3(K)
+    rk = rank(K)
     if rk < 2:
         raise DegenerateConfigurationError("the pencil of offset quadrics degenerates: no curve spine")
     t = exact("t")
@@ -214,17 +173,8 @@ def _second_point(A0, G0, P, d) -> list:
 
 def _plane_pair(K) -> list[tuple[list, list]]:
     """Direction bases of the two planes of a rank-2 quadratic form (a real pair, possibly irrational)."""
-    # kernel vector
-    rows = [[K[i][j] for j in range(3)] for i in range(3)]
-    kvec = None
-    for i in range(3):
-        for j in range(i + 1, 3):
-            cr = cross(rows[i], rows[j])
-            if any(x != 0 for x in cr):
-                kvec = cr
-                break
-        if kvec:
-            break
+    crosses = (cross(K[i], K[j]) for i, j in ((0, 1), (0, 2), (1, 2)))
+    kvec = next((cr for cr in crosses if any(x != 0 for x in cr)), None)  # the kernel
     if kvec is None:
         raise DegenerateConfigurationError("rank-2 form without a kernel")
     f1, f2 = _complement(kvec)
@@ -280,10 +230,6 @@ def circle_spine(centre, normal, radius2) -> list:
 def normalize_parameter(spine: list) -> list:
     """Rescale t by a power of 2 so that the spine's common denominator has balanced coefficients (its roots near
     the unit circle), making t in [-1, 1] a useful default interval. Exact (t -> 2^k t)."""
-    from flint import fmpq
-
-    from symgeom.exact.field import field_of
-
     t = exact("t")
     F = field_of(*spine)  # the components may live in different fields (Q(t) and Q(sqrt d)(t)): join them
     den = None
@@ -293,8 +239,6 @@ def normalize_parameter(spine: list) -> list:
             den = xd if den is None else den * (xd / den.gcd(xd))
     if den is None or not isinstance(spine[0], FieldElement):
         return spine  # (a constant first coordinate: kept unscaled, as always)
-    from symgeom.exact.upoly import UPoly
-
     try:
         D = UPoly.from_element(F.from_polynomials(den, den.context().constant(1)))
     except Exception:
@@ -316,8 +260,6 @@ def normalize_parameter(spine: list) -> list:
 
 def find_spine(s0: NaturalQuadric, s1: NaturalQuadric, R: Any) -> list:
     """The spine of the radius-R blend as exact rational functions of t (one real component)."""
-    from symgeom.blends.classify import classify
-
     R = exact(R)
     o0, o1 = s0.offset(R), s1.offset(R)
     cl = classify(s0, s1)
@@ -369,8 +311,6 @@ def find_spine(s0: NaturalQuadric, s1: NaturalQuadric, R: Any) -> list:
 
 def spine_components(s0: NaturalQuadric, s1: NaturalQuadric, R: Any) -> list[list]:
     """All real components of the spine: two conics for cones with two touching points, else one curve."""
-    from symgeom.blends.classify import classify
-
     cl = classify(s0, s1)
     if cl.configuration == "two touching points":
         R = exact(R)
@@ -383,8 +323,6 @@ def _two_conics(Q0, Q1, o0, o1) -> list:
     """Case 1 of Thm 2.15: a member of the pencil is a pair of planes; parametrize the conic in the first one
     through a touching point (where the planes' common line meets the first quadric)."""
     import sympy as sp
-
-    from symgeom.exact.field import to_sympy
 
     A0, g0, c0 = Q0
     A1, g1, c1 = Q1
@@ -437,8 +375,6 @@ def _two_conics(Q0, Q1, o0, o1) -> list:
 def _rational_point_in_plane(Q0, P, e1, e2) -> list | None:
     """A point of the conic {F0 = 0} in the plane P + span(e1, e2) with rational coordinates, if a small search
     finds one (the lines through it then give a rational parametrization)."""
-    from flint import fmpq
-
     A0, g0, c0 = Q0
     n = cross(e1, e2)
     h, nn = dot3(n, P), dot3(n, n)

@@ -1,20 +1,15 @@
-"""Rational patches on canal surfaces: Alg. 3.5 (arc on the sphere), Alg. 2.13 (fixed radius) and Alg. 3.8
-(variable radius) of Dahl 2014, end to end.
+"""Rational patches on canal surfaces, end to end: Alg. 3.5 (arc on the sphere), Alg. 2.13 (fixed radius) and
+Alg. 3.8 (variable radius) of Dahl 2014, for a curve f(t) = (s(t); r(t)) of spheres (a Bezier curve of dimension 4
+on [0, 1]) in oriented contact with two natural quadrics:
 
-Input: a rational curve f(t) = (s(t); r(t)) in R^{3,1} (a Bezier curve of dimension 4 over [0, 1], or a spine and
-a constant radius) and two natural quadrics in oriented contact with its spheres. Steps:
+1. touching curves T0, T1 (Lemma 2.4, :func:`symgeom.laguerre.touching_curve`); Gaussian images alpha = (T0 - s)/r,
+   beta = (T1 - s)/r (3.10) on the unit sphere, rotated first if one is the constant (1, 0, 0, +-1);
+2. liftings X = L(alpha), Y = L(beta) in K(i)[t] (2.24); the lifting coefficient lambda (Lemmas 2.12 / 3.6,
+   :mod:`symgeom.canal.coefficient`), without real factors free of zeros, its sign by the exact minor-arc test;
+3. the split lambda = lambda0 conj(lambda1) as evenly as possible (:mod:`symgeom.canal.balance`);
+4. N(t, u) = [P_S((1 - u) lambda0 X + u lambda1 Y)] (Alg. 3.5) and F = s + r N (3.11), common factors cancelled.
 
-1. touching curves T0, T1 (Lemma 2.4 and its plane/sphere forms, :func:`symgeom.laguerre.touching_curve`);
-2. Gaussian images alpha = (T0 - s)/r, beta = (T1 - s)/r (3.10) as homogeneous polynomial curves on the unit
-   sphere; if one is the constant (1, 0, 0, +-1) (a plane with normal -+e3) the coordinates are rotated first;
-3. liftings X = L(alpha), Y = L(beta) in K(i)[t] (2.24);
-4. the lifting coefficient lambda (closed forms of Lemmas 2.12 / 3.6, :mod:`symgeom.canal.coefficient`), real
-   factors without zeros on the interval removed, the sign fixed by the exact minor-arc test;
-5. the split lambda = lambda0 conj(lambda1) as evenly as possible (:mod:`symgeom.canal.balance`);
-6. N(t, u) = [P_S((1 - u) lambda0 X + u lambda1 Y)] (Alg. 3.5), a rational unit normal;
-7. F(t, u) = s(t) + r(t) N(t, u) (3.11), common polynomial factors of the homogeneous coordinates cancelled.
-
-The result is verified by the caller with :func:`symgeom.canal.verify.verify_blend_patch`.
+The caller verifies the result with :func:`symgeom.canal.verify.verify_blend_patch`.
 """
 
 from __future__ import annotations
@@ -26,6 +21,7 @@ from typing import Any
 from flint import fmpq
 
 from symgeom.bezier import BezierCurve, BezierSurface
+from symgeom.bezier.zeros import isolate_roots
 from symgeom.canal.balance import Split, split_coefficient
 from symgeom.canal.coefficient import (
     canal_coefficient,
@@ -38,10 +34,12 @@ from symgeom.canal.patch import BlendPatch
 from symgeom.canal.stereographic import lift, liftable, stereographic_projection
 from symgeom.errors import DegenerateConfigurationError, InputError
 from symgeom.exact.field import exact, shrink
+from symgeom.exact.realroots import positive_on
 from symgeom.exact.upoly import UPoly
 from symgeom.exact.vectors import cross, dot3, sign, sub
 from symgeom.laguerre.contact import contact_residual, touching_curve
 from symgeom.laguerre.minkowski import minkowski_norm_squared
+from symgeom.laguerre.regularity import describe_root
 from symgeom.laguerre.surfaces import NaturalQuadric
 
 ROTATIONS = (
@@ -92,15 +90,7 @@ def gaussian_image(T: BezierCurve, s: BezierCurve, r: tuple[UPoly, UPoly]) -> li
 def _rotate(v: Sequence[UPoly], M) -> list[UPoly]:
     if M is None:
         return list(v)
-    x = v[1:]
-    out = [v[0]]
-    for row in M:
-        acc = UPoly([0])
-        for c, p in zip(row, x):
-            if c:
-                acc = acc + p.scale(c)
-        out.append(acc)
-    return out
+    return [v[0], *(sum((p.scale(c) for c, p in zip(row, v[1:]) if c), UPoly([0])) for row in M)]
 
 
 def _rotate_back(v: Sequence[list[UPoly]], M) -> list[list[UPoly]]:
@@ -259,10 +249,6 @@ def _check_curve(f: BezierCurve) -> None:
     """The curve of spheres must sweep a real surface on (0, 1), decided exactly: a constant f (a single sphere,
     e.g. from a zero-width parameter interval) and radius 0 (points) sweep none, a zero of the weight inside (0, 1)
     is a pole (the spheres run off to infinity inside the patch), and ||f'||^2 > 0 is needed (Rem. 1.2)."""
-    from symgeom.bezier.zeros import isolate_roots
-    from symgeom.exact.realroots import positive_on
-    from symgeom.laguerre.regularity import describe_root
-
     w, Q = homogeneous_upolys(f)
     d = [q.derivative() * w - q * w.derivative() for q in Q]  # f' = d / w^2
     if all(x.is_zero() for x in d):

@@ -1,12 +1,8 @@
 """Splitting the lifting coefficient lambda = lambda0 conj(lambda1) "as evenly as possible" (Alg. 2.13 step 4,
-Alg. 3.5 step 2): the line (1 - u) lambda0 X + u lambda1 Y has t-degree max(deg lambda0 + deg X,
-deg lambda1 + deg Y), and the patch degree follows it. The split is a choice of irreducible factors of lambda
-for lambda0; lambda1 = conj(lambda / lambda0).
-
-Factoring is exact over Q(i) (Trager, :mod:`symgeom.exact.gaussian`). When lambda has coefficients outside
-Q(i), or is irreducible where an even split would need its roots (Thms 2.19, 2.21: an extension of degree up to
-4 would be needed), the unsplit choice (lambda, 1) is used and the :class:`Split` records the degree reached
-against the minimal one.
+Alg. 3.5 step 2): the t-degree of the line (1 - u) lambda0 X + u lambda1 Y, max(deg lambda0 + deg X, deg lambda1
++ deg Y), is the patch's. lambda0 is a product of irreducible factors of lambda over Q(i) (Trager,
+:mod:`symgeom.exact.gaussian`); when lambda has coefficients outside Q(i), or an even split needs an extension
+(Thms 2.19, 2.21), the unsplit (lambda, 1) is used and the :class:`Split` records the degree against the minimum.
 """
 
 from __future__ import annotations
@@ -145,9 +141,7 @@ def split_coefficient(lam: UPoly, X, Y, root_hints=None) -> Split:
             factors = [(UPoly([-r, 1]), 1) for r in roots]
         lc = lam.leading_coefficient()
     # expand multiplicities into a list of (factor, degree)
-    items = []
-    for f, e in factors:
-        items += [f] * e
+    items = [f for f, e in factors for _ in range(e)]
     best = None
     n = len(items)
     for k in range(n + 1):

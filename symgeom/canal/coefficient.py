@@ -1,22 +1,16 @@
 """The lifting coefficient lambda: which circle through two points of the sphere a line in CP^1 maps to.
 
-For liftings X = L(alpha), Y = L(beta) of the two Gaussian images, the arc between them is
-P_S((1 - u) lambda0 X + u lambda1 Y), u in [0, 1], with lambda = lambda0 conj(lambda1) determined up to a real
-factor by the plane of the circle (Dahl 2014, Lemma 2.12 for great circles, Lemma 3.6 for the circles of canal
-surfaces). The printed formulas
+The arc between the liftings X = L(alpha), Y = L(beta) is P_S((1 - u) lambda0 X + u lambda1 Y), u in [0, 1], where
+the plane of the circle fixes lambda = lambda0 conj(lambda1) up to a real factor (Dahl 2014, Lemma 2.12 for great
+circles, Lemma 3.6 for canal surfaces). The printed formulas
 
     (2.25)  lambda = ((b0_1 + i b0_2)(b1_1 - i b1_2) + (b0_0 + b0_3)(b1_0 + b1_3)) / (X0 conj(Y0)),
-    (3.5)   lambda = ((a0 + a3)(b0 + b3)(B0 + B3) - (a1 + i a2)(b1 - i b2)(B0 - B3)) / (X0 conj(Y0)),
+    (3.5)   lambda = ((a0 + a3)(b0 + b3)(B0 + B3) - (a1 + i a2)(b1 - i b2)(B0 - B3)) / (X0 conj(Y0))
 
-depend on the homogeneous representatives of the Gaussian images (a negative first coordinate flips the arc)
-and, for (3.5), on the arbitrary sign of B. symgeom uses the equivalent closed forms in the liftings themselves
-(dahl_blends.md, App. A, checked in ``symgeom verify``):
-
-    pipes:   lambda = 4 conj(<X, Y>) = 4 (conj(X0) Y0 + conj(X1) Y1)          -- always the minor arc,
-    canal:   lambda = 4 (conj(X0) Y0 (B0 + B3) - conj(X1) Y1 (B0 - B3)),
-
-then removes real polynomial factors that keep one sign on the parameter interval, and fixes the global sign by
-an exact minor-arc test. The literal printed forms are provided for the derivations.
+(kept for the derivations) depend on the representatives of the Gaussian images and, for (3.5), on the sign of B;
+symgeom uses equivalent closed forms in the liftings (dahl_blends.md, App. A, checked in ``symgeom verify``),
+lambda = 4 conj(<X, Y>) for pipes (the minor arc) and 4 (conj(X0) Y0 (B0 + B3) - conj(X1) Y1 (B0 - B3)) for canal
+surfaces, without the real factors of one sign on the interval, the sign fixed by an exact minor-arc test.
 """
 
 from __future__ import annotations
@@ -25,6 +19,7 @@ from collections.abc import Sequence
 
 from flint import fmpq
 
+from symgeom.bezier import BezierCurve
 from symgeom.canal.stereographic import I
 from symgeom.errors import DegenerateConfigurationError
 from symgeom.exact.field import FieldElement, shrink
@@ -83,8 +78,6 @@ def sign_on_unit_interval(p: UPoly) -> int | None:
     >>> sign_on_unit_interval(UPoly([2, -1])), sign_on_unit_interval(UPoly([-1, 2]))   # 2 - t; 2 t - 1
     (1, None)
     """
-    from symgeom.bezier import BezierCurve
-
     if p.is_zero():
         return None
     if p.degree() == 0:
@@ -98,12 +91,10 @@ def sign_on_unit_interval(p: UPoly) -> int | None:
 
 
 def remove_real_factors(lam: UPoly, endpoints: bool = False) -> tuple[UPoly, UPoly, UPoly]:
-    """Split off the real polynomial factor g of lambda that has no zero on the parameter interval [0, 1]
-    (dividing by it, with its sign, does not change the arc). Returns (lambda / g, g, the real factor kept).
-
-    With ``endpoints`` True, the factors t and 1 - t (zeros only at an end of the interval, e.g. from a double
-    control point, where B = delta (r', s') of (3.7) vanishes) are removed too: the arc is unchanged on the open
-    interval, and at the end the patch then reaches the limiting characteristic circle instead of a base point."""
+    """Split off the real polynomial factor g of lambda without zeros on [0, 1] (dividing by it, with its sign, keeps
+    the arc); returns (lambda / g, g, the real factor kept). ``endpoints``: also the factors t, 1 - t (zeros at an
+    end, e.g. of a double control point, where B = delta (r', s') of (3.7) vanishes), so that the patch reaches the
+    limiting characteristic circle there instead of a base point."""
     if lam.is_zero():
         raise DegenerateConfigurationError("the lifting coefficient vanishes identically")
     g = real_part_gcd(lam)

@@ -5,6 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
+from symgeom import io
 from symgeom.bezier import BezierCurve, BezierSurface
 from symgeom.errors import DegenerateConfigurationError, FieldError, InputError
 from symgeom.exact.field import exact, shrink
@@ -52,10 +53,9 @@ def check_spine_poles(spine: Any, t0: Any, t1: Any, var: str = "t") -> None:
 
 @dataclass
 class BlendPatch:
-    """A blend patch ``surface`` (rational Bezier, points[i][j] with i along the spine parameter t and j along
-    u; u = 0 on ``surfaces[0]``, u = 1 on ``surfaces[1]``), its ``spine`` (a rational space curve in the same t),
-    the fixed ``radius`` (or the radius function ``radius_curve`` for variable-radius blends), the
-    configuration name and the minimal bidegree the theory gives."""
+    """A blend ``surface`` (rational Bezier, points[i][j]: i along the spine parameter t, j along u; u = 0 on
+    ``surfaces[0]``), its ``spine`` (in the same t), ``radius`` or ``radius_curve``, the configuration name and
+    the minimal bidegree the theory gives."""
 
     surface: BezierSurface
     spine: BezierCurve
@@ -88,8 +88,6 @@ class BlendPatch:
         )
 
     def to_json(self) -> dict:
-        from symgeom import io
-
         d = io.to_dict(self.surface)
         d["spine"] = io.to_dict(self.spine)
         d["surfaces"] = [s.to_json() for s in self.surfaces]

@@ -2,16 +2,11 @@
 
     P_S(U0, U1) = (U0 conj(U0) + U1 conj(U1), 2 Re(U0 conj(U1)), 2 Im(U0 conj(U1)), U0 conj(U0) - U1 conj(U1))
 
-maps C^2 (homogeneously, P_S(lambda U) = |lambda|^2 P_S(U)) onto the unit sphere in homogeneous coordinates
-(x0; x1, x2, x3) with x0^2 = x1^2 + x2^2 + x3^2. It is universal: every circle of the sphere is the image of a
-real line in CP^1, of minimal degree for a minimal line ([29], Lemma 2). Its inverse on a polynomial curve
-x(t) on the sphere is the lifting
-
-    L(x) = (U0, U0 (x0 - x3) / (x1 + i x2)),    U0 = gcd(x0 + x3, x1 + i x2)   (in K(i)[t]),
-
-undefined for the constant curves (1, 0, 0, +-1), which :func:`liftable` detects (rotate first).
-
-Quaternion form (dahl_blends.md sec. 1.4): with q = U0 + j U1, q i conj(q) = x3 i + x2 j - x1 k, |q|^2 = x0.
+maps C^2 (homogeneously: P_S(lambda U) = |lambda|^2 P_S(U)) onto the unit sphere x0^2 = x1^2 + x2^2 + x3^2; every
+circle of the sphere is the image of a real line of CP^1 ([29], Lemma 2). Its inverse on a polynomial curve on the
+sphere is the lifting L(x) = (U0, U0 (x0 - x3) / (x1 + i x2)), U0 = gcd(x0 + x3, x1 + i x2) in K(i)[t], undefined
+for the constant curves (1, 0, 0, +-1) (:func:`liftable`; rotate first). Quaternion form (dahl_blends.md
+sec. 1.4): with q = U0 + j U1, q i conj(q) = x3 i + x2 j - x1 k, |q|^2 = x0.
 """
 
 from __future__ import annotations

@@ -1,23 +1,20 @@
 """Exact verification of a rolling-ball blend patch (used by the tests, ``symgeom verify`` and the CLI).
 
-For a patch F(t, u) claimed to be the rolling-ball blend of radius R (or radius function r(t)) with spine s(t)
-between surface0 (at u = 0) and surface1 (at u = 1), the checks are (dahl_blends.md sec. 4.2):
+A patch F(t, u) claimed to be the blend of radius R (or r(t)) with spine s(t) between surface0 (u = 0) and
+surface1 (u = 1) passes these checks (dahl_blends.md sec. 4.2), identities decided exactly on the Bernstein
+coefficients, signs exactly in the coefficient field:
 
-1. bidegree: the patch has the claimed bidegree;
-2. pipe / canal: |F - s|^2 - r^2 = 0 identically (exact expansion);
-3. characteristic plane: (F - s) . s' + r r' = 0 identically, so each isoparametric curve t = const is an arc
-   of the characteristic circle of the ball (a circle of radius r centred on the spine for pipes);
-4. boundaries: F(t, 0) lies on surface0 and F(t, 1) on surface1 (implicit equations, identically); the balls
-   (s(t); r(t)) are in oriented contact with both surfaces (isotropic equations, identically); and the boundary
-   curves *are* the touching curves of the balls (Lemma 2.4 and its plane/sphere forms, identically);
-5. normals: the patch normal F_t x F_u is parallel to F - s along both boundaries (identically), and at sample
-   parameters the oriented normal of each surface equals the oriented normal (s - F)/r of the ball;
-6. arc: at sample parameters the patch is the minor arc between the touching points, the arc the rolling ball
-   sweeps (not its complement): with n0, n1, m the unit vectors from the centre of the circle to F(t, 0),
-   F(t, 1), F(t, 1/2), both (n0 x m) . (n0 x n1) and (m x n1) . (n0 x n1) are positive (exact signs);
-7. random rational points: 2. and 3. evaluated exactly at random parameters (cheap, and a second look).
-
-Identities are decided exactly on the Bernstein coefficients; signs exactly in the coefficient field.
+1. bidegree: the claimed one;
+2. pipe / canal: |F - s|^2 - r^2 = 0 identically;
+3. characteristic plane: (F - s) . s' + r r' = 0 identically (every curve t = const is an arc of the ball's
+   characteristic circle);
+4. boundaries: F(t, 0) on surface0 and F(t, 1) on surface1; the balls (s(t); r(t)) in oriented contact with both;
+   the boundary curves are their touching curves (Lemma 2.4);
+5. normals: F_t x F_u parallel to F - s along both boundaries, and at samples the oriented normal of each surface
+   equals the ball's (s - F)/r;
+6. arc: at samples the patch is the minor arc the ball sweeps: with n0, n1, m from the circle's centre to F(t, 0),
+   F(t, 1), F(t, 1/2), (n0 x m) . (n0 x n1) > 0 and (m x n1) . (n0 x n1) > 0;
+7. random rational points: 2. and 3. evaluated exactly (a second look).
 
 >>> from symgeom.laguerre import OrientedPlane
 >>> from symgeom.canal.algorithm import blend_from_curve
@@ -30,7 +27,7 @@ Identities are decided exactly on the Bernstein coefficients; signs exactly in t
 from __future__ import annotations
 
 import random
-from dataclasses import dataclass, field
+from dataclasses import asdict, dataclass, field
 from typing import Any
 
 from flint import fmpq
@@ -75,12 +72,7 @@ class Certificate:
         return self
 
     def to_json(self) -> dict:
-        return {
-            "passed": self.passed,
-            "checks": [
-                {"name": c.name, "passed": c.passed, "method": c.method, "detail": c.detail} for c in self.checks
-            ],
-        }
+        return {"passed": self.passed, "checks": [asdict(c) for c in self.checks]}
 
     def summary(self) -> str:
         ok = sum(c.passed for c in self.checks)
@@ -128,11 +120,9 @@ def verify_blend_patch(
     seed: int = 2026,
     raise_on_failure: bool = False,
 ) -> Certificate:
-    """Verify a blend patch exactly (see the module docstring); returns a :class:`Certificate`.
-
-    A degenerate patch -- a point or a curve, F_t x F_u = 0 identically (e.g. from a zero-width parameter
-    interval) -- is refused with :class:`~symgeom.errors.DegenerateConfigurationError` before any check: every
-    identity above would hold trivially on it."""
+    """Verify a blend patch exactly (see the module docstring); returns a :class:`Certificate`. A point or a curve
+    (F_t x F_u = 0 identically, e.g. from a zero-width interval), on which every identity would hold trivially, is
+    refused with :class:`~symgeom.errors.DegenerateConfigurationError`."""
     _ft, _fu, Np = check_not_degenerate(patch)
     cert = Certificate()
     rng = random.Random(seed)

@@ -1,18 +1,11 @@
 """Differential geometry of canal surfaces from their curves in R^{3,1} (Dahl 2014, sec. 3.3-3.5), on top of
-:mod:`symgeom.canal` and :mod:`symgeom.blends` (the corner blends use the variable-radius plane/plane blends).
-
-* :mod:`.functions` -- Bezier objects as exact rational functions; :mod:`.shape` -- the exact 2-jet, fundamental
-  forms, shape operator and Weingarten tensor of rational patches, and the kappa_1 certificate of canal patches;
-* :mod:`.curvature` -- (3.28) with the corrected Lambda_2 (rational form), K, H, values at (t, theta);
-  :mod:`.envelope` -- the envelope differentiated numerically at high precision (the independent route);
-  :mod:`.certify` -- tr S - 1/r = (3.28) identically on a patch;
-* :mod:`.continuity` -- G1/G2 of curves (Thms 3.11, 3.15), Bezier joins (Cor. 3.19), end spheres (Thm 3.17), and
-  the exact surface-level join check;
-* :mod:`.cyclide` -- osculating PE circle, osculating spheres, the (2, 2) osculating Dupin cyclide (Thms 3.20-3.23);
-* :mod:`.corner` -- sequential and spherical corner blends of three planes (sec. 3.5, Thm 3.27, (3.48)).
-
-Curves in R^{3,1} themselves are :class:`symgeom.laguerre.curves.SphereCurve`; the regularity tests
-((3.45)-(3.47), Thms 3.25-3.26) are in :mod:`symgeom.laguerre.regularity`.
+:mod:`symgeom.canal` and :mod:`symgeom.blends`: Bezier objects as rational functions (:mod:`.functions`), the exact
+2-jet, shape operator and Weingarten tensor (:mod:`.shape`), (3.28) with the corrected Lambda_2, K and H
+(:mod:`.curvature`), the envelope differentiated numerically (:mod:`.envelope`), tr S - 1/r = (3.28) on a patch
+(:mod:`.certify`), G1/G2 joins (Thms 3.11, 3.15, 3.17, Cor. 3.19, :mod:`.continuity`), osculating PE circles,
+spheres and Dupin cyclides (Thms 3.20-3.23, :mod:`.cyclide`) and corner blends (sec. 3.5, Thm 3.27,
+:mod:`.corner`). Curves of spheres are :class:`symgeom.laguerre.curves.SphereCurve`; the regularity tests are in
+:mod:`symgeom.laguerre.regularity`.
 
 >>> from symgeom.laguerre.curves import SphereCurve
 >>> osculating_pe_circle(SphereCurve(["t", "t**2/2", "0"], "1/2"), 0).radius_squared   # kappa_m = 1 at the vertex

@@ -1,12 +1,8 @@
-"""kappa_1 of a rational canal patch certified two independent ways, identically in (t, u):
-
-1. from the patch alone: tr S - 1/r of the exact shape operator of the rational PN parametrization
-   (:func:`symgeom.canal_geometry.shape.canal_curvature_certificate`, with its own identities);
-2. from the curve f = (s; r) alone: the rational form of (3.28) with the corrected Lambda_2
-   (:func:`symgeom.canal_geometry.curvature.kappa1_from_normal`), evaluated at the unit vector N = (F - s)/r of
-   the patch point.
-
-The two are equal as rational functions (a proof for that patch), which certifies both the patch and (3.28).
+"""kappa_1 of a rational canal patch certified two independent ways, identically in (t, u): from the patch alone,
+tr S - 1/r of its exact shape operator (:func:`symgeom.canal_geometry.shape.canal_curvature_certificate`), and from
+the curve f = (s; r) alone, the rational form of (3.28) with the corrected Lambda_2
+(:func:`symgeom.canal_geometry.curvature.kappa1_from_normal`) at N = (F - s)/r. Equal rational functions prove both
+the patch and (3.28).
 """
 
 from __future__ import annotations
@@ -14,6 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
+from symgeom.canal.verify import check_not_degenerate
 from symgeom.canal_geometry.curvature import kappa1_from_normal
 from symgeom.canal_geometry.cyclide import patch_curve
 from symgeom.canal_geometry.functions import curve_functions, radius_function, surface_functions
@@ -32,8 +29,6 @@ class Kappa1Agreement:
 def certify_kappa1(surface: Any, spine: Any, radius: Any) -> Kappa1Agreement:
     """Both routes of the module docstring; raises :class:`VerificationError` if they disagree (and
     :class:`~symgeom.errors.DegenerateConfigurationError` for a patch that is a point or a curve)."""
-    from symgeom.canal.verify import check_not_degenerate
-
     check_not_degenerate(surface)
     cert = canal_curvature_certificate(surface, spine, radius)
     curve = patch_curve(spine, radius)

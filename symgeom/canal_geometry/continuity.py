@@ -1,21 +1,13 @@
-"""G1 and G2 joins: of curves in R^{3,1} (Dahl 2014, sec. 3.3.1-3.3.2, Thm 3.11, Thm 3.15), of Bezier curves
-(Cor. 3.19), of a canal surface with its end sphere (Thm 3.17, Rem. 3.18), and a surface-level check of two
-rational patches along a common boundary that does not use the canal theory at all.
+"""G1 and G2 joins: of curves in R^{3,1} (Dahl 2014, sec. 3.3.1-3.3.2, Thms 3.11, 3.15), of Bezier curves
+(Cor. 3.19), of a canal surface with its end sphere (Thm 3.17, Rem. 3.18), and of two rational patches along a
+common boundary (a check that uses no canal theory).
 
-Curves. f and g join G1 at f(t0) = g(t1) if their tangent lines coincide (f' and g' parallel), G2 if moreover
-t_m, n_m and kappa_m coincide (Dahl's definition). Both are decided exactly with the rational curvature vector
-K_f = kappa_m n_m (:attr:`symgeom.laguerre.curves.SphereCurve.curvature_vector`), which is invariant under
-reparametrization (also orientation reversing), so G2 <=> G1 and K_f = K_g.
-
-Surfaces. Two rational patches A, B meeting along a boundary curve are compared exactly: the boundary
-parametrizations are matched by a Moebius map found from three exact point correspondences (and then checked as
-an identity), and along the whole boundary
-
-* positions: A = B o phi identically (G0);
-* tangent planes: m_A x m_B = 0 identically, m = F_t x F_u (G1);
-* principal curvatures and directions: W_mA |m_B|^2 = (m_A . m_B) W_mB identically, W_m the Weingarten tensor of
-  :mod:`symgeom.canal_geometry.shape` (G2; no square roots, independent of the orientations and of the
-  parametrizations).
+Curves join G1 where their tangent lines coincide, G2 if moreover t_m, n_m and kappa_m do (Dahl's definition):
+decided exactly with the curvature vector K_f = kappa_m n_m, rational and invariant under reparametrization, so
+G2 <=> G1 and K_f = K_g. Patches A, B: the boundary parametrizations are matched by a Moebius map (from three exact
+point correspondences, then checked as an identity), and along the whole boundary, identically: A = B o phi (G0),
+m_A x m_B = 0 with m = F_t x F_u (G1), W_mA |m_B|^2 = (m_A . m_B) W_mB with the Weingarten tensors of
+:mod:`symgeom.canal_geometry.shape` (G2: same principal curvatures and directions, without square roots).
 """
 
 from __future__ import annotations
@@ -24,19 +16,19 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
-from flint import fmpq, fmpq_mat
+from flint import fmpq
 
 from symgeom.canal_geometry.functions import value
 from symgeom.canal_geometry.shape import Jet, surface_jet, weingarten
 from symgeom.errors import DegenerateConfigurationError, InputError
-from symgeom.exact.field import Field, FieldElement, exact, shrink
+from symgeom.exact.field import Field, FieldElement, exact, field_of, shrink
+from symgeom.exact.upoly import UPoly
 from symgeom.exact.vectors import cross, sub
 from symgeom.exact.vectors import dot3 as dot
+from symgeom.isotropic.linalg import nullspace, rank
 from symgeom.laguerre.curves import SphereCurve, value_at
 
-# --------------------------------------------------------------------------------------------------------
-# curves in R^{3,1}
-# --------------------------------------------------------------------------------------------------------
+# -- curves in R^{3,1} ---------------------------------------------------------------------------------------
 
 
 @dataclass
@@ -48,10 +40,6 @@ class CurveJoin:
     g1: bool
     g2: bool
     details: dict = field(default_factory=dict)
-
-
-def _parallel(a: Sequence[Any], b: Sequence[Any]) -> bool:
-    return all(shrink(a[i] * b[j] - a[j] * b[i]) == 0 for i in range(len(a)) for j in range(i + 1, len(a)))
 
 
 def curve_join(f: SphereCurve, tf: Any, g: SphereCurve, tg: Any) -> CurveJoin:
@@ -70,7 +58,7 @@ def curve_join(f: SphereCurve, tf: Any, g: SphereCurve, tg: Any) -> CurveJoin:
             "f' = 0 at the join (a double control point): the tangent line is only a limit; use end_sphere_contact "
             "or the surface-level check"
         )
-    g1 = g0 and _parallel(df, dg)
+    g1 = g0 and rank([df, dg]) <= 1  # parallel tangents
     Kf = f._at(f.curvature_vector, tf) if g1 else None
     Kg = g._at(g.curvature_vector, tg) if g1 else None
     g2 = bool(g1 and all(shrink(a - b) == 0 for a, b in zip(Kf, Kg)))
@@ -79,9 +67,8 @@ def curve_join(f: SphereCurve, tf: Any, g: SphereCurve, tg: Any) -> CurveJoin:
 
 @dataclass
 class LambdaJoin:
-    """Lemma 3.14 at a join: equal Lambda_1 (compared as Lambda_1^2 > 0), Lambda_2, the same Frenet frame (t, n)
-    and the same tangent cone (rho = r'/nu with its sign); ``g2`` is their conjunction (the sufficient condition of
-    Lemma 3.14 together with the thesis's standing assumption of equal Frenet frames, Rem. 3.9)."""
+    """Lemma 3.14 at a join: equal Lambda_1 (as Lambda_1^2 > 0), Lambda_2, Frenet frame (t, n) and tangent cone
+    (rho = r'/nu, signed); ``g2``: all of them (with the thesis's standing assumption of equal frames, Rem. 3.9)."""
 
     lambda1: bool
     lambda2: bool
@@ -103,26 +90,14 @@ def lambda_join(f: SphereCurve, tf: Any, g: SphereCurve, tg: Any) -> LambdaJoin:
     return LambdaJoin(l1, l2, frame, cone, l1 and l2 and frame and cone)
 
 
-# --------------------------------------------------------------------------------------------------------
-# Bezier joins (Cor. 3.19) and end spheres (Thm 3.17, Rem. 3.18)
-# --------------------------------------------------------------------------------------------------------
-
-
-def _rank(vectors: Sequence[Sequence[Any]]) -> int:
-    rows = [[exact(x) for x in v] for v in vectors if any(exact(x) != 0 for x in v)]
-    if not rows:
-        return 0
-    if any(isinstance(x, FieldElement) for r in rows for x in r):
-        raise InputError("the rank test needs rational control points")
-    return fmpq_mat(len(rows), len(rows[0]), [x for r in rows for x in r]).rank()
+# -- Bezier joins (Cor. 3.19) and end spheres (Thm 3.17, Rem. 3.18) ------------------------------------------
 
 
 @dataclass
 class BezierJoinConditions:
-    """The hypotheses of Cor. 3.19 for f = {.., p_-1, p_0} and g = {p_0, p_1, ..}: ``collinear`` (p_-1, p_0, p_1
-    with p_-1, p_1 the last/first control points distinct from p_0), ``coplanar`` (p_-2 .. p_2 span at most a
-    2-plane through p_0) and ``double`` (p_0 doubled in both polygons, the reading of the dossier, sec. 2.3.4). The
-    surface-level consequence is checked with :func:`surface_join`."""
+    """Cor. 3.19 for f = {.., p_-1, p_0} and g = {p_0, p_1, ..}: ``collinear`` (p_-1, p_0, p_1, the nearest control
+    points distinct from p_0), ``coplanar`` (p_-2 .. p_2 in a 2-plane through p_0), ``double`` (p_0 doubled in both,
+    the dossier's reading, sec. 2.3.4); the surface-level consequence is :func:`surface_join`."""
 
     collinear: bool
     coplanar: bool
@@ -144,17 +119,16 @@ def bezier_join_conditions(
     double = len(F) >= 2 and len(G) >= 2 and F[-2] == p0 and G[1] == p0
     lf = [v for v in reversed(dF) if any(x != 0 for x in v)]
     lg = [v for v in dG if any(x != 0 for x in v)]
-    collinear = bool(lf and lg) and _rank([lf[0], lg[0]]) <= 1
-    coplanar = _rank(lf[:2] + lg[:2]) <= 2
+    collinear = bool(lf and lg) and rank([lf[0], lg[0]]) <= 1
+    coplanar = rank(lf[:2] + lg[:2]) <= 2
     return BezierJoinConditions(collinear, coplanar, double)
 
 
 @dataclass
 class EndSphereContact:
-    """Thm 3.17 at an end of a curve of spheres: ``light_like`` (f' != 0 with ||f'|| = 0: the surface closes to a
-    point),
-    ``spine_stationary`` (|s'| = 0, e.g. a double control point, Rem. 3.18), ``predicted_g2`` (either one), and the
-    limiting tangent ``limit_direction`` when f' = 0 (the first nonzero derivative)."""
+    """Thm 3.17 at an end of a curve of spheres: ``light_like`` (f' != 0, ||f'|| = 0: the surface closes to a
+    point), ``spine_stationary`` (|s'| = 0, e.g. a double control point, Rem. 3.18), ``predicted_g2`` (either), and
+    the limiting tangent ``limit_direction`` when f' = 0 (the first nonzero derivative)."""
 
     light_like: bool
     spine_stationary: bool
@@ -176,17 +150,14 @@ def end_sphere_contact(f: SphereCurve, t_end: Any) -> EndSphereContact:
     return EndSphereContact(light, ss == 0, a == 0 or ss == 0, limit)
 
 
-# --------------------------------------------------------------------------------------------------------
-# surface-level join check
-# --------------------------------------------------------------------------------------------------------
+# -- surface-level join check --------------------------------------------------------------------------------
 
 
 @dataclass
 class SurfaceJoin:
-    """Exact comparison of two patches along a common boundary: ``g0`` (same points, matched by the Moebius
-    map ``mobius`` = (a, b, c, d): B's boundary parameter = (a x + b)/(c x + d) of A's), ``g1`` (same tangent
-    planes), ``g2`` (same principal curvatures and directions), each an identity along the whole boundary;
-    ``samples``: (A's parameter, kappa values of A, of B) at a few points, floats for display."""
+    """Exact comparison of two patches along a common boundary, identities along all of it: ``g0`` (same points, B's
+    parameter = (a x + b)/(c x + d) of A's, ``mobius`` = (a, b, c, d)), ``g1`` (tangent planes), ``g2`` (principal
+    curvatures and directions); ``samples``: (A's parameter, kappas of A, of B) as floats, for display."""
 
     g0: bool
     g1: bool
@@ -211,12 +182,9 @@ def _common_factor_free(J: Jet) -> list:
     """m divided by the gcd of its numerators (any rational multiple of m gives the same test)."""
     m = J.normal
     nums = [shrink(x) for x in m]
-    elems = [x for x in nums if isinstance(x, FieldElement)]
-    if not elems:
+    if not any(isinstance(x, FieldElement) for x in nums):
         return m
-    Fd = elems[0].field
-    for x in elems[1:]:
-        Fd = Fd.join(x.field)
+    Fd = field_of(*nums)
     polys = [Fd(x) for x in nums]
     g = None
     for p in polys:
@@ -262,8 +230,6 @@ class _BoundaryGeometry:
 
 def _num_den(x: Any, name: str):
     """Numerator and denominator of a rational function of ``name`` as UPolys (coefficients may have radicals)."""
-    from symgeom.exact.upoly import UPoly
-
     x = shrink(x)
     if not isinstance(x, FieldElement):
         return UPoly([x], name), UPoly([1], name)
@@ -301,32 +267,11 @@ def _preimage(funcs: Sequence[Any], name: str, point: Sequence[Any]):
 
 
 def _nullvector(rows: list[list[Any]]) -> list:
-    """A nonzero solution of the homogeneous 3 x 4 system ``rows`` (exact Gaussian elimination over the scalars'
-    field)."""
-    M = [[shrink(x) for x in r] for r in rows]
-    piv = []
-    r = 0
-    for c in range(4):
-        pr = next((i for i in range(r, len(M)) if M[i][c] != 0), None)
-        if pr is None:
-            continue
-        M[r], M[pr] = M[pr], M[r]
-        inv = shrink(1 / M[r][c])
-        M[r] = [shrink(x * inv) for x in M[r]]
-        for i in range(len(M)):
-            if i != r and M[i][c] != 0:
-                fac = M[i][c]
-                M[i] = [shrink(a - fac * b) for a, b in zip(M[i], M[r])]
-        piv.append(c)
-        r += 1
-    free = [c for c in range(4) if c not in piv]
-    if len(free) != 1:
+    """The nonzero solution (free entry 1) of the homogeneous 3 x 4 system ``rows``, exactly."""
+    basis = nullspace(rows, 4)
+    if len(basis) != 1:
         raise DegenerateConfigurationError("the boundary correspondence is not a Moebius map")
-    v = [fmpq(0)] * 4
-    v[free[0]] = fmpq(1)
-    for i, c in enumerate(piv):
-        v[c] = shrink(-M[i][free[0]])
-    return v
+    return basis[0]
 
 
 def _mobius_from(xs: Sequence[Any], ys: Sequence[Any]) -> tuple:

@@ -1,21 +1,13 @@
-"""Corner blends of three planes (Dahl 2014, sec. 3.5): the sequential corner blend with three equal radii
-(sec. 3.5.1: three cylinders and a patch of the sphere where their lines in R^{3,1} meet, internally G1) and the
-spherical corner blend (sec. 3.5.2, Thm 3.27: cylindrical edge blends, transitional variable-radius edge blends
-ending with a double control point at the vertex sphere, and a three-sided patch on the vertex sphere,
-internally G2), with the endpoint curvature of a rational Bezier curve (3.48).
+"""Corner blends of three planes (Dahl 2014, sec. 3.5): the sequential corner blend (sec. 3.5.1: cylinders and a
+patch of the sphere (or torus) where their lines in R^{3,1} meet, internally G1), the spherical corner blend
+(sec. 3.5.2, Thm 3.27: cylinders, transitional variable-radius blends ending with a double control point at the
+vertex sphere, and a three-sided patch on it, internally G2), and the endpoint curvature (3.48).
 
-Placement (the thesis's): the corner vertex at the origin, the faces x_i = 0 as oriented planes with unit
-normals e_1, e_2, e_3; a sphere (c; r) touches the face x_i = 0 iff c_i = r. The edge along e_i lies between the
-faces j, k; its blending spheres form the bisector 2-plane {c_j = c_k = r} of R^{3,1}; a cylindrical edge
-blend of radius R is the line R (e_j + e_k; 1) + x (e_i; 0). The vertex spheres (l, l, l; l) touch all three
-faces.
-
-The three-sided patch on a sphere is built from three "fans": for each boundary arc A(u) (a circle arc on the
-sphere, the end of an edge blend) the patch P_S((1 - v) lambda X(u) + v Y) of great-circle arcs from A(u) to a
-common apex (Alg. 3.5 with the pipe coefficient (2.25) and the minor-arc sign), so adjacent fans share the
-great-circle arc to the apex. Every patch is rational; every internal join is checked by
-:func:`symgeom.canal_geometry.continuity.surface_join` (and the joins with the sphere by
-:func:`~symgeom.canal_geometry.continuity.sphere_contact_along`), exactly.
+Placement (the thesis's): the vertex at the origin, the faces x_i = 0 with unit normals e_i, so that a sphere
+(c; r) touches the face x_i = 0 iff c_i = r; the edge along e_i has the bisector 2-plane {c_j = c_k = r}, its
+cylindrical blend of radius R is the line R (e_j + e_k; 1) + x (e_i; 0), and the vertex spheres are (l, l, l; l).
+A three-sided patch on a sphere is three "fans" P_S((1 - v) lambda X(u) + v Y) of great-circle arcs from a boundary
+arc to a common apex (Alg. 3.5, (2.25)); every join is checked exactly (:mod:`symgeom.canal_geometry.continuity`).
 """
 
 from __future__ import annotations
@@ -27,9 +19,12 @@ from typing import Any
 from flint import fmpq
 
 from symgeom.bezier import BezierCurve, BezierSurface
+from symgeom.bezier.convert import curve_from_functions
 from symgeom.blends.variable import variable_radius_blend
 from symgeom.canal.algorithm import (
     arc_net,
+    ball_curve,
+    blend_from_curve,
     content_free,
     homogeneous_upolys,
     lifted_pair,
@@ -41,14 +36,13 @@ from symgeom.canal.coefficient import pipe_coefficient, remove_real_factors
 from symgeom.canal.patch import BlendPatch
 from symgeom.canal_geometry.continuity import SurfaceJoin, sphere_contact_along, surface_join
 from symgeom.errors import DegenerateConfigurationError, InputError
-from symgeom.exact.field import exact, shrink
+from symgeom.exact.field import Field, exact, shrink
 from symgeom.exact.upoly import UPoly
+from symgeom.exact.vectors import cross, dot3, sub
 from symgeom.laguerre.minkowski import OrientedSphere
-from symgeom.laguerre.surfaces import OrientedPlane
+from symgeom.laguerre.surfaces import Cone, OrientedPlane
 
-# --------------------------------------------------------------------------------------------------------
-# (3.48) and the conditions of Thm 3.27
-# --------------------------------------------------------------------------------------------------------
+# -- (3.48) and the conditions of Thm 3.27 -------------------------------------------------------------------
 
 
 def endpoint_curvature_squared(curve: BezierCurve, end: int = 0):
@@ -67,13 +61,12 @@ def endpoint_curvature_squared(curve: BezierCurve, end: int = 0):
     rc = c.to_rational_form()
     w = [p[0] for p in rc.points]
     P = [[shrink(x / p[0]) for x in p[1:]] for p in rc.points]
-    d1 = [shrink(a - b) for a, b in zip(P[1], P[0])]
-    d2 = [shrink(a - b) for a, b in zip(P[2], P[0])]
-    a2 = shrink(sum(x * x for x in d1))
+    d1, d2 = sub(P[1], P[0]), sub(P[2], P[0])
+    a2 = dot3(d1, d1)
     if a2 == 0:
         raise DegenerateConfigurationError("p1 = p0: (3.48) needs a = |p1 - p0| > 0")
-    cr = [d1[1] * d2[2] - d1[2] * d2[1], d1[2] * d2[0] - d1[0] * d2[2], d1[0] * d2[1] - d1[1] * d2[0]]
-    h2 = shrink(sum(x * x for x in cr) / a2)
+    cr = cross(d1, d2)
+    h2 = shrink(dot3(cr, cr) / a2)
     k = shrink(w[0] * w[2] / (w[1] * w[1]) * fmpq(n - 1, n))
     return shrink(k * k * h2 / (a2 * a2))
 
@@ -106,9 +99,8 @@ def thm_3_27_conditions(
     ws = [exact(1)] * (n + 1) if weights is None else [exact(w) for w in weights]
     p0 = pts[0]
     tangent = [exact(x) for x in p0[:3]] == [exact(x) for x in edge_end[:3]]
-    d = [shrink(a - b) for a, b in zip(pts[1][:3], p0[:3])]
-    e = [exact(x) for x in edge_direction]
-    par = all(shrink(d[i] * e[j] - d[j] * e[i]) == 0 for i in range(3) for j in range(i + 1, 3))
+    d = sub(pts[1][:3], p0[:3])
+    par = all(x == 0 for x in cross(d, [exact(x) for x in edge_direction]))
     tangent = tangent and par and any(x != 0 for x in d)
     double = pts[n - 1] == pts[n]
     spine = BezierCurve([[w, *[w * x for x in p[:3]]] for w, p in zip(ws, pts)], rational=True)
@@ -130,26 +122,12 @@ def _in_triangle(p, tri) -> bool:
     """Closed-triangle membership for a point in the plane of the triangle (exact barycentric signs)."""
     a, b, c = ([exact(x) for x in v] for v in tri)
     pp = [exact(x) for x in p]
-
-    def sub(x, y):
-        return [shrink(i - j) for i, j in zip(x, y)]
-
-    def crs(x, y):
-        return [x[1] * y[2] - x[2] * y[1], x[2] * y[0] - x[0] * y[2], x[0] * y[1] - x[1] * y[0]]
-
-    def dt(x, y):
-        return shrink(sum(i * j for i, j in zip(x, y)))
-
-    nrm = crs(sub(b, a), sub(c, a))
-    s1 = dt(crs(sub(b, a), sub(pp, a)), nrm)
-    s2 = dt(crs(sub(c, b), sub(pp, b)), nrm)
-    s3 = dt(crs(sub(a, c), sub(pp, c)), nrm)
+    nrm = cross(sub(b, a), sub(c, a))
+    s1, s2, s3 = (dot3(cross(sub(y, x), sub(pp, x)), nrm) for x, y in ((a, b), (b, c), (c, a)))
     return (s1 >= 0 and s2 >= 0 and s3 >= 0) or (s1 <= 0 and s2 <= 0 and s3 <= 0)
 
 
-# --------------------------------------------------------------------------------------------------------
-# fans on a sphere
-# --------------------------------------------------------------------------------------------------------
+# -- fans on a sphere ----------------------------------------------------------------------------------------
 
 
 def sphere_fan(arc: BezierCurve, centre: Sequence[Any], radius: Any, apex: Sequence[Any]) -> BezierSurface:
@@ -181,9 +159,7 @@ def sphere_fan(arc: BezierCurve, centre: Sequence[Any], radius: Any, apex: Seque
     return surface_from_coords(coords)
 
 
-# --------------------------------------------------------------------------------------------------------
-# the corner blends
-# --------------------------------------------------------------------------------------------------------
+# -- the corner blends ---------------------------------------------------------------------------------------
 
 
 def corner_faces() -> list[OrientedPlane]:
@@ -221,14 +197,6 @@ class CornerBlend:
         return all(j.passed for j in self.joins)
 
 
-def _end_arc(patch: BlendPatch, t: Any) -> BezierCurve:
-    return patch.surface.isocurve(0, t)
-
-
-def _fans(arcs: Sequence[BezierCurve], centre, rho, apex) -> list[BezierSurface]:
-    return [sphere_fan(a, centre, rho, apex) for a in arcs]
-
-
 def _fan_joins(fans: Sequence[BezierSurface], arcs: Sequence[BezierCurve], names: Sequence[str]) -> list[CornerJoin]:
     """Joins of adjacent fans along their common great-circle arcs (matched by their end points on the arcs)."""
     out = []
@@ -255,16 +223,15 @@ DEFAULT_APEX = ("-6/11", "-6/11", "-7/11")
 
 
 def sequential_corner_blend(radii: Any = 1, length: Any = 3, apex: Sequence[Any] = DEFAULT_APEX) -> CornerBlend:
-    """Sec. 3.5.1. ``radii`` is one radius R (three equal edge radii) or three radii (R_1, R_2, R_3) of the
-    cylindrical edge blends along e_1, e_2, e_3 (edges from x_i = ``length`` towards the corner).
+    """Sec. 3.5.1: ``radii`` is one radius R or three (R_1, R_2, R_3), of the cylindrical edge blends along e_i
+    (from x_i = ``length`` towards the corner).
 
-    * three equal radii: the lines in R^{3,1} meet in the sphere (R, R, R; R); the corner is a patch of that sphere
-      (three fans of great arcs from the apex (R, R, R) + R ``apex``); cylinder/sphere joins G1, fan/fan G2;
-    * two equal radii R on the edges i, j and a larger R_k on the edge k: the corner is a patch of the torus
-      swept by the ball of radius R rolling on the face x_k = 0 and inside the cylinder of edge k (spine: the quarter
-      circle of radius R_k - R about the edge-k line at height R, Alg. 2.13 between the face and that cylinder); the
-      cylinders of edges i, j end at x = R_k, that of edge k at x_k = R; all three joins with the torus are G1;
-    * three different radii (line + arc + Thm 2.19 quartic in the thesis): not implemented."""
+    * equal radii: the lines in R^{3,1} meet in the sphere (R, R, R; R); the corner is a patch of it, three fans from
+      the apex (R, R, R) + R ``apex``; cylinder/sphere joins G1, fan/fan G2;
+    * R on the edges i, j and a larger R_k on the edge k: a patch of the torus swept by the ball of radius R rolling
+      on the face x_k = 0 inside the cylinder of edge k (Alg. 2.13; spine: the quarter circle of radius R_k - R about
+      the edge-k line at height R); the cylinders end at x = R_k (edges i, j), x_k = R (edge k); joins G1;
+    * three different radii (with the Thm 2.19 quartic in the thesis): not implemented."""
     Rs = [exact(radii)] * 3 if not isinstance(radii, (list, tuple)) else [exact(r) for r in radii]
     if len(Rs) != 3 or any(not r > 0 for r in Rs):
         raise InputError("give one positive radius or three positive edge radii")
@@ -295,8 +262,8 @@ def _sequential_sphere(R, L, apex, faces) -> CornerBlend:
     cyl = [_edge_patch(i, L, R, R) for i in range(3)]
     centre = [R, R, R]
     ap = [shrink(R + R * exact(a)) for a in apex]
-    arcs = [_end_arc(p, 1) for p in cyl]
-    fans = _fans(arcs, centre, R, ap)
+    arcs = [p.surface.isocurve(0, 1) for p in cyl]
+    fans = [sphere_fan(a, centre, R, ap) for a in arcs]
     blend = CornerBlend("sequential (equal radii)", {}, data={"R": R, "sphere": (*centre, R), "faces": faces})
     for i in range(3):
         blend.patches[f"cylinder {i + 1}"] = cyl[i]
@@ -309,11 +276,6 @@ def _sequential_sphere(R, L, apex, faces) -> CornerBlend:
 
 
 def _sequential_torus(i: int, j: int, k: int, R, Rk, L, faces) -> CornerBlend:
-    from symgeom.bezier.convert import curve_from_functions
-    from symgeom.canal.algorithm import ball_curve, blend_from_curve
-    from symgeom.exact.field import Field
-    from symgeom.laguerre.surfaces import Cone
-
     rho = shrink(Rk - R)
     T = Field.get(("t",)).param("t")
     c = [Rk, Rk, Rk]
@@ -336,15 +298,9 @@ def _sequential_torus(i: int, j: int, k: int, R, Rk, L, faces) -> CornerBlend:
     blend.patches.update(
         {f"cylinder {i + 1}": edge_i, f"cylinder {j + 1}": edge_j, f"cylinder {k + 1}": edge_k, "torus": torus}
     )
-    blend.joins.append(
-        CornerJoin(f"cylinder {i + 1} / torus", "G1", surface_join(edge_i.surface, ("t", 1), torus.surface, ("t", 0)))
-    )
-    blend.joins.append(
-        CornerJoin(f"cylinder {j + 1} / torus", "G1", surface_join(edge_j.surface, ("t", 1), torus.surface, ("t", 1)))
-    )
-    blend.joins.append(
-        CornerJoin(f"cylinder {k + 1} / torus", "G1", surface_join(edge_k.surface, ("t", 1), torus.surface, ("u", 1)))
-    )
+    for m, edge, side in ((i, edge_i, ("t", 0)), (j, edge_j, ("t", 1)), (k, edge_k, ("u", 1))):
+        res = surface_join(edge.surface, ("t", 1), torus.surface, side)
+        blend.joins.append(CornerJoin(f"cylinder {m + 1} / torus", "G1", res))
     return blend
 
 
@@ -356,12 +312,11 @@ def spherical_corner_blend(
     length: Any = 7,
     apex: Sequence[Any] = DEFAULT_APEX,
 ) -> CornerBlend:
-    """Sec. 3.5.2 / Thm 3.27: edge i is blended by a cylinder of radius radii[i] from x_i = ``length`` to x_i =
-    ``start``; the transitional edge blend is the quartic Bezier curve of spheres p0 = edge end, p1 = p0 - step
-    e_i, p2 = p0 - 2 step e_i (collinear in R^{3,1}: the curvature vector K = 0 of the line is matched, Thm 3.15,
-    and the spine curvature 0 of (3.48), Thm 3.27 (3)), p3 = p4 = the vertex sphere (l, l, l; l), l = ``vertex``
-    (a double control point, Rem. 3.18, Thm 3.17); the corner is closed by three fans on the vertex sphere.
-    Every internal join is checked G2."""
+    """Sec. 3.5.2 / Thm 3.27: edge i gets a cylinder of radius radii[i] from x_i = ``length`` to ``start``, then the
+    transitional quartic Bezier curve of spheres p0 = the cylinder's end, p1, p2 = p0 - step e_i, p0 - 2 step e_i
+    (collinear: K = 0 and the spine curvature 0 of (3.48) matched, Thms 3.15, 3.27 (3)), p3 = p4 = the vertex sphere
+    (l, l, l; l), l = ``vertex`` (a double control point, Rem. 3.18, Thm 3.17); three fans close the corner; every
+    internal join is checked G2."""
     Rs = [exact(r) for r in radii]
     lv = exact(vertex)
     if len(Rs) != 3 or any(not r > 0 for r in Rs) or not lv > 0:
@@ -396,8 +351,8 @@ def spherical_corner_blend(
         blend.joins.append(CornerJoin(f"cylinder {i + 1} / transition {i + 1}", "G2", res))
     centre = [lv, lv, lv]
     ap = [shrink(lv + lv * exact(a)) for a in apex]
-    arcs = [_end_arc(p, 1) for p in trans]
-    fans = _fans(arcs, centre, lv, ap)
+    arcs = [p.surface.isocurve(0, 1) for p in trans]
+    fans = [sphere_fan(a, centre, lv, ap) for a in arcs]
     for i in range(3):
         blend.patches[f"vertex {i + 1}"] = fans[i]
         res = surface_join(trans[i].surface, ("t", 1), fans[i], ("u", 0))

@@ -1,29 +1,23 @@
-"""Principal curvatures of a canal surface from its curve f(t) = (s(t); r(t)) in R^{3,1} (Dahl 2014, sec. 3.4.1
-and 3.4.5, eq. (3.12), (3.19)-(3.28), (3.43)-(3.44)), exactly.
+"""Principal curvatures of a canal surface from its curve f(t) = (s(t); r(t)) in R^{3,1}, exactly (Dahl 2014,
+sec. 3.4.1 and 3.4.5, eq. (3.12), (3.19)-(3.28), (3.43)-(3.44)), with the conventions made explicit:
 
-Conventions (made explicit; the thesis leaves them implicit):
+* the characteristic circle is N_t(theta) = -(r'/nu) t + sqrt(1 - (r'/nu)^2) (cos(theta) n + sin(theta) b), the
+  corrected (3.12) (the printed +(r'/nu) t violates N . s' = -r'), F = s + r N, theta from n towards b;
+* the surface normal is -N, for which kappa_2 = +1/r ((3.22)-(3.24) are the second form *with +N*);
+* Lambda_2 is the corrected (3.25) (:mod:`symgeom.laguerre.curves`).
 
-* the characteristic circle is N_t(theta) = -(r'/nu) t + sqrt(1 - (r'/nu)^2) (cos(theta) n + sin(theta) b) (the
-  corrected (3.12): the printed +(r'/nu) t violates the envelope condition N . s' = -r'), F = s + r N; theta is
-  measured from the principal normal n towards the binormal b;
-* the surface normal is -N (towards the centre of the sphere f_t when r > 0), for which kappa_2 = +1/r; with +N
-  both principal curvatures change sign. (3.19)-(3.21) are the first fundamental form in (t, theta), (3.22)-(3.24)
-  the second one *with the normal +N* (so they are minus the forms behind (3.27)-(3.28));
-* Lambda_2 is the corrected (3.25), see :mod:`symgeom.laguerre.curves`.
-
-The rational form of (3.28). With P = nu^2 s'' - (s' . s'') s' (so that n = P / (nu |s' x s''|)), a = ||f'||^2 and
-L = r' (s' . s'') - r'' nu^2 (= a nu^2 Lambda_2), multiplying numerator and denominator of (3.28) by
-sqrt(1 - rho^2) nu |s' x s''| gives
+The rational form of (3.28): with P = nu^2 s'' - (s' . s'') s', a = ||f'||^2 and L = r' (s' . s'') - r'' nu^2,
+multiplying (3.28) by sqrt(1 - rho^2) nu |s' x s''| gives
 
     kappa_1 = (L - N . P) / (a nu^2 + r L - r N . P),          N . P = sqrt(a |s' x s''|^2) cos(theta),
 
-rational in f', f'' and N: on a rational canal patch, where N = (F - s)/r is rational, it is an exact rational
-function of the patch parameters (compared identically with tr S - 1/r in :mod:`symgeom.canal_geometry.certify`).
+rational in f', f'' and N: exact on a rational canal patch, where N = (F - s)/r (:mod:`.certify`).
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from operator import pos
 from typing import Any
 
 from symgeom.errors import DegenerateConfigurationError, ExactnessError, InputError
@@ -74,9 +68,7 @@ def mean_curvature_formula(lambda1: Any, lambda2: Any, r: Any, cos_theta: Any):
     )
 
 
-# --------------------------------------------------------------------------------------------------------
-# values at a point (t, theta)
-# --------------------------------------------------------------------------------------------------------
+# -- values at a point (t, theta) ----------------------------------------------------------------------------
 
 
 @dataclass
@@ -195,37 +187,29 @@ def principal_curvatures_at(curve: SphereCurve, t: Any, theta: Any, dps: int = 3
     W = _try_sqrt(W2) if ang.exact else None
     l1sq = curve.value("lambda1_squared", tt)
     l2 = curve.value("lambda2", tt)
-    if ang.exact and W is not None:
-        NP = shrink(W * ang.cos)
-        den = shrink(anu2 + r * L - r * NP)
-        if den == 0:
-            raise DegenerateConfigurationError("EG - F^2 = 0 there: a singular point of the canal surface (3.45)")
-        k1 = shrink((L - NP) / den)
-        k2 = shrink(1 / r)
-        return PointCurvatures(tt, ang.text, k1, k2, shrink(k1 * k2), shrink((k1 + k2) / 2), True, dps, l1sq, l2)
+    exactly = ang.exact and W is not None
     with mpmath.workdps(dps + 20):
-        Wm = mpmath.sqrt(to_mp(W2, dps + 20))
-        cm = to_mp(ang.cos, dps + 20)
-        rm, Lm, am = to_mp(r, dps + 20), to_mp(L, dps + 20), to_mp(anu2, dps + 20)
-        NP = Wm * cm
-        den = am + rm * Lm - rm * NP
+        if exactly:
+            Wv, cv, rv, Lv, av = W, ang.cos, r, L, anu2
+        else:
+            Wv = mpmath.sqrt(to_mp(W2, dps + 20))
+            cv, rv, Lv, av = (to_mp(x, dps + 20) for x in (ang.cos, r, L, anu2))
+        NP = Wv * cv
+        den = av + rv * Lv - rv * NP
         if den == 0:
             raise DegenerateConfigurationError("EG - F^2 = 0 there: a singular point of the canal surface (3.45)")
-        k1 = (Lm - NP) / den
-        k2 = 1 / rm
-        return PointCurvatures(tt, ang.text, +k1, +k2, +(k1 * k2), +((k1 + k2) / 2), False, dps, l1sq, l2)
+        k1, k2 = (Lv - NP) / den, 1 / rv
+        values = [(shrink if exactly else pos)(x) for x in (k1, k2, k1 * k2, (k1 + k2) / 2)]
+        return PointCurvatures(tt, ang.text, *values, exactly, dps, l1sq, l2)
 
 
 def fundamental_forms_at(
     curve: SphereCurve, t: Any, theta: Any, dps: int = 30, normal: str = "-N", lambda2: str = "corrected"
 ):
     """(E, F, G, e, f, g) of the canal surface at (t, theta) by (3.19)-(3.24), in the parametrization (t, theta) of
-    the corrected (3.12), as mpmath numbers (dps digits).
-
-    Sign conventions, explicit: E, F, G do not depend on the normal; (3.22)-(3.24) *as printed* are the second
-    fundamental form for the normal +N (from the sphere centre to the surface point), so ``normal="-N"`` (the
-    default, Dahl's kappa_2 = +1/r convention of (3.27)-(3.28)) returns -(3.22), -(3.23), -(3.24). ``lambda2`` =
-    "printed" uses the misprinted Lambda_2 of (3.25) (for comparison only)."""
+    the corrected (3.12), as mpmath numbers (dps digits). (3.22)-(3.24) *as printed* are the second form for the
+    normal +N, so ``normal="-N"`` (the default, Dahl's kappa_2 = +1/r of (3.27)-(3.28)) returns minus them;
+    ``lambda2="printed"`` uses the misprinted Lambda_2 of (3.25) (for comparison only)."""
     import mpmath
 
     if normal not in ("+N", "-N"):

@@ -1,20 +1,14 @@
 """The osculating PE circle of a curve in R^{3,1}, the osculating spheres of a canal surface along a
 characteristic circle, and the osculating Dupin cyclide as a rational bidegree (2, 2) patch (Dahl 2014, sec. 3.4.4,
-Thms 3.20-3.23, eq. (3.36)-(3.42), Rem. 1.6).
+Thms 3.20-3.23, eq. (3.36)-(3.42), Rem. 1.6):
 
-* :func:`osculating_pe_circle`: with a = ||f'||^2, K = K_f (the curvature vector) and k = ||K||^2 at t0,
-
-      c(v) = f0 + (v f' + (a/2) v^2 K) / (1 + (a k / 4) v^2),
-
-  a rational quadratic curve in f0 + span(f', K) = f0 + span(t_m, n_m), tangent to f at v = 0 with curvature vector
-  K there, and at constant Minkowski distance^2 1/k from m = f0 + K/k (a PE circle; a parabola if k = 0): derived
-  from ||c(v) - m||^2 = 1/k for all v, which forces the coefficients a/2 and a k/4.
-* :func:`osculating_spheres`: c_hat(u) = (F - N/kappa_1; 1/kappa_1) (3.37) along the characteristic circle F(t0, u)
-  of a rational canal patch (N = (F - s)/r, kappa_1 from the rational form of (3.28)), reduced to lowest degree.
-* :func:`osculating_cyclide`: the Dupin cyclide spanned by the two PE circles c(v) and c_hat(u), which are at zero
-  distance (||c(v) - c_hat(u)||^2 = 0 identically, Rem. 1.6): D(v, u) = the touching point of the spheres c(v)
-  and c_hat(u), (rho_hat x - rho x_hat)/(rho_hat - rho); bidegree (2, 2) when c_hat is quadratic. D(0, u) is the
-  characteristic circle F(t0, u) in the same parameter u, so the G2 check of Thm 3.21 needs no reparametrization.
+* :func:`osculating_pe_circle`: with a = ||f'||^2, K = K_f and k = ||K||^2 at t0,
+  c(v) = f0 + (v f' + (a/2) v^2 K) / (1 + (a k / 4) v^2), tangent to f at v = 0 with curvature vector K, at constant
+  Minkowski distance^2 1/k from f0 + K/k (the coefficients are forced by that condition; a parabola if k = 0);
+* :func:`osculating_spheres`: c_hat(u) = (F - N/kappa_1; 1/kappa_1) (3.37) along F(t0, u), N = (F - s)/r;
+* :func:`osculating_cyclide`: D(v, u), the touching point (rho_hat x - rho x_hat)/(rho_hat - rho) of c(v) and
+  c_hat(u), at zero distance (Rem. 1.6); D(0, u) = F(t0, u) in the same u, so the G2 check of Thm 3.21 needs no
+  reparametrization.
 """
 
 from __future__ import annotations
@@ -44,12 +38,7 @@ def _homogenize(xs: Sequence[Any], names: Sequence[str]) -> tuple[Field, list]:
         den = v.den if isinstance(v, FieldElement) else F.ctx.constant(1)
         g = D.gcd(den)
         D = D * (den / g)
-    polys = []
-    for v in vals:
-        if isinstance(v, FieldElement):
-            polys.append(v.num * (D / v.den))
-        else:
-            polys.append(F.ctx.constant(v) * D)
+    polys = [v.num * (D / v.den) if isinstance(v, FieldElement) else F.ctx.constant(v) * D for v in vals]
     g = None
     for p in polys:
         if p.is_zero():
@@ -63,13 +52,7 @@ def _homogenize(xs: Sequence[Any], names: Sequence[str]) -> tuple[Field, list]:
 def _dicts(F: Field, polys: Sequence[Any], order: Sequence[str]) -> list[dict]:
     names = F.ctx.names()
     idx = [names.index(n) for n in order]
-    out = []
-    for p in polys:
-        d = {}
-        for mono, c in zip(p.monoms(), p.coeffs()):
-            d[tuple(int(mono[i]) for i in idx)] = c
-        out.append(d)
-    return out
+    return [{tuple(int(mono[i]) for i in idx): c for mono, c in zip(p.monoms(), p.coeffs())} for p in polys]
 
 
 def _rational_curve(hom: Sequence[Any], name: str) -> BezierCurve:
@@ -183,11 +166,9 @@ def osculating_cyclide(
 
 
 def dupin_cyclide_patch(c: Sequence[Any], c_hat: Sequence[Any], v_max: Any = 1) -> BezierSurface:
-    """The Dupin cyclide spanned by two PE circles at zero distance (Rem. 1.6): ``c`` = (x, y, z; r) as exact
-    rational functions of v, ``c_hat`` of u, with ||c(v) - c_hat(u)||^2 = 0 identically (checked; otherwise
-    :class:`~symgeom.errors.DegenerateConfigurationError`). The patch D(v, u) is the touching point of the spheres
-    c(v) and c_hat(u), (rho_hat x - rho x_hat)/(rho_hat - rho), over v in [0, v_max], u in [0, 1]; bidegree (2, 2)
-    for quadratic parametrizations."""
+    """The Dupin cyclide spanned by two PE circles (x, y, z; r) at zero distance (Rem. 1.6), ``c`` of v, ``c_hat`` of
+    u (||c(v) - c_hat(u)||^2 = 0 is checked): their touching points (rho_hat x - rho x_hat)/(rho_hat - rho) over
+    [0, v_max] x [0, 1], of bidegree (2, 2) for quadratic parametrizations."""
     Fuv = Field.get(("u", "v"))
     cv = [Fuv(x) if isinstance(x, FieldElement) else x for x in c]
     ch = [Fuv(x) if isinstance(x, FieldElement) else x for x in c_hat]

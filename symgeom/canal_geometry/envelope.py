@@ -1,12 +1,7 @@
-"""The envelope surface F(t, theta) = s + r N_t(theta) itself, differentiated numerically at high precision:
-the independent ("does not trust the formulas") route to the fundamental forms and principal curvatures of a
-canal surface (numeric second: mpmath, with the precision raised well above the digits asked for).
-
-N_t(theta) is the corrected (3.12) of Dahl 2014, built from the Euclidean Frenet frame of the spine evaluated
-from the exact derivatives of s and r; nothing of (3.19)-(3.28) is used. The partial derivatives of F are taken by
-mpmath's numerical differentiation (``mpmath.diff``) at a working precision of 2 * dps + 30 digits, so the
-results are correct to about dps digits; the envelope conditions |F - s| = r and (F - s) . s' = -r r' are
-returned as residuals.
+"""The envelope F(t, theta) = s + r N_t(theta) differentiated numerically at high precision: the route to the
+fundamental forms and principal curvatures of a canal surface that does not trust (3.19)-(3.28). N_t is the
+corrected (3.12) from the Frenet frame of the exact derivatives of s and r; ``mpmath.diff`` works at 2 * dps + 30
+digits (results good to about dps); the envelope conditions |F - s| = r, (F - s) . s' = -r r' come as residuals.
 """
 
 from __future__ import annotations
@@ -14,6 +9,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
+from symgeom.canal_geometry.curvature import parse_angle, to_mp
 from symgeom.errors import DegenerateConfigurationError, FieldError
 from symgeom.exact.field import FieldElement, exact
 from symgeom.laguerre.curves import SphereCurve
@@ -63,9 +59,7 @@ class EnvelopeGeometry:
 
 def frame_functions(curve: SphereCurve):
     """mpmath callables t -> (s, s', s'', s''', r, r')."""
-    v = curve.var
-    fs = [[mp_function(x, v) for x in xs] for xs in (curve.f, curve.d1, curve.d2, curve.d3)]
-    return fs
+    return [[mp_function(x, curve.var) for x in xs] for xs in (curve.f, curve.d1, curve.d2, curve.d3)]
 
 
 def characteristic_point(curve: SphereCurve, fs, t, theta, tangent_sign: int = -1):
@@ -111,8 +105,6 @@ def envelope_geometry(
     (t, theta), by numerical differentiation; ``t`` exact, ``theta`` exact or an mpmath number. ``tangent_sign``
     +1 uses the printed (3.12) (not the envelope: for the erratum)."""
     import mpmath
-
-    from symgeom.canal_geometry.curvature import parse_angle, to_mp
 
     curve.check_finite_at(t)  # a pole of s or r at t: refused, not a division by zero in mpmath
     fs = frame_functions(curve)

@@ -1,10 +1,7 @@
-"""Rational Bezier objects as exact rational functions of their parameters (the bridge from the Bernstein
-storage of :mod:`symgeom.bezier` to differential geometry).
-
-A rational Bezier surface with weight points (w, w x, w y, w z) (weight first, Dahl's convention) becomes three
-exact rational functions x(t, u), y(t, u), z(t, u) in the field Q(t, u) (or Q(t, u)(radicals) when its
-coefficients need square roots); a curve becomes functions of one variable. Direction 0 of a surface is named
-``t`` (the spine parameter of a blend patch) and direction 1 ``u`` (along the characteristic circles).
+"""Rational Bezier objects as exact rational functions of their parameters (from the Bernstein storage of
+:mod:`symgeom.bezier` to differential geometry): a surface with weight points (w, w x, w y, w z) becomes x, y, z in
+Q(t, u) (or Q(t, u)(radicals)), a curve functions of one variable; direction 0 of a surface is ``t`` (the spine
+parameter of a blend patch), direction 1 ``u`` (along the characteristic circles).
 """
 
 from __future__ import annotations
@@ -14,8 +11,8 @@ from typing import Any
 
 from flint import fmpq
 
-from symgeom.errors import InputError
-from symgeom.exact.field import Field, FieldElement, Scalar, exact, field_of, shrink
+from symgeom.errors import FieldError, InputError, NotRationalError
+from symgeom.exact.field import Field, FieldElement, Scalar, exact, field_of, shrink, sqrt_of
 from symgeom.laguerre.regularity import derivative
 
 
@@ -96,9 +93,6 @@ def exact_sqrt(x: Any) -> Scalar:
     """The square root of an exact rational function that is a perfect square over Q up to a rational constant
     (e.g. |F_t x F_u|^2 of a PN surface); the constant's square root may add a radical. Raises
     :class:`~symgeom.errors.NotRationalError` if the function is not a square."""
-    from symgeom.errors import FieldError, NotRationalError
-    from symgeom.exact.field import sqrt_of
-
     x = shrink(x)
     if not isinstance(x, FieldElement):
         return sqrt_of(x)[0]

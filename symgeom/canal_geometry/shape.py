@@ -1,20 +1,15 @@
-"""The exact shape operator of a rational surface patch, and the Weingarten tensor used by the join checks.
+"""The exact shape operator of a rational surface patch, and the Weingarten tensor of the join checks. For a
+rational patch F(t, u), as exact rational functions of (t, u):
 
-For a rational patch F(t, u) every quantity below is an exact rational function of (t, u):
+* E = F_t.F_t, F = F_t.F_u, G = F_u.F_u (Dahl 2014, (3.19)-(3.21)); m = F_t x F_u, |m|^2 = EG - F^2, and
+  e_m = F_tt.m, f_m = F_tu.m, g_m = F_uu.m, i.e. |m| times the second form of n = m/|m| ((3.22)-(3.24));
+* S = I^{-1} II ((3.26); its eigenvalues are the principal curvatures), tr S and det S = K for a PN patch;
+* W_m = J I^{-1} II_m I^{-1} J^T (J = [F_t F_u], 3x3): |m|^{-1} W_m is the second form on R^3, independent of the
+  parametrization; surfaces with a common point and normal line share principal curvatures *and* directions iff
+  W_mA |m_B|^2 = (m_A . m_B) W_mB, an identity without square roots.
 
-* the first fundamental form E = F_t.F_t, F = F_t.F_u, G = F_u.F_u (sign conventions of Dahl 2014, (3.19)-(3.21));
-* the unnormalized normal m = F_t x F_u, |m|^2 = EG - F^2, and the second fundamental form taken with m,
-  e_m = F_tt.m, f_m = F_tu.m, g_m = F_uu.m. With the unit normal n = m/|m|: e = e_m/|m| etc. ((3.22)-(3.24));
-* the shape operator S = I^{-1} II (the matrix (3.26): dn = -dF S in the (t, u) basis; its eigenvalues are the
-  principal curvatures w.r.t. n), and for a PN patch (|m| rational) tr S and det S = K exactly;
-* the Weingarten tensor W_m = J I^{-1} II_m I^{-1} J^T (J = [F_t F_u], a 3x3 symmetric matrix): |m|^{-1} W_m is
-  the second fundamental form as a bilinear form on R^3 (zero on the normal), independent of the
-  parametrization. Two surfaces with a common point and normal line have the same principal curvatures *and*
-  principal directions there iff W_mA |m_B|^2 = (m_A . m_B) W_mB, an identity with no square roots.
-
-For a canal patch (:func:`canal_curvature_certificate`) the orientation is Dahl's: the normal -N = (s - F)/r
-(towards the centre of the rolling sphere when r > 0), for which kappa_2 = +1/r; then kappa_1 = tr S - 1/r is an
-exact rational function of (t, u) computed from the patch alone.
+For a canal patch (:func:`canal_curvature_certificate`) the normal is Dahl's -N = (s - F)/r, for which
+kappa_2 = +1/r and kappa_1 = tr S - 1/r.
 """
 
 from __future__ import annotations
@@ -146,11 +141,8 @@ def surface_jet(surface: Any) -> Jet:
 
 @dataclass
 class CurvatureCertificate:
-    """kappa_1 of a canal patch from its shape operator, and the checks that certify it.
-
-    ``kappa1`` = tr S - 1/r (orientation -N = (s - F)/r), ``kappa2`` = 1/r, ``gaussian`` = det S and ``mean`` =
-    tr S / 2, all exact rational functions of (t, u); ``orientation`` is +1 if -N = m/|m| (m = F_t x F_u), else -1;
-    ``checks`` lists what was proved (identities in Q(t, u), or Q(t, u)(radicals))."""
+    """kappa_1 = tr S - 1/r (normal -N = (s - F)/r), kappa_2 = 1/r, ``gaussian`` = det S, ``mean`` = tr S / 2 of a
+    canal patch, exact in (t, u); ``orientation`` +1 if -N = m/|m| (m = F_t x F_u); ``checks``: what was proved."""
 
     kappa1: Any
     kappa2: Any
@@ -161,14 +153,10 @@ class CurvatureCertificate:
 
 
 def canal_curvature_certificate(surface: Any, spine: Any, radius: Any) -> CurvatureCertificate:
-    """Exact kappa_1 = tr S - 1/r of a rational canal patch F(t, u) with spine s(t) and radius r(t) (Bezier
-    curves in the same t, or a constant radius), with the identities that certify it:
-
-    1. n = (s - F)/r has |n|^2 = 1 and n . F_t = n . F_u = 0 identically: the patch lies on the canal surface and
-       is PN with the rational unit normal n = -N (no square root needed, so coefficients in Q(sqrt d) are fine);
-    2. with S = I^{-1} II (II taken with n), det(S - I/r) = 0 identically: 1/r is a principal curvature
-       (Dahl's kappa_2, (3.28));
-    3. kappa_1 = tr S - 1/r and K = det S = kappa_1/r identically.
+    """Exact kappa_1 = tr S - 1/r of a rational canal patch F(t, u) with spine s(t) and radius r(t) (Bezier curves
+    in the same t, or a constant), certified by identities: (1) n = (s - F)/r has |n|^2 = 1 and n . F_t = n . F_u = 0,
+    so the patch is PN with the rational unit normal -N; (2) det(S - I/r) = 0 (kappa_2 = 1/r, (3.28)); (3)
+    K = det S = kappa_1/r.
 
     >>> from symgeom.bezier import BezierCurve
     >>> from symgeom.canal.algorithm import ball_curve, blend_from_curve

@@ -33,7 +33,7 @@ the de Casteljau bound gamma_3n sum |b_i| B_i(t).
   2^SPLITS subdivision of the box; a quotient uses, on each sub-box, the largest coefficients of E_X, M_X,
   E_W and a certified lower bound W_min of |W| (:func:`symgeom.codegen.ranges.net_lower_bound`) in the
   quotient rule, and the bound is the largest over the sub-boxes.
-* :func:`pointwise_bound` (at one parameter point): the same rules with the exact values |z| for M_z, in
+* :class:`PointwiseAnalyzer` (at one parameter point): the same rules with the exact values |z| for M_z, in
   exact rational arithmetic (arb balls of 192 bits when constants are algebraic). It is smaller, and the
   harness checks the measured error against it as well.
 
@@ -89,10 +89,6 @@ class PieceBound:
     values: dict = field(default_factory=dict)
     """Exact values (polynomials in x0, x1, ...) of the output nodes and their numerators and denominators,
     when every constant is rational: the kernel's proof evaluates these instead of the program."""
-
-
-def _is_multiaffine(P: fmpq_mpoly) -> bool:
-    return P.is_zero() or all(int(d) <= 1 for d in P.degrees())
 
 
 def _one_sign_at_corners(P: fmpq_mpoly, box: Sequence[tuple[fmpq, fmpq]]) -> int:
@@ -164,11 +160,9 @@ def analyze(prog: Program, box, u: fmpq | None = None, eta: fmpq | None = None) 
             E.append(E[a])
         elif op in ("add", "sub"):
             a, b = n.args
-            v = None
-            if V[a] is not None and V[b] is not None:
-                v = V[a] + V[b] if op == "add" else V[a] - V[b]
+            v = None if V[a] is None or V[b] is None else (V[a] + V[b] if op == "add" else V[a] - V[b])
             m = M[a] + M[b]
-            if v is not None and _is_multiaffine(v):
+            if v is not None and (v.is_zero() or all(int(d) <= 1 for d in v.degrees())):  # multi-affine
                 sgn = _one_sign_at_corners(v, box)
                 if sgn:
                     m = v if sgn > 0 else -v
@@ -190,8 +184,7 @@ def analyze(prog: Program, box, u: fmpq | None = None, eta: fmpq | None = None) 
             pairs = [(n.args[i], n.args[i + 1]) for i in range(0, len(n.args), 2)]
             gm = len(pairs) * u / (1 - len(pairs) * u)
             v = zero if all(V[a] is not None and V[b] is not None for a, b in pairs) else None
-            m = zero
-            e = zero
+            m = e = zero
             for a, b in pairs:
                 if v is not None:
                     v = v + V[a] * V[b]
@@ -247,12 +240,8 @@ def uniform_bound(piece: Piece, splits: int = SPLITS) -> PieceBound:
             core = ex / (wmin - ew) + mx * ew / (wmin * (wmin - ew))
             worst_c = max(worst_c, core * (1 + U) + U * mx / wmin + ETA)
         absolute.append(worst_c)
-    values = {}
-    for o in prog.outputs:
-        for node in (o, *prog.nodes[o].args) if prog.nodes[o].op == "div" else (o,):
-            if V[node] is not None:
-                values[node] = V[node]
-    return PieceBound(absolute, lows, worst, values)
+    used = [j for o in prog.outputs for j in ((o, *prog.nodes[o].args) if prog.nodes[o].op == "div" else (o,))]
+    return PieceBound(absolute, lows, worst, {j: V[j] for j in used if V[j] is not None})
 
 
 def _sub_boxes(box, levels: int) -> dict[tuple[int, ...], tuple[tuple[fmpq, fmpq], ...]]:
@@ -325,13 +314,11 @@ class PointwiseAnalyzer:
                 V.append(xs[n.value])
                 E.append(zero)
             elif op == "const":
-                v, e = self._consts[i]
-                V.append(v)
-                E.append(e)
+                V.append(self._consts[i][0])
+                E.append(self._consts[i][1])
             elif op == "neg":
-                a = n.args[0]
-                V.append(-V[a])
-                E.append(E[a])
+                V.append(-V[n.args[0]])
+                E.append(E[n.args[0]])
             elif op in ("add", "sub"):
                 a, b = n.args
                 v = V[a] + V[b] if op == "add" else V[a] - V[b]
@@ -340,9 +327,7 @@ class PointwiseAnalyzer:
             elif op == "dot":
                 pairs = [(n.args[j], n.args[j + 1]) for j in range(0, len(n.args), 2)]
                 g = self._gamma[len(pairs)]
-                v = zero
-                m = zero
-                e = zero
+                v = m = e = zero
                 for a, b in pairs:
                     v = v + V[a] * V[b]
                     m = m + abs(V[a] * V[b])
@@ -353,9 +338,8 @@ class PointwiseAnalyzer:
                 a, b = n.args
                 v = V[a] * V[b]
                 V.append(v)
-                pw = self._pow2.get(i)
-                if pw is not None:
-                    c, q = pw
+                if i in self._pow2:
+                    c, q = self._pow2[i]
                     E.append(E[q] * c + (eta if c < 1 else zero))
                 else:
                     E.append((abs(V[a]) * E[b] + abs(V[b]) * E[a] + E[a] * E[b]) * u1 + abs(v) * u + eta)

@@ -45,8 +45,7 @@ def double_to_fmpq(d: float) -> fmpq:
     """The exact rational value of a finite double."""
     if not math.isfinite(d):
         raise InputError(f"{d!r} is not a finite double")
-    p, q = d.as_integer_ratio()
-    return fmpq(p, q)
+    return fmpq(*d.as_integer_ratio())
 
 
 def _arb_of(c: FieldElement, prec: int) -> arb:
@@ -64,24 +63,20 @@ def arb_to_fmpq(x: arb) -> fmpq:
     """The exact rational value of an exact arb (an endpoint or a midpoint)."""
     man, exp = x.man_exp()
     man, exp = int(man), int(exp)
-    if exp >= 0:
-        return fmpq(man * 2**exp)
-    return fmpq(man, 2**-exp)
+    return fmpq(man * 2**exp) if exp >= 0 else fmpq(man, 2**-exp)
 
 
-def _endpoint(x: arb, upper: bool) -> fmpq:
-    with flint_ctx.workprec(1 << 16):  # endpoints are rounded outward at the current precision: make it exact
-        return arb_to_fmpq(x.upper() if upper else x.lower())
-
-
+# endpoints are rounded outward at the current precision: make it exact
 def arb_upper(x: arb) -> fmpq:
     """A rational >= every number in the ball."""
-    return _endpoint(x, True)
+    with flint_ctx.workprec(1 << 16):
+        return arb_to_fmpq(x.upper())
 
 
 def arb_lower(x: arb) -> fmpq:
     """A rational <= every number in the ball."""
-    return _endpoint(x, False)
+    with flint_ctx.workprec(1 << 16):
+        return arb_to_fmpq(x.lower())
 
 
 def enclosure(c: Scalar, prec: int = 200) -> arb:
@@ -136,8 +131,7 @@ def magnitude_interval(c: Scalar) -> tuple[fmpq, fmpq]:
     """Rationals lo <= c <= hi (equal for rationals)."""
     c = shrink(c)
     if not isinstance(c, FieldElement):
-        q = fmpq(c)
-        return q, q
+        return fmpq(c), fmpq(c)
     b = _arb_of(c, 128)
     return arb_lower(b), arb_upper(b)
 
@@ -145,12 +139,9 @@ def magnitude_interval(c: Scalar) -> tuple[fmpq, fmpq]:
 def is_power_of_two(c: Scalar) -> bool:
     """Is c = +-2^k (multiplication by it is exact in binary64, barring underflow and overflow)?"""
     c = shrink(c)
-    if isinstance(c, FieldElement):
+    if isinstance(c, FieldElement) or c == 0:
         return False
-    q = abs(fmpq(c))
-    if q == 0:
-        return False
-    p, d = int(q.p), int(q.q)
+    p, d = abs(int(fmpq(c).p)), int(fmpq(c).q)
     return (p & (p - 1) == 0 and d == 1) or (p == 1 and d & (d - 1) == 0)
 
 
@@ -169,9 +160,7 @@ def round_down(c: Scalar) -> float:
 def _compare(q: fmpq, c: Scalar) -> int:
     """The sign of q - c, decided exactly."""
     diff = shrink(q - c)
-    if isinstance(diff, FieldElement):
-        return diff.sign()
-    return (diff > 0) - (diff < 0)
+    return diff.sign() if isinstance(diff, FieldElement) else (diff > 0) - (diff < 0)
 
 
 # -- literals ------------------------------------------------------------------------------------------------
@@ -202,15 +191,13 @@ def _decimal_of_rational(q: fmpq, digits: int) -> str:
         return "0"
     sign = "-" if q < 0 else ""
     q = abs(q)
-    p, d = int(q.p), int(q.q)
-    e = len(str(p)) - len(str(d))
+    e = len(str(int(q.p))) - len(str(int(q.q)))
     # normalise so that 10^e <= q < 10^(e+1)
-    if fmpq(p, d) < _pow10(e):
+    if q < _pow10(e):
         e -= 1
-    elif fmpq(p, d) >= _pow10(e + 1):
+    elif q >= _pow10(e + 1):
         e += 1
-    scaled = q / _pow10(e - digits + 1)
-    m = _round_half_even(scaled)
+    m = round(q / _pow10(e - digits + 1))  # round half to even (an fmpz)
     if m == 10**digits:
         m //= 10
         e += 1
@@ -221,14 +208,6 @@ def _decimal_of_rational(q: fmpq, digits: int) -> str:
 
 def _pow10(e: int) -> fmpq:
     return fmpq(10**e) if e >= 0 else fmpq(1, 10**-e)
-
-
-def _round_half_even(q: fmpq) -> int:
-    p, d = int(q.p), int(q.q)
-    m, r = divmod(p, d)
-    if 2 * r > d or (2 * r == d and m % 2 == 1):
-        m += 1
-    return m
 
 
 def decimal_string(x: Any, digits: int = 17) -> str:
@@ -259,9 +238,8 @@ def _decimal_of_balls(f: Callable[[int], arb], digits: int) -> str:
     raise FieldError("could not round the value to the requested digits")  # pragma: no cover
 
 
-def exact_string(x: Any) -> str:
-    """The exact value as a string (``p/q`` for rationals; a sympy expression for algebraic numbers)."""
-    return number_to_string(x)
+exact_string = number_to_string
+"""The exact value as a string (``p/q`` for rationals; a sympy expression for algebraic numbers)."""
 
 
 __all__ = [

@@ -17,7 +17,6 @@ JSON form (accepted by ``symgeom codegen`` and ``symgeom oracle`` besides the ge
 
 from __future__ import annotations
 
-import keyword
 import re
 from collections.abc import Sequence
 from typing import Any
@@ -64,8 +63,6 @@ choose another name
     if not _IDENT.fullmatch(name):
         raise InputError(f"{what} {shown} is not an identifier: {rule}")
     langs = reserved_in(name)
-    if not langs and (keyword.iskeyword(name) or keyword.issoftkeyword(name)):
-        langs = ["Python"]
     if langs:
         kinds = [x for x in langs if x != "the generated code"]
         why = [f"a keyword, standard-library or built-in name of {', '.join(kinds)}"] if kinds else []
@@ -120,8 +117,7 @@ class Expression:
                 from symgeom.errors import ExactnessError
 
                 raise ExactnessError(f"{se} contains a floating point number; write it as an exact rational")
-            free = {s.name for s in se.free_symbols}
-            extra = free - set(vs)
+            extra = {s.name for s in se.free_symbols} - set(vs)
             if extra:
                 raise InputError(f"the expression {se} uses {sorted(extra)}, which are not among the variables {vs}")
             self.sympy_exprs.append(se)
@@ -195,13 +191,13 @@ class Expression:
         dens = {}
         for num, den in self.fractions:
             n_node = scalar_program(prog, self._grid(num), k, strategy, params, comps)
-            if den.is_constant():
-                c = den.leading_coefficient()
-                outs.append(prog.div(n_node, prog.const(c)) if c != 1 else n_node)
-                if c != 1:
-                    dens[prog.const(c)] = self._grid(den)
+            if den.is_constant() and den.leading_coefficient() == 1:
+                outs.append(n_node)
                 continue
-            d_node = scalar_program(prog, self._grid(den), k, strategy, params, comps)
+            if den.is_constant():
+                d_node = prog.const(den.leading_coefficient())
+            else:
+                d_node = scalar_program(prog, self._grid(den), k, strategy, params, comps)
             outs.append(prog.div(n_node, d_node))
             dens[d_node] = self._grid(den)
         return outs, dens
@@ -213,13 +209,12 @@ class Expression:
     def _build_factored(self, prog: Program) -> tuple[list, dict]:
         import sympy
 
-        syms = {sympy.Symbol(v): prog.input(i) for i, v in enumerate(self.variables)}
+        env: dict = {sympy.Symbol(v): (prog.input(i), None) for i, v in enumerate(self.variables)}
         repl, reduced = sympy.cse(self.sympy_exprs)
-        env: dict = {s: (n, None) for s, n in syms.items()}
         for s, e in repl:
             env[s] = _lift(prog, e, env)
         outs = []
-        for e in reduced:
+        for e in reduced:  # each quotient right after its numerator and denominator
             n, d = _lift(prog, e, env)
             outs.append(prog.div(n, d) if d is not None else n)
         return outs, {}
@@ -290,9 +285,7 @@ def _lift(prog: Program, e: Any, env: dict) -> Frac:
         n, d = _lift(prog, base, env)
         pn = _power(prog, n, abs(k))
         pd = _power(prog, d, abs(k)) if d is not None else None
-        if k > 0:
-            return pn, pd
-        return (pd if pd is not None else prog.const(1)), pn
+        return (pn, pd) if k > 0 else ((pd if pd is not None else prog.const(1)), pn)
     if isinstance(e, sympy.Symbol):
         raise InputError(f"unknown symbol {e} in the expression")
     raise InputError(f"{e} is not a rational function of the variables (function {type(e).__name__})")

@@ -145,12 +145,8 @@ def _check_xcompiler(flag: str, value: str, option: str) -> None:
     """``-Xcompiler A,B``: nvcc passes A and B to the host compiler, so each must be allowed for cc."""
     for part in value.split(","):
         if not _cc_single(part):
-            raise _refuse(
-                f"{flag} {value}",
-                "nvcc",
-                option,
-                f"passes {_shown(part)} to the host compiler, which is not an allowed flag for cc",
-            )
+            why = f"passes {_shown(part)} to the host compiler, which is not an allowed flag for cc"
+            raise _refuse(f"{flag} {value}", "nvcc", option, why)
 
 
 def _value(kind: str, pattern: re.Pattern):

@@ -3,25 +3,21 @@
 For a kernel and a target, :func:`verify`
 
 1. builds the source with the machine's compiler (C: ``cc``; CUDA: the host build with ``nvcc``; Rust:
-   ``rustc``; numpy: in process) and loads it (ctypes);
-2. evaluates it at ``points`` test points (:func:`symgeom.codegen.sampling.sample_points`: corners, breakpoint
-   neighbours, boundary, random dyadic interior points; all exact doubles);
-3. computes at each point the exact value (symgeom's exact object, independent of the program), the exact
+   ``rustc``; numpy: in process), loads it (ctypes) and runs it at ``points`` exact test points
+   (:func:`~symgeom.codegen.sampling.sample_points`);
+2. computes at each point the exact value (symgeom's exact object, independent of the program), the exact
    value of the program (which must be equal: a second check of the proof), and the pointwise error bound
    (:class:`~symgeom.codegen.bounds.PointwiseAnalyzer`);
-4. measures per output the absolute error |computed - exact| (exact rational arithmetic; rigorous balls for
-   algebraic values), the relative error normwise per point (max_c err_c / max_c |exact_c|) and componentwise
-   (err_c / |exact_c| where exact_c != 0; the largest error where exact_c = 0 is reported apart), and the error
-   in ulps: of the point's largest output (``max_ulps``) and of the component itself where it is nonzero
-   (``max_componentwise_ulps``);
-5. **fails loudly** (:class:`~symgeom.errors.VerificationError`, or ``status: "failed"``) when an error
-   exceeds the pointwise bound or the uniform bound the kernel promises, or when the program's exact value
-   differs from the object's;
-6. times the kernel on ``time_points`` uniformly random points (median of ``repeat`` runs after a warm-up).
+3. measures per output the absolute error |computed - exact| (exact; rigorous balls for algebraic values), the
+   relative error normwise per point (max_c err_c / max_c |exact_c|) and componentwise where exact_c != 0 (the
+   largest error where exact_c = 0 apart), and the error in ulps of the point's largest output (``max_ulps``)
+   and of the component itself (``max_componentwise_ulps``);
+4. **fails loudly** (:class:`~symgeom.errors.VerificationError`, or ``status: "failed"``) when an error
+   exceeds the pointwise or the promised uniform bound, or the program's exact value differs from the object's;
+5. times the kernel on ``time_points`` uniformly random points (median of ``repeat`` runs after a warm-up).
 
-A missing compiler gives ``status: "skipped"`` with the reason (the proof and the bound still hold). The kernel
-name must pass :func:`check_kernel_name` and the flags the whitelist of :mod:`symgeom.codegen.flags`, whether
-the compiler is there or not.
+A missing compiler gives ``status: "skipped"`` with the reason (the proof and the bound still hold). The name
+must pass :func:`check_kernel_name` and the flags :mod:`symgeom.codegen.flags`, compiler or not.
 """
 
 from __future__ import annotations
@@ -254,16 +250,10 @@ def _compare(kernel: Any, samples, out: np.ndarray) -> VerificationReport:
             if not same:
                 violations.append(f"the program's exact value differs from the object at {where}")
             B = upper_of(pbounds[c])
-            if e_lo > B:
-                violations.append(
-                    f"error {float(e_lo):.3e} of {kernel.outputs[c]} exceeds the pointwise bound "
-                    f"{float(B):.3e} at {where}"
-                )
-            if e_lo > uniform[c]:
-                violations.append(
-                    f"error {float(e_lo):.3e} of {kernel.outputs[c]} exceeds the promised bound "
-                    f"{float(uniform[c]):.3e} at {where}"
-                )
+            for bound, which in ((B, "pointwise"), (uniform[c], "promised")):
+                if e_lo > bound:
+                    what = f"error {float(e_lo):.3e} of {kernel.outputs[c]}"
+                    violations.append(f"{what} exceeds the {which} bound {float(bound):.3e} at {where}")
             if B > uniform[c]:
                 violations.append(f"internal: the pointwise bound exceeds the uniform bound at {where}")
             ef = float(e_hi)

@@ -25,6 +25,7 @@ from __future__ import annotations
 import operator
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
+from functools import reduce
 from typing import Any
 
 from flint import fmpq
@@ -67,13 +68,10 @@ class Program:
     # -- creation ---------------------------------------------------------------------------------------
     def _make(self, node: Node) -> int:
         key = (node.op, node.args, node.value if node.op != "const" else ("c", node.value))
-        hit = self._index.get(key)
-        if hit is not None:
-            return hit
-        self.nodes.append(node)
-        idx = len(self.nodes) - 1
-        self._index[key] = idx
-        return idx
+        if key not in self._index:
+            self.nodes.append(node)
+            self._index[key] = len(self.nodes) - 1
+        return self._index[key]
 
     def input(self, i: int) -> int:
         if not 0 <= i < len(self.inputs):
@@ -112,9 +110,7 @@ class Program:
 
     def _unneg(self, a: int) -> tuple[int, bool]:
         n = self.nodes[a]
-        if n.op == "neg":
-            return n.args[0], True
-        return a, False
+        return (n.args[0], True) if n.op == "neg" else (a, False)
 
     def add(self, a: int, b: int) -> int:
         if self._is(a, 0):
@@ -131,8 +127,7 @@ class Program:
             return self.sub(a, y)
         if na:
             return self.sub(b, x)
-        a, b = min(a, b), max(a, b)
-        return self._make(Node("add", (a, b)))
+        return self._make(Node("add", (min(a, b), max(a, b))))
 
     def sub(self, a: int, b: int) -> int:
         if self._is(b, 0):
@@ -191,8 +186,7 @@ class Program:
             return self.const(0)
         if len(keep) == 1:
             return self.mul(*keep[0])
-        args = tuple(x for ab in keep for x in ab)
-        return self._make(Node("dot", args))
+        return self._make(Node("dot", tuple(x for ab in keep for x in ab)))
 
     # -- compound helpers -------------------------------------------------------------------------------
     def lerp(self, s: int, t: int, a: int, b: int) -> int:
@@ -201,10 +195,7 @@ class Program:
 
     def total(self, terms: Sequence[int]) -> int:
         """Left-to-right sum."""
-        acc = self.const(0)
-        for x in terms:
-            acc = self.add(acc, x)
-        return acc
+        return reduce(self.add, terms, self.const(0))
 
     def dot(self, a: Sequence[int], b: Sequence[int]) -> int:
         return self.total([self.mul(x, y) for x, y in zip(a, b)])
@@ -227,10 +218,9 @@ class Program:
         stack = list(self.outputs)
         while stack:
             i = stack.pop()
-            if i in live:
-                continue
-            live.add(i)
-            stack.extend(self.nodes[i].args)
+            if i not in live:
+                live.add(i)
+                stack.extend(self.nodes[i].args)
         out = Program(self.inputs)
         remap = {i: i for i in range(len(self.inputs))}
         for i, n in enumerate(self.nodes):
@@ -245,9 +235,8 @@ class Program:
         for i, n in enumerate(self.nodes):
             if n.op == "div" and i not in outs:
                 raise InputError("internal: a division inside a kernel program (only outputs may divide)")
-            for a in n.args:
-                if self.nodes[a].op == "div":
-                    raise InputError("internal: a quotient used as an operand")
+            if any(self.nodes[a].op == "div" for a in n.args):
+                raise InputError("internal: a quotient used as an operand")
 
     def operation_counts(self) -> dict[str, int]:
         """Floating-point operations per evaluation (negations are sign flips and counted apart)."""
@@ -298,11 +287,8 @@ class Program:
                 vals.append(const(n.value))
             elif n.op == "neg":
                 vals.append(-x[0])
-            elif n.op == "dot":
-                acc = x[0] * x[1]
-                for i in range(2, len(x), 2):
-                    acc = acc + x[i] * x[i + 1]
-                vals.append(acc)
+            elif n.op == "dot":  # left to right (not sum(): it compensates floats since Python 3.12)
+                vals.append(reduce(operator.add, (x[i] * x[i + 1] for i in range(2, len(x), 2)), x[0] * x[1]))
             else:
                 vals.append(_BINARY[n.op](x[0], x[1]))
         return vals

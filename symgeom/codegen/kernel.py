@@ -163,7 +163,23 @@ class Kernel:
 
     def reference(self, point: Sequence[fmpq]) -> list[Scalar]:
         """The exact output values at a point of the domain (independent of the program)."""
-        return _reference(self, point)
+        if any(not a <= x <= b for x, (a, b) in zip(point, self.domain)):
+            raise InputError(f"{tuple(str(p) for p in point)} is outside the domain")
+        obj, q = self.source.obj, self.quantity
+        if self.kind == "expression":
+            return obj.value(point)
+        if isinstance(obj, (BSplineCurve, BSplineSurface)) and q in (
+            "point",
+            "derivative",
+            "derivative-u",
+            "derivative-v",
+        ):
+            if q != "point":
+                obj = obj.derivative() if isinstance(obj, BSplineCurve) else obj.derivative(0 if q[-1] == "u" else 1)
+            v = obj(*point)
+            return list(v) if isinstance(v, tuple) else [v]
+        idx = self.piecewise.piece_index(point)
+        return self.forms[idx].point(_local(point, self.piecewise.pieces[idx].box))
 
     def describe(self) -> dict:
         return {
@@ -192,27 +208,23 @@ def _build_pieces(source: Source, q: Quantity | None, strategy: str) -> tuple[Pi
     inputs = source.inputs
     pieces: dict[tuple[int, ...], Piece] = {}
     forms: dict[tuple[int, ...], Any] = {}
-    outputs: tuple[str, ...] | None = None
+    outputs = source.obj.names if source.kind == "expression" else q.components(source.dimension, source.k)
     for sp in source.pieces:
         prog = Program(inputs)
         params, comps = _local_parameters(prog, sp.box)
         if source.kind == "expression":
             outs, dens = source.obj.build(prog, strategy, params, comps)
-            outputs = source.obj.names
             forms[sp.index] = None
         else:
             widths = [b - a for a, b in sp.box]
-            form = q.form(sp.bezier, widths)
-            forms[sp.index] = form
-            outputs = q.components(source.dimension, source.k)
+            forms[sp.index] = form = q.form(sp.bezier, widths)
             dens = {}
             if strategy in ("factored", "factored-horner"):
                 outs = q.factored(prog, sp.bezier, widths, params, comps, factored_sub_strategy(strategy))
             else:
                 net = form.control_net()
                 outs, W = net_program(prog, net, source.k, form.rational, strategy, params, comps)
-                if W is not None:
-                    dens[W] = weight_grid(net, source.k)
+                dens = {W: weight_grid(net, source.k)} if W is not None else {}
         prog.outputs = list(outs)
         pruned, remap = prog.pruned_with_map()
         pruned.validate()
@@ -224,10 +236,7 @@ def _build_pieces(source: Source, q: Quantity | None, strategy: str) -> tuple[Pi
 def available_strategies(source: Source, q: Quantity | None) -> list[str]:
     if source.kind == "expression":
         return [*BASIC_STRATEGIES, "factored"]
-    out = list(BASIC_STRATEGIES)
-    if q is not None and not source.rational:
-        out += list(factored_strategies(q))
-    return out
+    return [*BASIC_STRATEGIES, *(factored_strategies(q) if q is not None and not source.rational else ())]
 
 
 def _cost(pw: Piecewise) -> int:
@@ -326,26 +335,6 @@ def build_kernel(
 # -- exact reference values ----------------------------------------------------------------------------------
 def _local(point: Sequence[fmpq], box: Box) -> list[fmpq]:
     return [(x - a) / (b - a) for x, (a, b) in zip(point, box)]
-
-
-def _reference(kernel: Kernel, point: Sequence[fmpq]) -> list[Scalar]:
-    src = kernel.source
-    for x, (a, b) in zip(point, kernel.domain):
-        if not a <= x <= b:
-            raise InputError(f"{tuple(str(p) for p in point)} is outside the domain")
-    if src.kind == "expression":
-        return src.obj.value(point)
-    obj = src.obj
-    q = kernel.quantity
-    if isinstance(obj, (BSplineCurve, BSplineSurface)) and q in ("point", "derivative", "derivative-u", "derivative-v"):
-        if q != "point":
-            obj = obj.derivative() if isinstance(obj, BSplineCurve) else obj.derivative(0 if q[-1] == "u" else 1)
-        v = obj(*point)
-        return list(v) if isinstance(v, tuple) else [v]
-    idx = kernel.piecewise.piece_index(point)
-    form = kernel.forms[idx]
-    box = kernel.piecewise.pieces[idx].box
-    return form.point(_local(point, box))
 
 
 # -- the proof -----------------------------------------------------------------------------------------------

@@ -171,13 +171,7 @@ def _check(source: Source, quantities: Sequence[str]) -> None:
                 raise InputError("curve curvature needs a 2-D or 3-D curve")
 
 
-def oracle(
-    obj: Any,
-    points: int = 64,
-    seed: int = 0,
-    digits: int = 17,
-    quantities: Sequence[str] = ("point",),
-) -> dict:
+def oracle(obj: Any, points: int = 64, seed: int = 0, digits: int = 17, quantities: Sequence[str] = ("point",)) -> dict:
     """The oracle data (JSON-ready dict, format ``symgeom-oracle/1``; see the module docstring)."""
     source = source_of(obj)
     quantities = list(dict.fromkeys(quantities))
@@ -205,12 +199,8 @@ def oracle(
             vals, undefined = {}, str(err)
         for name, kind in cols:
             v = vals.get(name)
-            if v is None:
-                row["values"][name] = None
-            elif kind == "exact":
-                row["values"][name] = {"exact": exact_string(v), "decimal": decimal_string(v, digits)}
-            else:
-                row["values"][name] = {"decimal": decimal_string(v, digits)}
+            exact = {"exact": exact_string(v)} if kind == "exact" and v is not None else {}
+            row["values"][name] = None if v is None else {**exact, "decimal": decimal_string(v, digits)}
         if undefined:
             row["undefined"] = undefined
         rows.append(row)
@@ -262,8 +252,7 @@ def _values(source: Source, point, quantities, keys, jets) -> dict:
                 L, M, N = dot(P[(0, 0)], n), dot(P[(0, 1)], n), dot(P[(1, 1)], n)
                 out["K"] = shrink((L * N - M * M) / (nn * nn))
                 h = shrink(L * G - 2 * M * F + N * E)
-                H2 = shrink(h * h / (4 * nn * nn * nn))
-                out["H2"] = H2
+                out["H2"] = H2 = shrink(h * h / (4 * nn * nn * nn))
                 out["H"] = _signed_sqrt(sign_of(h), H2)
         else:
             d1, d2 = P[(0,)], P[(0, 0)]
@@ -272,13 +261,11 @@ def _values(source: Source, point, quantities, keys, jets) -> dict:
                 out["_undefined"] = "the curve is singular here (C' = 0): no curvature"
             elif source.dimension == 2:
                 w = shrink(d1[0] * d2[1] - d1[1] * d2[0])
-                k2 = shrink(w * w / (s2 * s2 * s2))
-                out["kappa2"] = k2
+                out["kappa2"] = k2 = shrink(w * w / (s2 * s2 * s2))
                 out["kappa"] = _signed_sqrt(sign_of(w), k2)
             else:
                 c = cross(d1, d2)
-                k2 = shrink(dot(c, c) / (s2 * s2 * s2))
-                out["kappa2"] = k2
+                out["kappa2"] = k2 = shrink(dot(c, c) / (s2 * s2 * s2))
                 out["kappa"] = _signed_sqrt(1, k2)
     return out
 
@@ -301,22 +288,15 @@ def to_csv(data: dict) -> str:
     w = csv.writer(buf, lineterminator="\n")
     params = data["parameters"]
     header = ["kind", *params, *[f"{p}_exact" for p in params]]
-    names = []
-    for c in data["columns"]:
-        if c["values"].startswith("exact"):
-            header += [c["name"], f"{c['name']}_decimal"]
-        else:
-            header += [f"{c['name']}_decimal"]
-        names.append(c)
+    cols = [(c["name"], c["values"].startswith("exact")) for c in data["columns"]]
+    for name, ex in cols:
+        header += [name, f"{name}_decimal"] if ex else [f"{name}_decimal"]
     w.writerow(header)
     for s in data["samples"]:
         row = [s["kind"], *s["parameters"]["double"], *s["parameters"]["exact"]]
-        for c in names:
-            v = s["values"].get(c["name"])
-            if c["values"].startswith("exact"):
-                row += ["", ""] if v is None else [v["exact"], v["decimal"]]
-            else:
-                row += [""] if v is None else [v["decimal"]]
+        for name, ex in cols:
+            v = s["values"].get(name)
+            row += [""] * (1 + ex) if v is None else [v["exact"], v["decimal"]] if ex else [v["decimal"]]
         w.writerow(row)
     return buf.getvalue()
 

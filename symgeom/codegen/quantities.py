@@ -66,12 +66,10 @@ def coordinate_names(dim: int) -> tuple[str, ...]:
     return ("x", "y", "z")[:dim] if dim <= 3 else tuple(f"c{i}" for i in range(dim))
 
 
-def _scaled(obj: BernsteinForm, c: fmpq) -> BernsteinForm:
-    return obj if c == 1 else obj.scale(c)
-
-
 def _d(obj: BernsteinForm, direction: int, widths: Sequence[fmpq]) -> BernsteinForm:
-    return _scaled(obj.derivative(direction), 1 / widths[direction])
+    """The derivative in a global parameter: d/ds of the piece scaled by 1 / (b - a)."""
+    d = obj.derivative(direction)
+    return d if widths[direction] == 1 else d.scale(1 / widths[direction])
 
 
 def _partials(S: BernsteinForm, widths: Sequence[fmpq]) -> dict[str, BernsteinForm]:
@@ -90,11 +88,8 @@ def gaussian_curvature_numerator(S: BernsteinForm, widths: Sequence[fmpq] = (fmp
 def curvature_numerator(C: BernsteinForm, widths: Sequence[fmpq] = (fmpq(1),)) -> BernsteinForm:
     """x'y'' - y'x'' (2-D) or |C' x C''|^2 (3-D)."""
     d1 = _d(C, 0, widths)
-    d2 = _d(d1, 0, widths)
-    if C.dimension == 2:
-        return d1.cross(d2)
-    w = d1.cross(d2)
-    return w.dot(w)
+    w = d1.cross(_d(d1, 0, widths))
+    return w if C.dimension == 2 else w.dot(w)
 
 
 # -- factored builders ---------------------------------------------------------------------------------------

@@ -178,10 +178,7 @@ def net_lower_bound(nested: Any, k: int, what: str = "denominator", budget: int 
         L1, L2 = _split(L, degs, d)
         H1, H2 = _split(H, degs, d)
         mid = (a[d] + b[d]) / 2
-        for LL, HH, aa, bb in (
-            (L1, H1, a, (*b[:d], mid, *b[d + 1 :])),
-            (L2, H2, (*a[:d], mid, *a[d + 1 :]), b),
-        ):
+        for LL, HH, aa, bb in ((L1, H1, a, (*b[:d], mid, *b[d + 1 :])), (L2, H2, (*a[:d], mid, *a[d + 1 :]), b)):
             cmax = min(_corners(HH, degs))
             if cmax <= 0:
                 where = ", ".join(str(x) for x in aa)

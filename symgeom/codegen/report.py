@@ -4,12 +4,8 @@
 outputs, domain, pieces), the strategy and why (the candidates with their costs and bounds), the operation
 counts, the proof that the program equals the exact object, the promised error bound with its model and
 derivation, and the verification: compiler, flags, test points, measured errors (absolute, relative, ulps),
-error / bound ratios, and the timing.
-
-:meth:`GeneratedKernel.write` writes a folder atomically: the files go into a fresh temporary folder next to
-the destination, which is renamed into place only when every file is written (an existing destination, which
-must be empty or an earlier output of ``symgeom codegen``, is moved aside first and removed afterwards). An
-error or an interrupt leaves the destination as it was and no temporary folder behind.
+error / bound ratios, and the timing. :meth:`GeneratedKernel.write` writes the folder atomically
+(:func:`write_folder`): an error or an interrupt leaves the destination as it was and no temporary folder behind.
 
 >>> float_up(fmpq(1, 3)) == math.nextafter(1 / 3, 1), float_up(fmpq(1, 10)) == 0.1
 (True, True)
@@ -78,7 +74,7 @@ class GeneratedKernel:
     def report(self) -> dict:
         k = self.kernel
         be = backend(self.target)
-        d = {
+        return {
             "format": FORMAT,
             "symgeom": symgeom.__version__,
             "name": self.name,
@@ -86,27 +82,27 @@ class GeneratedKernel:
             "language": be.language,
             "files": sorted(self.files),
             "build": be.compile_hint(self.name),
-        }
-        d.update(k.describe())
-        d["strategy"] = {"name": k.strategy, **k.choice}
-        d["operations"] = k.operation_counts()
-        d["proof"] = k.proof
-        d["bound"] = {
-            "absolute": [float_up(x) for x in k.absolute_bound],
-            "outputs": list(k.outputs),
-            "meaning": "for every point of the domain, |computed - exact| <= absolute[c] for output c",
-            "model": MODEL,
-            "derivation": DERIVATION,
-            "per_piece": {
-                ",".join(str(i) for i in idx): [float_up(x) for x in b.absolute] for idx, b in sorted(k.bounds.items())
+            **k.describe(),
+            "strategy": {"name": k.strategy, **k.choice},
+            "operations": k.operation_counts(),
+            "proof": k.proof,
+            "bound": {
+                "absolute": [float_up(x) for x in k.absolute_bound],
+                "outputs": list(k.outputs),
+                "meaning": "for every point of the domain, |computed - exact| <= absolute[c] for output c",
+                "model": MODEL,
+                "derivation": DERIVATION,
+                "per_piece": {
+                    ",".join(str(i) for i in idx): [float_up(x) for x in b.absolute]
+                    for idx, b in sorted(k.bounds.items())
+                },
             },
+            "verification": self.verification.to_json() if self.verification else {"status": "not run"},
         }
-        d["verification"] = self.verification.to_json() if self.verification else {"status": "not run"}
-        return d
 
     def write(self, directory: str | Path) -> list[Path]:
-        """Write the source files and ``report.json`` into the folder ``directory``, atomically (see the module
-        docstring); its parents are created if needed. Returns the paths written."""
+        """Write the source files and ``report.json`` into the folder ``directory`` with :func:`write_folder`; its
+        parents are created if needed. Returns the paths written."""
         texts = dict(self.files)
         texts["report.json"] = json.dumps(self.report(), indent=2) + "\n"
         write_folder(directory, texts)

@@ -29,10 +29,7 @@ class Sample:
 
 
 def sample_points(
-    domain: Sequence[tuple[fmpq, fmpq]],
-    n: int,
-    seed: int = 0,
-    breakpoints: Sequence[Sequence[fmpq]] = (),
+    domain: Sequence[tuple[fmpq, fmpq]], n: int, seed: int = 0, breakpoints: Sequence[Sequence[fmpq]] = ()
 ) -> list[Sample]:
     """``n`` distinct test points (fewer only when the domain has fewer doubles), in the order corners,
     breakpoint neighbours, boundary, interior.
@@ -51,8 +48,7 @@ def sample_points(
     hi = [round_down(b) for _a, b in domain]
     if any(a > b for a, b in zip(lo, hi)):
         raise InputError("the domain contains no double")
-    out: list[Sample] = []
-    seen: set = set()
+    found: dict[tuple[fmpq, ...], str] = {}  # point: kind, in the order found
 
     def rand_coord(d: int) -> fmpq:
         a, b = domain[d]
@@ -60,31 +56,30 @@ def sample_points(
         m = rng.randint(0, 2**p)
         return double_to_fmpq(min(max(to_double(a + (b - a) * fmpq(m, 2**p)), lo[d]), hi[d]))
 
-    def add(pt: tuple[fmpq, ...], kind: str) -> None:
-        if len(out) < n and pt not in seen:
-            seen.add(pt)
-            out.append(Sample(pt, kind))
+    def add(pt: Sequence[fmpq], kind: str) -> None:
+        if len(found) < n:
+            found.setdefault(tuple(pt), kind)
 
     for c in product(*[(double_to_fmpq(lo[d]), double_to_fmpq(hi[d])) for d in range(k)]):
-        add(tuple(c), "corner")
+        add(c, "corner")
     bps = list(breakpoints) + [()] * (k - len(breakpoints))
     for d in range(k):
         for b in bps[d]:
             for x in sorted({round_down(b), round_up(b)}):
                 pt = [rand_coord(e) for e in range(k)]
                 pt[d] = double_to_fmpq(x)
-                add(tuple(pt), "breakpoint")
-    edges = max(0, (n - len(out)) // 4) if k else 0
+                add(pt, "breakpoint")
+    edges = max(0, (n - len(found)) // 4) if k else 0
     for i in range(edges):
         d = i % k
         pt = [rand_coord(e) for e in range(k)]
         pt[d] = double_to_fmpq(lo[d] if (i // k) % 2 == 0 else hi[d])
-        add(tuple(pt), "edge")
+        add(pt, "edge")
     tries = 0
-    while len(out) < n and tries < 20 * n:
-        add(tuple(rand_coord(d) for d in range(k)), "interior")
+    while len(found) < n and tries < 20 * n:
+        add([rand_coord(d) for d in range(k)], "interior")
         tries += 1
-    return out
+    return [Sample(pt, kind) for pt, kind in found.items()]
 
 
 __all__ = ["Sample", "sample_points"]

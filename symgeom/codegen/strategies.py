@@ -92,20 +92,21 @@ def _to_power(grid: Any, k: int) -> Any:
 
 def scalar_program(prog: Program, grid: Any, k: int, strategy: str, params: Sequence[int], comps: Sequence[int]) -> int:
     """The node computing one scalar Bernstein polynomial (``grid`` nested depth k over [0, 1]^k)."""
-    if strategy == "de-casteljau":
+    if strategy in ("de-casteljau", "horner"):
+        g = grid if strategy == "de-casteljau" else _to_power(grid, k)
+
+        def one(nodes: list[int], d: int) -> int:
+            if strategy == "horner":
+                return horner_1d(prog, nodes, params[d])
+            return de_casteljau_1d(prog, nodes, comps[d], params[d])
+
         if k == 1:
-            return de_casteljau_1d(prog, [prog.const(x) for x in grid], comps[0], params[0])
-        m, n = len(grid) - 1, len(grid[0]) - 1
-        cost_v_first = (m + 1) * n * (n + 1) // 2 + m * (m + 1) // 2
-        cost_u_first = (n + 1) * m * (m + 1) // 2 + n * (n + 1) // 2
-        if cost_v_first <= cost_u_first:
-            rows = [de_casteljau_1d(prog, [prog.const(x) for x in row], comps[1], params[1]) for row in grid]
-            return de_casteljau_1d(prog, rows, comps[0], params[0])
-        cols = [
-            de_casteljau_1d(prog, [prog.const(grid[i][j]) for i in range(m + 1)], comps[0], params[0])
-            for j in range(n + 1)
-        ]
-        return de_casteljau_1d(prog, cols, comps[1], params[1])
+            return one([prog.const(x) for x in g], 0)
+        m, n = len(g) - 1, len(g[0]) - 1
+        # de Casteljau reduces first in the direction that makes the whole cheaper
+        if strategy == "horner" or (m + 1) * n * (n + 1) + m * (m + 1) <= (n + 1) * m * (m + 1) + n * (n + 1):
+            return one([one([prog.const(x) for x in row], 1) for row in g], 0)
+        return one([one([prog.const(g[i][j]) for i in range(m + 1)], 0) for j in range(n + 1)], 1)
     if strategy == "basis":
         if k == 1:
             B = bernstein_basis(prog, len(grid) - 1, comps[0], params[0])
@@ -113,30 +114,17 @@ def scalar_program(prog: Program, grid: Any, k: int, strategy: str, params: Sequ
         m, n = len(grid) - 1, len(grid[0]) - 1
         Bu = bernstein_basis(prog, m, comps[0], params[0])
         Bv = bernstein_basis(prog, n, comps[1], params[1])
-        pairs = []
-        for i in range(m + 1):
-            for j in range(n + 1):
-                if grid[i][j] != 0:
-                    pairs.append((prog.mul(Bu[i], Bv[j]), prog.const(grid[i][j])))
-        return prog.dot_products(pairs)
-    power = _to_power(grid, k)
-    if strategy == "horner":
-        if k == 1:
-            return horner_1d(prog, [prog.const(x) for x in power], params[0])
-        inner = [horner_1d(prog, [prog.const(x) for x in row], params[1]) for row in power]
-        return horner_1d(prog, inner, params[0])
+        ij = [(i, j) for i in range(m + 1) for j in range(n + 1) if grid[i][j] != 0]
+        return prog.dot_products([(prog.mul(Bu[i], Bv[j]), prog.const(grid[i][j])) for i, j in ij])
     if strategy == "expanded":
+        power = _to_power(grid, k)
         if k == 1:
             pw = powers(prog, params[0], len(power) - 1)
             return prog.total([prog.mul(prog.const(c), pw[i]) for i, c in enumerate(power)])
         m, n = len(power) - 1, len(power[0]) - 1
         pu, pv = powers(prog, params[0], m), powers(prog, params[1], n)
-        terms = []
-        for i in range(m + 1):
-            for j in range(n + 1):
-                if power[i][j] != 0:
-                    terms.append(prog.mul(prog.const(power[i][j]), prog.mul(pu[i], pv[j])))
-        return prog.total(terms)
+        ij = [(i, j) for i in range(m + 1) for j in range(n + 1) if power[i][j] != 0]
+        return prog.total([prog.mul(prog.const(power[i][j]), prog.mul(pu[i], pv[j])) for i, j in ij])
     raise InputError(f"unknown evaluation strategy {strategy!r}; use one of {', '.join(BASIC_STRATEGIES)}")
 
 
@@ -149,13 +137,7 @@ def vector_program(prog: Program, net: Any, k: int, strategy: str, params: Seque
 
 
 def net_program(
-    prog: Program,
-    net: Any,
-    k: int,
-    rational: bool,
-    strategy: str,
-    params: Sequence[int],
-    comps: Sequence[int],
+    prog: Program, net: Any, k: int, rational: bool, strategy: str, params: Sequence[int], comps: Sequence[int]
 ) -> tuple[list[int], int | None]:
     """Output nodes (Cartesian coordinates) of a Bezier net of points (weight points if ``rational``) and the
     denominator node (None for polynomial nets)."""

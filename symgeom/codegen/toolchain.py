@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import atexit
 import ctypes
+import functools
 import hashlib
 import os
 import shutil
@@ -76,26 +77,20 @@ def find(kind: str) -> Toolchain | None:
     if kind in _FOUND:
         return _FOUND[kind]
     env, names, extra = _CANDIDATES[kind]
-    paths = []
+    # the compiler of $ENV only (flags in the variable are not passed), then the names on the PATH, then paths
     words = os.environ.get(env, "").split()
-    if words:  # the compiler only: flags in the variable are not passed
-        paths.append(words[0])
-    paths += [p for p in (shutil.which(n) for n in names) if p]
-    paths += [p for p in extra if os.path.exists(p)]
+    paths = words[:1] + [p for p in map(shutil.which, names) if p] + [p for p in extra if os.path.exists(p)]
     found = ((exe, _version(exe)) for p in paths if (exe := shutil.which(p) or (p if os.path.exists(p) else None)))
     _FOUND[kind] = next((Toolchain(kind, exe, v) for exe, v in found if v is not None), None)
     return _FOUND[kind]
 
 
-_WORKDIR: str | None = None
-
-
+@functools.cache
 def workdir() -> Path:
-    global _WORKDIR
-    if _WORKDIR is None:
-        _WORKDIR = tempfile.mkdtemp(prefix="symgeom-codegen-")
-        atexit.register(shutil.rmtree, _WORKDIR, True)
-    return Path(_WORKDIR)
+    """The temporary folder of this process's builds, removed at exit."""
+    d = tempfile.mkdtemp(prefix="symgeom-codegen-")
+    atexit.register(shutil.rmtree, d, True)
+    return Path(d)
 
 
 _LIBS: dict[str, ctypes.CDLL] = {}

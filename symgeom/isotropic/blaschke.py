@@ -66,9 +66,7 @@ def sigma_map(F: PolyVector) -> PolyVector:
         raise InputError("sigma acts on maps to P^3 (four homogeneous coordinates)")
     F0, F1, F2, F3 = F.coords
     m = F.mul
-    half = fmpq(1, 2)
-    out = [m(F0, F0), m(F0, F1), m(F0, F2), m(F0, F3), (m(F1, F1) + m(F2, F2)) * half]
-    return F.like(out).primitive()
+    return F.like([m(F0, F0), m(F0, F1), m(F0, F2), m(F0, F3), (m(F1, F1) + m(F2, F2)) * fmpq(1, 2)]).primitive()
 
 
 __all__ = ["INFINITY", "VERTEX", "blaschke_form", "pi", "sigma", "sigma_map"]

@@ -203,18 +203,14 @@ class PNBlend:
         """Which isoparametric curves of the isotropic patch are i-M circles (generic members): 'u' for the curves
         v = const (running in u), 'v' for u = const."""
         F = self.isotropic
-        out: dict[str, str | None] = {}
-        for var in ("u", "v"):
-            t = classify_curve(PolyVector(F.field, (var,), F.coords), var)
-            out[var] = t.circle.kind if t.circle is not None else None
-        return out
+        tests = {v: classify_curve(PolyVector(F.field, (v,), F.coords), v) for v in ("u", "v")}
+        return {v: t.circle.kind if t.circle is not None else None for v, t in tests.items()}
 
     def verify(self) -> PNBlend:
         cert = self.dual.certificate()
         cert.require()
         off = offset_surface(self.dual.surface, self.dual.normal, "d")
-        ok_off = _offset_distance_is_d(self.dual.surface, off)
-        if not ok_off:
+        if not _offset_distance_is_d(self.dual.surface, off):
             raise VerificationError("the offset surface is not at distance d")
         bad = [c for c in self.contacts if not c.passed]
         if bad:

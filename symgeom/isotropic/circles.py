@@ -232,11 +232,8 @@ def parabola(point: Sequence[Any], direction: Sequence[Any], k: Any, slope: Any 
     if kk == 0:
         raise DegenerateConfigurationError("k = 0 gives a line, not a parabola")
     s = exact(variable)
-    return _finish(
-        "parabola",
-        [1, P[0] + s * dx, P[1] + s * dy, P[2] + exact(slope) * s + kk * (dx * dx + dy * dy) * s * s],
-        variable,
-    )
+    z = P[2] + exact(slope) * s + kk * (dx * dx + dy * dy) * s * s
+    return _finish("parabola", [1, P[0] + s * dx, P[1] + s * dy, z], variable)
 
 
 def from_spheres(S1: IMSphere, S2: IMSphere, variable: str = "s") -> IMCircle:

@@ -23,7 +23,15 @@ from symgeom.exact.field import Scalar, exact, to_sympy
 from symgeom.exact.grammar import number_to_string as ns
 from symgeom.isotropic.circles import IMCircle, classify_curve
 from symgeom.isotropic.duality import DualSurface, plane_coefficients, weight
-from symgeom.isotropic.polymap import PolyVector, _move, content_free, field_with, poly_of, polynomial_of
+from symgeom.isotropic.polymap import (
+    PolyVector,
+    _move,
+    clear_denominators,
+    content_free,
+    field_with,
+    poly_of,
+    polynomial_of,
+)
 from symgeom.laguerre.minkowski import OrientedSphere
 from symgeom.laguerre.surfaces import Cone
 
@@ -136,23 +144,13 @@ def verify_tangency(
     c = plane_coefficients(Fm)  # c0 W + c123 . X = 0, unit normal c123 / D, h = -c0 / D
     D = weight(Fm)
     ok = True
-    for sph in (cone.cone.p0, cone.cone.p1):
+    for sph in (cone.cone.p0, cone.cone.p1):  # in contact: c0 + c123 . centre - D radius = 0 (times a denominator)
         vals = [*sph.center, sph.radius]
         K = field_with(Fm.variables, *vals).join(Fm.field)
         cc = c.embed(K)
-        Dk = _move(D, K)
-        acc = cc.coords[0]
-        parts = [poly_of(v, K) for v in vals]
-        den = K.ctx.constant(1)
-        for _, d in parts:
-            den = den * d
-        acc = cc.mul(acc, den)
-        for (n, d), ci in zip(parts[:3], cc.coords[1:]):
-            acc = acc + cc.mul(ci, n * (den / d))
-        nR, dR = parts[3]
-        acc = acc - cc.mul(Dk, nR * (den / dR))
-        if not cc.reduce(acc).is_zero():
-            ok = False
+        den, (n1, n2, n3, nR) = clear_denominators([poly_of(v, K) for v in vals], K)
+        acc = cc.mul(cc.coords[0], den) + cc.mul(cc[1], n1) + cc.mul(cc[2], n2) + cc.mul(cc[3], n3)
+        ok = ok and cc.reduce(acc - cc.mul(_move(D, K), nR)).is_zero()
     on = _homogeneous_equation(cone, Gm).is_zero()
     curve = PolyVector(Gm.field, (member_variable,), Gm.coords).primitive()
     return TangencyCheck(ok, on, max(curve.bidegree()[0], 0))

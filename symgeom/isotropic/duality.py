@@ -94,15 +94,9 @@ def dual_formula_110(F: PolyVector) -> PolyVector:
     F0, F1, F2, _ = F.coords
     m = F.mul
     T012, T013, T023, T123 = (mixed_product(F, ijk) for ijk in ((0, 1, 2), (0, 1, 3), (0, 2, 3), (1, 2, 3)))
-    N = m(F0, F0) + m(F1, F1) + m(F2, F2)
-    return F.like(
-        [
-            m(N, T012),
-            m(N, T023) - 2 * m(m(F0, F1), T123),
-            -m(N, T013) - 2 * m(m(F0, F2), T123),
-            2 * m(m(F0, F0), T123),
-        ]
-    )
+    N = weight(F)
+    coords = [m(N, T012), m(N, T023) - 2 * m(m(F0, F1), T123), -m(N, T013) - 2 * m(m(F0, F2), T123)]
+    return F.like([*coords, 2 * m(m(F0, F0), T123)])
 
 
 def meet_of_planes(c: PolyVector, cs: PolyVector, ct: PolyVector) -> PolyVector:
@@ -128,8 +122,7 @@ class DualSurface:
     """The dual F~ of an isotropic surface F, with its PN data.
 
     ``surface``: F~ as a primitive homogeneous vector (W, X_1, X_2, X_3); ``normal``: the unit normal as
-    (D, n_1 D, n_2 D, n_3 D) with D = F_0^2 + F_1^2 + F_2^2 (equal to the plane coefficients c_{123} of F);
-    ``support``: h = 2 F_0 F_3 / D (the plane of F(s, t) is n . X = h)."""
+    (D, n_1 D, n_2 D, n_3 D) with D = F_0^2 + F_1^2 + F_2^2 (n D = the plane coefficients c_123 of F)."""
 
     source: PolyVector
     surface: PolyVector
@@ -345,8 +338,7 @@ def undual(d: DualSurface) -> PolyVector:
     q, r = divmod(G.mul(pi[k], c.coords[0]), c.coords[k])
     if not r.is_zero():
         raise VerificationError("the stored normal is not parallel to the tangent plane")
-    out = G.like([q + pi[3], -pi[1], -pi[2], -pi[0]])
-    return out.primitive()
+    return G.like([q + pi[3], -pi[1], -pi[2], -pi[0]]).primitive()
 
 
 def offset_surface(G: PolyVector, normal: PolyVector, distance: Any = "d") -> PolyVector:

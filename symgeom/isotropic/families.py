@@ -238,16 +238,10 @@ def _has_positive(alpha: Scalar, beta: Scalar, delta: Scalar, sign: Sign) -> boo
 
 def _conic_point(alpha, beta, delta, sign: Sign):
     """A point (r0, rho0) of rho^2 = alpha r^2 + beta r + delta with rho0 > 0, preferring rational rho0."""
-    R = lambda r: shrink(alpha * r * r + beta * r + delta)  # noqa: E731
-    cands = [fmpq(0)]
-    if alpha != 0:
-        cands.append(shrink(-beta / (2 * alpha)))
-    for den in (1, 2, 3, 4, 5, 6):
-        for num in range(-12, 13):
-            cands.append(fmpq(num, den))
+    cands = [fmpq(0), *([shrink(-beta / (2 * alpha))] if alpha != 0 else [])]
     first = None
-    for r0 in cands:
-        v = R(r0)
+    for r0 in cands + [fmpq(num, den) for den in range(1, 7) for num in range(-12, 13)]:
+        v = shrink(alpha * r0 * r0 + beta * r0 + delta)
         if sign(v) <= 0:
             continue
         try:
@@ -289,17 +283,16 @@ def _eigen(S, sign: Sign):
     a, b, c = S[0][0], S[0][1], S[1][1]
     if b == 0:
         return [(a, (fmpq(1), fmpq(0))), (c, (fmpq(0), fmpq(1)))]
-    D = shrink((a - c) ** 2 + 4 * b * b)
+    r = _root(shrink((a - c) ** 2 + 4 * b * b), "eigenvalues of the top-view block")
+    return [(mu, (b, shrink(mu - a))) for mu in (shrink((a + c + r) / 2), shrink((a + c - r) / 2))]
+
+
+def _root(x: Scalar, what: str) -> Scalar:
+    """sqrt(x) in the field; FieldError if it is a nested radical (then classify and use the canonical form)."""
     try:
-        r, _ = sqrt_of(D)
+        return sqrt_of(x)[0]
     except NotRationalError:
-        raise FieldError(
-            "the eigenvalues of the top-view block need a nested radical; use the canonical form"
-        ) from None
-    out = []
-    for mu in (shrink((a + c + r) / 2), shrink((a + c - r) / 2)):
-        out.append((mu, (b, shrink(mu - a))))
-    return out
+        raise FieldError(f"the {what} need a nested radical; use the canonical form") from None
 
 
 def ellipse_families(Q: Quadric, sign: Sign = sign_of) -> list[CircleFamily]:
@@ -315,12 +308,7 @@ def ellipse_families(Q: Quadric, sign: Sign = sign_of) -> list[CircleFamily]:
             for (mj, _vj), (mi, vi) in (((m1, v1), (m2, v2)), ((m2, v2), (m1, v1))):
                 k = shrink((mj - mi) / g)
                 if sign(k) > 0 and mj != 0:
-                    try:
-                        root, _ = sqrt_of(shrink(k / norm2(vi)))
-                    except NotRationalError:
-                        raise FieldError(
-                            "the circle directions need a nested radical; use the canonical form"
-                        ) from None
+                    root = _root(shrink(k / norm2(vi)), "circle directions")
                     for eps in (1, -1):
                         P = (shrink(eps * root * vi[0]), shrink(eps * root * vi[1]))
                         directions.append((shrink(P[0] - b[0] / g), shrink(P[1] - b[1] / g), mj))
@@ -421,8 +409,7 @@ class Families:
                 out[f.kind] = "2-parameter"
             elif isinstance(out[f.kind], int):
                 out[f.kind] += 1
-        one = sum(v for v in out.values() if isinstance(v, int))
-        out["total_one_parameter"] = one
+        out["total_one_parameter"] = sum(v for v in out.values() if isinstance(v, int))
         out["two_parameter"] = any(f.dimension == 2 for f in self.families)
         return out
 

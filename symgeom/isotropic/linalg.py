@@ -75,6 +75,15 @@ def nullspace(rows: Sequence[Sequence[Any]], ncols: int | None = None) -> list[l
     return basis
 
 
+def mat_mul(A: Sequence[Sequence[Scalar]], B: Sequence[Sequence[Scalar]]) -> list[list[Scalar]]:
+    n, m, p = len(A), len(B), len(B[0])
+    return [[shrink(sum((A[i][k] * B[k][j] for k in range(m)), fmpq(0))) for j in range(p)] for i in range(n)]
+
+
+def transpose(A: Sequence[Sequence[Scalar]]) -> list[list[Scalar]]:
+    return [list(r) for r in zip(*A)]
+
+
 def identity(n: int) -> list[list[Scalar]]:
     """The n x n identity matrix (exact)."""
     return [[fmpq(1) if i == j else fmpq(0) for j in range(n)] for i in range(n)]
@@ -89,4 +98,4 @@ def coefficient_rows(vec, variable: str) -> list[list[Scalar]]:
     return [[d.get((k,), fmpq(0)) for d in cols] for k in range(deg + 1)]
 
 
-__all__ = ["coefficient_rows", "echelon", "identity", "nullspace", "rank"]
+__all__ = ["coefficient_rows", "echelon", "identity", "mat_mul", "nullspace", "rank", "transpose"]

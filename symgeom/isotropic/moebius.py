@@ -230,15 +230,18 @@ def im_degree_by_intersection(W: Any, circle=None) -> int:
     Cv, P, d = _along(W, circle or ellipse(("1/2", "-3/4"), "25/9", ("2/3", "-1/5", "1/7")).curve)
     if P.is_zero():
         raise DegenerateConfigurationError("the i-M circle lies on the surface")
-    w = Cv.coords[0]  # 1 + s^2 (times a constant): both absolute points of the circle
+    _, k = _divide_out(P, Cv.coords[0])  # 1 + s^2 (times a constant): both absolute points of the circle
+    return 2 * d - 2 * k  # P has degree 2d as a binary form in s
+
+
+def _divide_out(P: fmpq_mpoly, w: fmpq_mpoly) -> tuple[fmpq_mpoly, int]:
+    """P with all its factors w divided out, and their number."""
     k = 0
     while True:
         q, r = divmod(P, w)
         if not r.is_zero():
-            break
-        P = q
-        k += 1
-    return 2 * d - 2 * k  # P has degree 2d as a binary form in s
+            return P, k
+        P, k = q, k + 1
 
 
 def invert_surface(W: Any, p: Sequence[Any]) -> Scalar:
@@ -254,12 +257,7 @@ def invert_surface(W: Any, p: Sequence[Any]) -> Scalar:
     poly, F = polynomial_of(sub, XYZ)
     names, g = F.ctx.names(), F.ctx.gens()
     c = [n / d.leading_coefficient() for n, d in (poly_of(px, F), poly_of(py, F))]
-    r = (g[names.index("x")] - c[0]) ** 2 + (g[names.index("y")] - c[1]) ** 2
-    while True:
-        q, rem = divmod(poly, r)
-        if not rem.is_zero():
-            break
-        poly = q
+    poly, _ = _divide_out(poly, (g[names.index("x")] - c[0]) ** 2 + (g[names.index("y")] - c[1]) ** 2)
     return shrink(F.from_polynomials(poly, F.ctx.constant(1)))
 
 

@@ -21,20 +21,11 @@ from flint import fmpq
 from symgeom.errors import InputError
 from symgeom.exact.field import FieldElement, Scalar, exact, shrink, to_sympy
 from symgeom.exact.vectors import sign as sign_of
-from symgeom.isotropic.linalg import identity, rank
+from symgeom.isotropic.linalg import identity, mat_mul, rank, transpose
 from symgeom.isotropic.polymap import PolyVector, apply_matrix, polynomial_of
 from symgeom.isotropic.space import IsotropicIsometry
 
 VARS = ("x", "y", "z")
-
-
-def mat_mul(A: Sequence[Sequence[Scalar]], B: Sequence[Sequence[Scalar]]) -> list[list[Scalar]]:
-    n, m, p = len(A), len(B), len(B[0])
-    return [[shrink(sum((A[i][k] * B[k][j] for k in range(m)), fmpq(0))) for j in range(p)] for i in range(n)]
-
-
-def transpose(A: Sequence[Sequence[Scalar]]) -> list[list[Scalar]]:
-    return [list(r) for r in zip(*A)]
 
 
 class Quadric:
@@ -47,10 +38,8 @@ class Quadric:
         m = [[exact(x) for x in row] for row in M]
         if len(m) != 4 or any(len(r) != 4 for r in m):
             raise InputError("a quadric matrix is 4 x 4, on homogeneous points (1, x, y, z)")
-        for i in range(4):
-            for j in range(i + 1, 4):
-                if m[i][j] != m[j][i]:
-                    raise InputError("a quadric matrix must be symmetric")
+        if any(m[i][j] != m[j][i] for i in range(4) for j in range(i + 1, 4)):
+            raise InputError("a quadric matrix must be symmetric")
         if all(m[i][j] == 0 for i in range(1, 4) for j in range(1, 4)):
             raise InputError("the quadratic part is zero: this is a plane or a constant, not a quadric")
         self.M = [[shrink(x) for x in row] for row in m]
@@ -101,12 +90,7 @@ class Quadric:
 
     @property
     def parameters(self) -> tuple[str, ...]:
-        ps: set[str] = set()
-        for r in self.M:
-            for x in r:
-                if isinstance(x, FieldElement):
-                    ps |= set(x.free_params)
-        return tuple(sorted(ps))
+        return tuple(sorted({p for r in self.M for x in r if isinstance(x, FieldElement) for p in x.free_params}))
 
     # -- evaluation --------------------------------------------------------------------------------------
     def __call__(self, p: Sequence[Any]) -> Scalar:
@@ -161,10 +145,8 @@ class Quadric:
         """mu with other = mu self (after checking proportionality)."""
         if not self.proportional(other):
             raise InputError("the quadrics are not proportional")
-        a = [x for r in self.M for x in r]
-        b = [x for r in other.M for x in r]
-        k = next(i for i, x in enumerate(a) if x != 0)
-        return shrink(b[k] / a[k])
+        i, j = next((i, j) for i in range(4) for j in range(4) if self.M[i][j] != 0)
+        return shrink(other.M[i][j] / self.M[i][j])
 
     def substitute(self, values: dict[str, Any]) -> Quadric:
         def sub(x):

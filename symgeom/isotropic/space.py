@@ -28,6 +28,8 @@ from symgeom.errors import InputError
 from symgeom.exact.field import Scalar, exact, shrink
 from symgeom.exact.grammar import number_to_string
 from symgeom.exact.vectors import sign
+from symgeom.isotropic.linalg import mat_mul
+from symgeom.isotropic.polymap import apply_matrix
 
 
 def isotropic_product(v: Sequence[Any], w: Sequence[Any]) -> Scalar:
@@ -175,14 +177,9 @@ class IsotropicIsometry:
         """The composition self o other (other first)."""
         if not isinstance(other, IsotropicIsometry):
             return NotImplemented
-        M, N = self.matrix(), other.matrix()
-        P = [[shrink(sum((M[i][k] * N[k][j] for k in range(4)), exact(0))) for j in range(4)] for i in range(4)]
+        P = mat_mul(self.matrix(), other.matrix())
         return IsotropicIsometry(
-            rotation=((P[1][1], P[1][2]), (P[2][1], P[2][2])),
-            translation=(P[1][0], P[2][0]),
-            shear=(P[3][1], P[3][2]),
-            scale=P[3][3],
-            lift=P[3][0],
+            ((P[1][1], P[1][2]), (P[2][1], P[2][2])), (P[1][0], P[2][0]), (P[3][1], P[3][2]), P[3][3], P[3][0]
         )
 
     def inverse(self) -> IsotropicIsometry:
@@ -197,10 +194,7 @@ class IsotropicIsometry:
 
     def apply_homogeneous(self, F):
         """The image of a :class:`~symgeom.isotropic.polymap.PolyVector` (w, w x, w y, w z)."""
-        from symgeom.isotropic.polymap import apply_matrix
-
-        M = self.matrix()
-        return apply_matrix(M, F)
+        return apply_matrix(self.matrix(), F)
 
     def is_identity(self) -> bool:
         return self.matrix() == IsotropicIsometry().matrix()

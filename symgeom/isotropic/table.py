@@ -217,13 +217,8 @@ def form_report(
 
 def table(implicit: bool = False, with_cones: bool = True, special: bool = True) -> list[FormReport]:
     """Every canonical form (and, with ``special``, every special member): the reconstructed Table 5.2."""
-    rows = []
-    for F in FORMS:
-        rows.append(form_report(F, implicit=implicit, with_cones=with_cones))
-        if special:
-            for name, vals in F.special:
-                rows.append(form_report(F, vals, member=name, implicit=implicit, with_cones=with_cones))
-    return rows
+    rows = [(F, name, vals) for F in FORMS for name, vals in (("sample", None), *(F.special if special else ()))]
+    return [form_report(F, vals, member=name, implicit=implicit, with_cones=with_cones) for F, name, vals in rows]
 
 
 def summary_row(r: FormReport) -> dict[str, Any]:

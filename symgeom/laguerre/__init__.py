@@ -1,10 +1,7 @@
-"""Laguerre geometry: oriented spheres as points of Minkowski space R^{3,1} (Dahl 2014, sec. 2.2).
-
-Oriented spheres and the Minkowski product (:mod:`.minkowski`), natural quadrics as Laguerre data with their
-isotropic hypersurfaces, Lemma 2.4 and Cor. 2.5 (:mod:`.surfaces`), touching curves of curves of spheres
-(:mod:`.contact`), focal spheres (:mod:`.dandelin`), curves of spheres with their Minkowski and Euclidean
-Frenet invariants (:mod:`.curves`, Dahl 2014 sec. 3.3) and the exact regularity tests of pipe and canal surfaces
-(3.45)-(3.47), Thms 3.25-3.26 (:mod:`.regularity`).
+"""Laguerre geometry (Dahl 2014, sec. 2.2, 3.3, 3.4.5): oriented spheres as points of R^{3,1} (:mod:`.minkowski`),
+natural quadrics with their isotropic hypersurfaces, Lemma 2.4, Cor. 2.5 (:mod:`.surfaces`), touching curves
+(:mod:`.contact`), focal spheres (:mod:`.dandelin`), curves of spheres and their Frenet invariants (:mod:`.curves`)
+and the exact regularity tests (3.45)-(3.47), Thms 3.25-3.26 (:mod:`.regularity`).
 
 >>> causal_character((3, 0, 0, 5)), OrientedSphere((0, 0, 1), 1).tangential_distance_squared((0, 0, -1, -1))
 ('time-like', 0)

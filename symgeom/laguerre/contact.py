@@ -1,16 +1,10 @@
 """Touching curves: Lemma 2.4 and its plane and sphere analogues applied to curves of spheres.
 
-A curve of oriented spheres f(t) = (s(t); r(t)) is a curve in R^{3,1}, stored as a Bezier curve of dimension 4
-(rational: weight points ``(w, w x1, w x2, w x3, w r)``). Its touching curve with a natural quadric is computed
-in homogeneous coordinates, so no division happens and the degree is the one the thesis states
-(Dahl 2014, sec. 3.2.2): ``deg T = 2 deg f`` on a cone, ``deg f`` on a plane or a sphere.
-
-With f = Q / w and the cone through p0, p1 (d = p1 - p0, D = ||d||^2), Lemma 2.4 reads
-
-    s = <Q - w p0, d>,   p(u0) = (w D p0 + s d) / (w D),     T = (P4 Q - Q4 P) / (w (P4 - D Q4))
-
-with P = w D p0 + s d. The same formulas work for constant spheres (exact scalars) and for families
-parametrized by a Bezier surface.
+A curve of spheres f(t) = (s(t); r(t)) is a Bezier curve of dimension 4 (rational: weight points
+``(w, w x1, w x2, w x3, w r)``). Its touching curve is computed in homogeneous coordinates, without division, and
+has the degree the thesis states (Dahl 2014, sec. 3.2.2): ``2 deg f`` on a cone, ``deg f`` on a plane or a sphere.
+With f = Q / w and the cone through p0, p1 (d = p1 - p0, D = ||d||^2), Lemma 2.4 reads s = <Q - w p0, d>,
+P = w D p0 + s d, T = (P4 Q - Q4 P) / (w (P4 - D Q4)); the same formulas serve constant spheres and families.
 """
 
 from __future__ import annotations

@@ -1,17 +1,10 @@
-"""Minkowski space R^{3,1}: oriented spheres as points, the Minkowski product and the tangential distance.
+"""Minkowski space R^{3,1}: oriented spheres as points, the Minkowski product and the tangential distance (Dahl
+2014, sec. 2.2.1, eq. (2.1)-(2.2)): <v, v'> = v1 v1' + v2 v2' + v3 v3' - v4 v4', d(p0, p1) = ||p1 - p0||.
 
-Dahl 2014, sec. 2.2.1, eq. (2.1)-(2.2) (and (1.1)-(1.2), (3.9)):
-
-    <v, v'> = v1 v1' + v2 v2' + v3 v3' - v4 v4',        d(p0, p1) = ||p1 - p0|| = sqrt(<p1 - p0, p1 - p0>).
-
-An oriented sphere is the point ``(x1, x2, x3; r)``: centre and *signed* radius. Orientation convention
-(the thesis's, pinned down by its worked examples, dahl_blends.md sec. 1.2): a positive radius means the
-normals point to the inside of the sphere, a negative radius that they point outwards. A point of R^3 is the
-sphere of radius 0. Two spheres are in *oriented contact* when their tangential distance is zero: they touch,
-and their unit normals agree at the touching point.
-
-The functions here are generic in the scalar type: exact scalars (``fmpq``, field elements) and, for curves and
-families of spheres, any ring elements with ``+ - *`` (polynomial Bezier objects).
+An oriented sphere is the point ``(x1, x2, x3; r)``, centre and *signed* radius: a positive radius means normals
+pointing inside (the thesis's convention, dahl_blends.md sec. 1.2); a point is the sphere of radius 0. Spheres
+are in *oriented contact* when their tangential distance is zero (they touch with equal unit normals). The
+functions are generic in the scalars: exact ones, or ring elements with ``+ - *`` (polynomial Bezier objects).
 """
 
 from __future__ import annotations
@@ -22,6 +15,7 @@ from typing import Any
 
 from symgeom.errors import DegenerateConfigurationError, InputError
 from symgeom.exact.field import exact, shrink
+from symgeom.exact.grammar import number_to_string
 from symgeom.exact.vectors import sign
 
 
@@ -121,8 +115,6 @@ class OrientedSphere:
         return tuple(shrink((r1 * a - r0 * b) / (r1 - r0)) for a, b in zip(self.center, other.center))
 
     def to_json(self) -> list[str]:
-        from symgeom.exact.grammar import number_to_string
-
         return [number_to_string(x) for x in self.vector]
 
     def __repr__(self) -> str:

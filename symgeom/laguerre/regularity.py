@@ -1,21 +1,16 @@
-"""Exact regularity checks of pipe and canal surfaces (Dahl 2014, sec. 3.4.5, (3.45)-(3.47), Thms 3.25-3.26).
+"""Exact regularity checks of pipe and canal surfaces (Dahl 2014, sec. 3.4.5, (3.45)-(3.47), Thms 3.25-3.26),
+decided by Sturm sequences, never by sampling.
 
-A pipe surface of radius R around the spine s(t) has no local self-intersections if |R| is less than the
-minimal radius of curvature of the spine, i.e. R^2 kappa(t)^2 < 1 for all t, with the rational function
-kappa^2 = |s' x s''|^2 / |s'|^6. That is a polynomial positivity condition, decided exactly by Sturm sequences
-(never by sampling).
+Pipes: the radius R is regular iff R^2 kappa(t)^2 < 1 for all t, kappa^2 = |s' x s''|^2 / |s'|^6 (Thm 3.26).
+Canal surfaces: EG - F^2 = nu^2 kappa^4 r^2 Lambda_1^2 (Lambda_1 (1 + r Lambda_2) - r cos(theta))^2, so the
+envelope of f = (s; r) is regular for every theta iff, with a = ||f'||^2, L = r' (s' . s'') - r'' |s'|^2 and
+c = |s' x s''|^2,
 
-Canal surfaces. EG - F^2 = nu^2 kappa^4 r^2 Lambda_1^2 (Lambda_1 (1 + r Lambda_2) - r cos(theta))^2, so the
-envelope of f = (s; r) is locally regular for every theta iff |Lambda_1 (1 + r Lambda_2)| > |r|, i.e. with
-a = ||f'||^2, L = r' (s' . s'') - r'' |s'|^2 (= a nu^2 Lambda_2) and c = |s' x s''|^2:
+    (nu^2 a + r L)^2 - r^2 a c > 0          (and a > 0: the envelope is real)
 
-    (nu^2 a + r L)^2 - r^2 a c > 0          (and a > 0: the envelope is real),
-
-a rational positivity condition decided exactly (:func:`canal_radius_is_regular`). The printed (3.45),
-|r| < |Lambda_1 / (cos(theta) - Lambda_1 Lambda_2)| for all theta, i.e. |r| (1 + |Lambda_1 Lambda_2|) < Lambda_1, is
-sufficient but not necessary (it also excludes the radii of the opposite sign, which cannot be singular);
-for pipes (Lambda_2 = 0) both are (3.47). Thm 3.25: the envelope is developable iff kappa = 0 and L = 0
-(:func:`canal_is_developable`).
+(:func:`canal_radius_is_regular`). The printed (3.45), |r| (1 + |Lambda_1 Lambda_2|) < Lambda_1, is sufficient but
+not necessary (it also excludes radii of the opposite sign, which cannot be singular). Thm 3.25: the envelope is
+developable iff kappa = 0 and L = 0 (:func:`canal_is_developable`).
 """
 
 from __future__ import annotations
@@ -25,6 +20,7 @@ from typing import Any
 
 from flint import fmpq, fmpq_poly
 
+from symgeom.bezier.zeros import isolate_roots
 from symgeom.errors import FieldError, InputError
 from symgeom.exact.field import FieldElement, exact, shrink, sqrt_of
 from symgeom.exact.realroots import positive_on, real_root_count
@@ -95,8 +91,6 @@ def poles_in(xs: Sequence[Any], var: str, lo: Any, hi: Any) -> list:
     """The poles in the closed interval [lo, hi] (rational end points) of the exact rational functions ``xs`` of
     ``var``: the real roots there of their denominators, as sorted :class:`symgeom.bezier.zeros.Root` objects
     (exact rationals or isolating intervals), exactly."""
-    from symgeom.bezier.zeros import isolate_roots
-
     a, b = exact(lo), exact(hi)
     if isinstance(a, FieldElement) or isinstance(b, FieldElement):
         raise InputError(f"a parameter interval needs rational end points, got [{a}, {b}]")

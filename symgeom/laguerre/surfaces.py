@@ -1,15 +1,10 @@
-"""Natural quadrics as Laguerre data: oriented planes, spheres, cones and cylinders (Dahl 2014, sec. 2.2).
+"""Natural quadrics as Laguerre data: oriented planes, spheres, cones and cylinders (Dahl 2014, sec. 2.2). The
+oriented spheres in contact with a surface form its *isotropic hypersurface* in R^{3,1}:
 
-Each surface is the envelope of the oriented spheres in oriented contact with it; those spheres form its
-*isotropic hypersurface* in R^{3,1}:
-
-* oriented plane ``n . x = h`` (unit normal n): the hyperplane ``n . c - r = h`` of spheres (c; r); the touching
-  point of such a sphere is ``c - r n`` (dahl_blends.md sec. 1.2);
-* oriented sphere ``S = (c_S; r_S)`` as a surface: the light cone ``||x - S||^2 = 0``; touching point
-  ``(r_S c - r c_S) / (r_S - r)``;
-* cone (or cylinder) through two inscribed oriented spheres p0, p1 (a space-like line, Rem. 2.3): the
-  isotropic quadric of Cor. 2.5, eq. (2.7), ``<x - p0, d>^2 - ||x - p0||^2 ||d||^2 = 0`` with d = p1 - p0;
-  the tangent sphere and touching point of Lemma 2.4, eq. (2.5)-(2.6).
+* plane ``n . x = h`` (unit normal n): the hyperplane ``n . c - r = h``; touching point ``c - r n``;
+* sphere ``S = (c_S; r_S)``: the light cone ``||x - S||^2 = 0``; touching point ``(r_S c - r c_S) / (r_S - r)``;
+* cone (or cylinder) through inscribed spheres p0, p1 (a space-like line, Rem. 2.3): Cor. 2.5, eq. (2.7),
+  ``<x - p0, d>^2 - ||x - p0||^2 ||d||^2 = 0`` (d = p1 - p0); tangent sphere and touching point, Lemma 2.4.
 
 Offsetting by R is the translation (0, 0, 0; -R) of R^{3,1} (Rem. 2.1), which keeps every tangential distance.
 """
@@ -21,6 +16,8 @@ from typing import Any
 
 from symgeom.errors import DegenerateConfigurationError, FieldError, InputError
 from symgeom.exact.field import exact, shrink
+from symgeom.exact.grammar import number_to_string
+from symgeom.exact.jsondata import child, number_from_json
 from symgeom.exact.vectors import cross, dot3, sign
 from symgeom.laguerre.minkowski import (
     OrientedSphere,
@@ -140,8 +137,6 @@ class OrientedPlane(NaturalQuadric):
         return OrientedPlane([-x for x in self.normal], -self.offset_value)
 
     def to_json(self) -> dict:
-        from symgeom.exact.grammar import number_to_string
-
         return {
             "type": "plane",
             "normal": [number_to_string(x) for x in self.normal],
@@ -310,14 +305,8 @@ class Cone(NaturalQuadric):
 
     def contains_sphere(self, x: Any) -> bool:
         """Is x on the line of the cone (an inscribed sphere)?"""
-        s = as_sphere(x)
-        r = s - self.p0
-        d = self.direction
-        for i in range(4):
-            for j in range(i + 1, 4):
-                if r[i] * d[j] - r[j] * d[i] != 0:
-                    return False
-        return True
+        r, d = as_sphere(x) - self.p0, self.direction
+        return all(r[i] * d[j] - r[j] * d[i] == 0 for i in range(4) for j in range(i + 1, 4))
 
     def to_json(self) -> dict:
         return {"type": self.kind_name, "spheres": [self.p0.to_json(), self.p1.to_json()]}
@@ -330,7 +319,6 @@ def quadric_from_json(d: Any, where: str = "") -> NaturalQuadric:
     """Parse ``{"type": "plane", "normal": [...], "offset": h}``, ``{"type": "sphere", "sphere": [x, y, z, r]}``
     or ``{"type": "cone" | "cylinder", "spheres": [[x, y, z, r], [x, y, z, r]]}`` (exact numbers; ``where`` is
     the JSON Pointer of ``d``, for messages)."""
-    from symgeom.exact.jsondata import child, number_from_json
 
     def numbers(v: Any, n: int, at: str) -> list:
         if not isinstance(v, list) or len(v) != n:

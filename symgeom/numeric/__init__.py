@@ -1,19 +1,14 @@
 """Numeric rolling-ball blending by spine marching on the Voronoi surface (Jaiswal, Ghosal, Gurumoorthy 2001),
-measured against symgeom's exact blends.
+measured against symgeom's exact blends: floats (or mpmath at a chosen precision) are allowed here, and every
+result is measured (residuals) and, where the exact blend exists, compared with it. Faces: :mod:`.quadrics`
+(closed-form foot points) and :mod:`.parametric` (Bezier / B-spline surfaces), built by :func:`face_from`; the
+algorithm: :mod:`.spine` (eq. (4), Algorithm Spine, the corrector), :mod:`.edge`, :mod:`.trace` (eqs. (6)-(7)),
+:mod:`.march`; exact results: :mod:`.fit`, :mod:`.blend` (eq. (5)); measures: :mod:`.residuals`,
+:mod:`.exact_spine`; :mod:`.result` (``symgeom march``), :mod:`.spec`. Failures are
+:class:`symgeom.errors.MarchingError` with a reason, where, and the last good state.
 
-This is the numeric layer of symgeom: floats (or mpmath at a chosen precision) are allowed here; every result
-is measured (residuals) and, where symgeom has the exact blend, compared with it.
-
-* faces: :mod:`.quadrics` (planes, spheres, cones, cylinders: closed-form foot points) and :mod:`.parametric`
-  (Bezier / B-spline surfaces: subdivision start + safeguarded Newton), built by :func:`face_from`;
-* :mod:`.spine`: points in assignment, eq. (4), Algorithm Spine, the refinement, the corrector;
-* :mod:`.edge`: starting points on the intersection curve; :mod:`.trace`: tracing with eqs. (6)-(7),
-  termination, singular points; :mod:`.march`: the algorithm end to end;
-* :mod:`.fit`: exact cubic B-spline spine and trimlines; :mod:`.blend`: the exact eq. (5) surface;
-* :mod:`.residuals`, :mod:`.exact_spine`: measured accuracy; :mod:`.result`: everything together
-  (``symgeom march``); :mod:`.spec`: the JSON spec.
-
-Failures are :class:`symgeom.errors.MarchingError` with a reason, where, and the last good state.
+>>> context_for(40).dps, context_for("float") is FLOAT, as_law("range:1/2").describe()
+(40, True, 'range:1/2')
 """
 
 from symgeom.numeric.context import FLOAT, MPContext, context_for, mp

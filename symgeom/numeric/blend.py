@@ -5,18 +5,12 @@ the fitted trimlines a(lambda), b(lambda) and spine c(lambda):
     w_a = w_s = (a - c).(b - c) + r^2,  w_b = 2 d^2,
     a^ = [(a - c).(b - c) + r^2] a,  s^ = r^2 (a + b) + [(a - c).(b - c) - r^2] c,  b^ = 2 d^2 b.
 
-Every lambda-section is a rational quadratic from a to b whose middle control point s^/w_s is the intersection
-of the tangents of the circle about c at a and b (for |a - c| = |b - c| = r), with shape invariant
-w_s^2 / (w_a w_b) = ((a-c).(b-c) + r^2) / (2 d^2); it is the circular arc of the rolling ball exactly when
-d = r (then the invariant is cos^2(theta/2), theta the angle of the arc). The paper leaves r and d "as defined
-in (Farouki and Sverrisson, 1996)"; symgeom takes d = r, the ball radius (re-derived in
-``derivations/jaiswal2001.py``). For a variable radius r^2 = d^2 = (|a - c|^2 + |b - c|^2) / 2, a polynomial in
-lambda, so the surface stays rational.
-
-The surface is assembled per knot span as a rational Bezier patch of bidegree (9, 2) (points[i][j], i along
-lambda, j along mu, mu = 0 on surface 1) and joined into a rational B-spline surface: the products of C^2 cubic
-splines are C^2, so the lambda-knots have multiplicity 7. All of it is exact arithmetic on the exact fitted
-curves: the boundaries mu = 0 and mu = 1 are the fitted trimlines, exactly.
+Each lambda-section is a rational quadratic from a to b, its middle point the intersection of the circle's
+tangents at a and b, with shape invariant w_s^2 / (w_a w_b) = ((a-c).(b-c) + r^2) / (2 d^2): the ball's circular
+arc exactly when d = r, which symgeom takes (the paper leaves r and d to Farouki and Sverrisson; re-derived in
+``derivations/jaiswal2001.py``); for a variable radius r^2 = d^2 = (|a - c|^2 + |b - c|^2) / 2. Per knot span a
+rational Bezier patch of bidegree (9, 2) (mu = 0 on surface 1), joined into a rational B-spline surface with
+lambda-knots of multiplicity 7 (products of C^2 cubics), all in exact arithmetic.
 """
 
 from __future__ import annotations
@@ -37,7 +31,12 @@ DEGREE = 9
 
 def fs_patch(a: BezierCurve, b: BezierCurve, c: BezierCurve, r2: Any | None = None) -> BezierSurface:
     """Eq. (5) with d = r over one span: a rational Bezier surface of bidegree (9, 2) for cubic a, b, c.
-    ``r2`` is the exact r^2 (constant radius) or None (r^2 = (|a - c|^2 + |b - c|^2)/2)."""
+    ``r2`` is the exact r^2 (constant radius) or None (r^2 = (|a - c|^2 + |b - c|^2)/2).
+
+    >>> S = fs_patch(*(BezierCurve([p] * 4) for p in ([1, 0, 0], [0, 1, 0], [0, 0, 0])), 1)   # the unit circle arc
+    >>> S.degree, S(0, "1/2"), sum(x * x for x in S(0, "1/3"))
+    ((9, 2), (3/5, 4/5, 0), 1)
+    """
     A = a - c
     B = b - c
     AB = A.dot(B)
@@ -77,12 +76,10 @@ def radius_squared(law: Any) -> Any | None:
 
 
 def fs_net(a: list, b: list, c: list, r2: Any | None = None) -> list:
-    """The control net of :func:`fs_patch` from the cubic Bezier control points of a, b, c (lists of exact
-    3-vectors), computed directly in the binomial-scaled homogeneous form that symgeom's Bernstein algebra uses
-    (README, "How the Bernstein algebra is stored"): a Bernstein polynomial sum P_i B_i^n is the FLINT
-    ``fmpq_poly`` h(x) = sum binom(n, i) P_i x^i, products are products of h, degree elevation by k is the
-    factor (1 + x)^k, and P_i is the coefficient of x^i over binom(n, i). Equal to ``fs_patch(...).points``
-    (tested); much faster, which matters for a blend with a thousand spans."""
+    """The control net of :func:`fs_patch` from the cubic Bezier control points of a, b, c (lists of exact 3-vectors),
+    in the binomial-scaled form of symgeom's Bernstein algebra (README, "How the Bernstein algebra is stored"):
+    sum P_i B_i^n is the ``fmpq_poly`` sum binom(n, i) P_i x^i, so products are products and elevation by k is a
+    factor (1 + x)^k. Equal to ``fs_patch(...).points`` (tested) and much faster (blends have thousands of spans)."""
 
     def h(ctrl, k):
         return fmpq_poly([comb(3, i) * p[k] for i, p in enumerate(ctrl)])

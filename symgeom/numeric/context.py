@@ -1,9 +1,7 @@
 """Number systems of the numeric layer: IEEE double (``FLOAT``) or mpmath at a chosen precision (``mp(dps)``).
-
-Every algorithm of :mod:`symgeom.numeric` is written once, over a context ``ctx`` that converts exact input to
-its numbers (``ctx.num``) and supplies the elementary functions. 3-vectors are plain tuples; the helpers below
-work for floats and mpmath numbers alike. mpmath contexts are private ``mpmath.MPContext`` instances, so a
-marching run at 40 digits never changes the global ``mpmath.mp`` precision.
+Every algorithm is written once over a context ``ctx`` that converts exact input (``ctx.num``) and supplies the
+elementary functions; 3-vectors are plain tuples. mpmath contexts are private ``mpmath.MPContext`` instances, so a
+run at 40 digits never changes the global ``mpmath.mp`` precision.
 """
 
 from __future__ import annotations
@@ -12,7 +10,11 @@ import math
 from fractions import Fraction
 from typing import Any
 
-from symgeom.errors import InputError
+from flint import fmpq, fmpz
+
+from symgeom.errors import ExactnessError, InputError
+from symgeom.exact.coerce import to_rational
+from symgeom.exact.field import FieldElement, exact
 
 Vec = tuple
 
@@ -95,8 +97,6 @@ class MPContext(_Context):
 
 def _to_python_number(x: Any, ctx: Any):
     """int / float / Fraction / mpf for the given context (exact values are kept exact until ``num``)."""
-    from flint import fmpq, fmpz
-
     if isinstance(x, bool):
         raise InputError(f"{x!r} is not a number")
     if isinstance(x, (int, float, Fraction)):
@@ -111,11 +111,7 @@ def _to_python_number(x: Any, ctx: Any):
     if mod.startswith("numpy"):
         return float(x)
     if isinstance(x, str):
-        from symgeom.exact.field import exact
-
         return _to_python_number(exact(x), ctx)
-    from symgeom.exact.field import FieldElement
-
     if isinstance(x, FieldElement):
         if x.field.has_imaginary_unit and x.imag != 0:
             raise InputError(f"{x} is not a real number")
@@ -151,13 +147,9 @@ def real_value(v: Any, what: str) -> float:
     >>> real_value("1e-8", "/tolerance")
     1e-08
     """
-    from symgeom.exact.coerce import to_rational
-
     if isinstance(v, bool) or not isinstance(v, (int, float, str)):
         raise InputError(f"{what}: must be a number such as '1e-8', got {v!r:.40}")
     if isinstance(v, float):
-        from symgeom.errors import ExactnessError
-
         raise ExactnessError(f'{what}: {v!r} is a JSON float; write numbers as strings such as "1e-8" or "1/2"')
     q = to_rational(v, what)
     try:

@@ -1,11 +1,8 @@
-"""Starting points on the edge (the intersection curve of the two faces), Jaiswal et al. 2001, "Obtaining
-initial point and plane of reference".
-
-One face (preferably a bounded one) is sampled on a grid; along every grid edge the signed distance to the
-other face is examined, and a sign change is narrowed down by bisection on the grid edge and polished by the
-corrector at radius 0 (Newton for d1 = d2 = 0 in the plane of the normals). A sign change of the distance
-through a discontinuity (a jump of the foot point) does not converge to a zero and is discarded. No sign
-change anywhere is the diagnosable failure "no starting point".
+"""Starting points on the edge (the intersection curve of the faces), Jaiswal et al. 2001, "Obtaining initial point
+and plane of reference": one face (preferably a bounded one) is sampled on a grid, the signed distance to the
+other face examined along every grid edge, and a sign change narrowed by bisection and polished by the corrector at
+radius 0. A sign change through a jump of the foot point does not converge and is discarded; no sign change
+anywhere is the diagnosable failure "no starting point".
 """
 
 from __future__ import annotations
@@ -14,7 +11,7 @@ from typing import Any
 
 from symgeom.errors import MarchingError
 from symgeom.numeric.context import FLOAT, dist, to_floats
-from symgeom.numeric.faces import FootError
+from symgeom.numeric.faces import Foot, FootError
 from symgeom.numeric.spine import Assignment, Pair, correct
 
 
@@ -28,7 +25,14 @@ def _sampling_order(pair: Pair) -> tuple[int, int]:
 
 def edge_points(pair: Pair, n: int = 24, tol: Any = None, limit: int = 64, refine: int = 2) -> list[Assignment]:
     """Points of the edge (both distances 0 within ``tol``) found from an n x n grid, refined up to ``refine``
-    times (2.5 n, 6 n) when the coarser grid finds none; at most ``limit``."""
+    times (2.5 n, 6 n) when the coarser grid finds none; at most ``limit``.
+
+    >>> from symgeom.laguerre import OrientedPlane, SphereSurface
+    >>> from symgeom.numeric import FLOAT, quadric_face
+    >>> pair = Pair(quadric_face(OrientedPlane((0, 0, 1), 0)), quadric_face(SphereSurface((0, 0, 0, -1))), FLOAT)
+    >>> all(abs(a.p[0] ** 2 + a.p[1] ** 2 - 1) + abs(a.p[2]) < 1e-12 for a in edge_points(pair))   # z = 0, r = 1
+    True
+    """
     last = None
     for k in range(refine + 1):
         m = int(n * (1, 2.5, 6, 15)[min(k, 3)])
@@ -115,8 +119,6 @@ def _nearest_sample_params(grid, B, n: int) -> dict:
     if B.kind != "parametric":
         return {}
     import numpy as np
-
-    from symgeom.numeric.faces import Foot
 
     bgrid = B.samples(n, FLOAT)
     bpts = np.array([[float(c) for c in p] for row in bgrid for _q, p in row])

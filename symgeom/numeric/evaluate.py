@@ -1,15 +1,11 @@
 """Point, first and second partial derivatives of Bezier and B-spline surfaces (polynomial or rational), in
-floating point (numpy) or mpmath, from the exact control points.
+floats (numpy) or mpmath, from the exact control points: each Bezier patch (knot cell) is converted exactly to the
+power basis on [0, 1]^2, then to the context's numbers; rational surfaces are differentiated on the homogeneous
+coordinates (w, w x, w y, w z) by the quotient rule
 
-Each Bezier patch (a B-spline surface is split into its knot cells) is converted exactly to the power basis in
-local coordinates s, t in [0, 1] (:meth:`symgeom.bezier.BezierSurface.to_monomial`), then to the context's
-numbers. Rational surfaces are evaluated on the homogeneous coordinates (w, w x, w y, w z), weight first, and
-differentiated by the quotient rule:
+    S = h/w, S_u = (h_u - w_u S)/w, S_uu = (h_uu - 2 w_u S_u - w_uu S)/w, S_uv = (h_uv - w_u S_v - w_v S_u - w_uv S)/w.
 
-    S = h/w,  S_u = (h_u - w_u S)/w,  S_uu = (h_uu - 2 w_u S_u - w_uu S)/w,
-    S_uv = (h_uv - w_u S_v - w_v S_u - w_uv S)/w.
-
-Outside the domain the end patches' polynomials extend the surface (used by the Newton iteration only).
+Outside the domain the end patches' polynomials extend the surface (for the Newton iteration only).
 """
 
 from __future__ import annotations
@@ -25,7 +21,13 @@ from symgeom.errors import InputError
 
 
 class SurfaceEvaluator:
-    """Derivatives of a Bezier or B-spline surface up to order 2, at one parameter pair at a time."""
+    """Derivatives of a Bezier or B-spline surface up to order 2, at one parameter pair at a time.
+
+    >>> from symgeom.numeric.context import FLOAT
+    >>> ev = SurfaceEvaluator(BezierSurface([[[0, 0, 0], [0, 1, 0]], [[1, 0, 0], [1, 1, 1]]]))   # (u, v, u v)
+    >>> ev.derivatives(0.5, 0.5, FLOAT)[:3]
+    ((0.5, 0.5, 0.25), (1.0, 0.0, 0.5), (0.0, 1.0, 0.5))
+    """
 
     def __init__(self, surface: BezierSurface | BSplineSurface):
         if isinstance(surface, BezierSurface):
@@ -129,28 +131,15 @@ def _homogeneous_mp(c: list, s: Any, t: Any, m: int, n: int):
 
     U = basis(s, m)
     V = basis(t, n)
-    out = []
-    for cc in c:
-        rows = []
-        for a in range(3):
-            row = []
-            for b in range(3):
-                if a + b > 2:
-                    row.append(0 * s)
-                    continue
-                tot = 0 * s
-                for i in range(m + 1):
-                    ui = U[a][i]
-                    if ui == 0:
-                        continue
-                    acc = 0 * s
-                    for j in range(n + 1):
-                        acc += cc[i][j] * V[b][j]
-                    tot += ui * acc
-                row.append(tot)
-            rows.append(row)
-        out.append(rows)
-    return out
+
+    def entry(cc, a, b):  # d^a/ds^a d^b/dt^b of one coordinate
+        tot = 0 * s
+        for i in range(m + 1):
+            if a + b <= 2 and U[a][i] != 0:
+                tot += U[a][i] * sum((cc[i][j] * V[b][j] for j in range(n + 1)), 0 * s)
+        return tot
+
+    return [[[entry(cc, a, b) for b in range(3)] for a in range(3)] for cc in c]
 
 
 def _pack(comp):

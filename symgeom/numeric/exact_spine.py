@@ -1,16 +1,11 @@
 """The exact spines of symgeom's closed-form blends, as the oracle for the marched ones.
 
-For two natural quadrics and a radius whose offsets meet in a rational curve (Dahl 2014, Thm 2.15: plane/plane,
-plane/sphere, sphere/sphere, plane/cone, cone/cone with one or two touching points, the Viviani cone/sphere),
-:func:`exact_spines` returns every real component of the exact spine as a rational Bezier curve
-(:mod:`symgeom.blends.spine`, :func:`symgeom.blends.plane_cone.plane_cone_blend_general`).
-
-:func:`distances_to_curves` measures how far marched points lie from them: a rational Bezier curve of degree n
-with weight points P_i is evaluated on the whole projective line, H(a, b) = sum binom(n, i) P_i a^(n-i) b^i at
-(a, b) = (cos phi, sin phi), phi in [0, pi), so that the parts outside the patch's parameter interval count
-too; the closest point is bracketed on an adaptive grid and refined by Gauss-Newton steps in floats and then in
-FLINT ball arithmetic (default 30 digits), from the exact control points (radicals included) and the exact values
-of the marched numbers (floats or mpmath).
+:func:`exact_spines` returns every real component of the exact spine (Dahl 2014, Thm 2.15: plane/plane,
+plane/sphere, sphere/sphere, plane/cone, cone/cone with one or two touching points, Viviani) as a rational Bezier
+curve. :func:`distances_to_curves` measures marched points against them on the whole projective line,
+H(a, b) = sum binom(n, i) P_i a^(n-i) b^i at (a, b) = (cos phi, sin phi), phi in [0, pi) (so the parts outside the
+patch's interval count too): an adaptive grid brackets the closest point, Gauss-Newton refines it in floats and
+then in FLINT ball arithmetic (default 30 digits) from the exact control points and the exact marched numbers.
 """
 
 from __future__ import annotations
@@ -18,22 +13,23 @@ from __future__ import annotations
 from math import comb
 from typing import Any
 
+from flint import arb, fmpq
+from flint import ctx as flint_ctx
+
 from symgeom.bezier import BezierCurve
+from symgeom.bezier.convert import curve_from_functions
+from symgeom.blends.plane_cone import plane_cone_blend_general
+from symgeom.blends.spine import spine_components
 from symgeom.errors import NotRationalError, SymgeomError
+from symgeom.exact.field import FieldElement, exact
 from symgeom.laguerre.surfaces import Cone, NaturalQuadric, OrientedPlane
 
 
 def exact_spines(s0: NaturalQuadric, s1: NaturalQuadric, R: Any) -> list[BezierCurve]:
     """Every real component of the exact spine of the radius-R blend, or raises NotRationalError."""
-    from symgeom.bezier.convert import curve_from_functions
-    from symgeom.blends.spine import spine_components
-    from symgeom.exact.field import exact
-
     R = exact(R)
     kinds = {type(s0), type(s1)}
     if kinds == {OrientedPlane, Cone}:
-        from symgeom.blends.plane_cone import plane_cone_blend_general
-
         pl, co = (s0, s1) if isinstance(s0, OrientedPlane) else (s1, s0)
         return [plane_cone_blend_general(pl, co, R).spine]
     try:
@@ -45,8 +41,6 @@ def exact_spines(s0: NaturalQuadric, s1: NaturalQuadric, R: Any) -> list[BezierC
 
 def _to_arb(x: Any):
     """An exact conversion to a FLINT arb: floats, ints, fmpq and mpmath numbers (by mantissa and exponent)."""
-    from flint import arb, fmpq
-
     if type(x).__module__.startswith("mpmath"):
         man, exp = x.man_exp
         return arb(int(man)) * arb(2) ** int(exp)
@@ -60,11 +54,6 @@ class ProjectiveCurve:
     (numpy) and in FLINT ball arithmetic at about ``dps`` digits."""
 
     def __init__(self, curve: BezierCurve, dps: int = 30):
-        from flint import arb
-        from flint import ctx as flint_ctx
-
-        from symgeom.exact.field import FieldElement
-
         self.n = curve.degree
         self.dps = dps
         self.prec = int(dps * 3.33) + 20
@@ -155,8 +144,6 @@ class ProjectiveCurve:
         import math
 
         import numpy as np
-        from flint import arb
-        from flint import ctx as flint_ctx
 
         if start is None:
             phis, pts = self._grid(grid)
@@ -168,15 +155,10 @@ class ProjectiveCurve:
             phi = float(start)
         qq = [float(x) for x in q]
         for _ in range(40):
-            e = self._eval(phi, False)
-            if e is None:
+            gg = self._newton_terms(phi, qq, False)
+            if gg is None or gg[1] == 0:
                 break
-            C, dC = e
-            g = sum((c - x) * y for c, x, y in zip(C, qq, dC))
-            gp = sum(y * y for y in dC)
-            if gp == 0:
-                break
-            step = g / gp
+            step = gg[0] / gg[1]
             phi -= step
             if not math.isfinite(phi):
                 return float("inf"), 0.0
@@ -189,35 +171,40 @@ class ProjectiveCurve:
             ph = _to_arb(phi)
             tol = 10.0 ** (2 - self.dps)
             for _ in range(4):
-                e = self._eval(ph, True)
-                if e is None:
+                gg = self._newton_terms(ph, qa, True)
+                if gg is None:
                     break
-                C, dC = e
-                g = sum((c - x) * y for c, x, y in zip(C, qa, dC))
-                gp = sum(y * y for y in dC)
-                step = g / gp
+                step = gg[0] / gg[1]
                 ph = arb((ph - step).mid())  # Newton's iterate is a point: drop the ball's radius
                 if abs(float(step.mid())) <= tol * (1 + abs(phi)):
                     break
             e = self._eval(ph, True)
             if e is None:  # ran to a point at infinity of the curve (e.g. far from a hyperbola's branch)
                 return float("inf"), float(ph.mid())
-            C = e[0]
-            d2 = sum((c - x) ** 2 for c, x in zip(C, qa))
+            d2 = sum((c - x) * (c - x) for c, x in zip(e[0], qa))  # not ** 2: a ball about 0 squares to nan
             return float(d2.mid()) ** 0.5 if float(d2.mid()) > 0 else 0.0, float(ph.mid())
         finally:
             flint_ctx.prec = old
 
-    def point(self, phi: float) -> list[float] | None:
-        """The curve point at phi (floats)."""
-        e = self._eval(float(phi), False)
-        return None if e is None else e[0]
+    def _newton_terms(self, phi: Any, q: Any, mp: bool) -> tuple | None:
+        """(g, g') of g(phi) = (C(phi) - q) . C'(phi) with g' ~ |C'|^2 (Gauss-Newton), None at infinity."""
+        e = self._eval(phi, mp)
+        if e is None:
+            return None
+        C, dC = e
+        return sum((c - x) * y for c, x, y in zip(C, q, dC)), sum(y * y for y in dC)
 
 
 def distances_to_curves(points: list, curves: list[BezierCurve], dps: int = 30) -> list[float]:
     """For each point, the distance to the nearest of the curves (floats, computed at ``dps`` digits). Points
     in order along a curve reuse the previous closest parameter as the start; the global grid search is used
-    whenever that start does not lead to a close point (or a closer one might exist on another curve)."""
+    whenever that start does not lead to a close point (or a closer one might exist on another curve).
+
+    >>> from symgeom.laguerre import OrientedPlane
+    >>> spine = exact_spines(OrientedPlane((0, 0, 1), 0), OrientedPlane((0, 1, 0), 0), 1)   # the line y = z = 1
+    >>> [round(d, 12) for d in distances_to_curves([(5.0, 1.0, 1.0), (0.0, 1.0, 2.0)], spine)]
+    [0.0, 1.0]
+    """
     pcs = [ProjectiveCurve(c, dps) for c in curves]
     out = []
     last: list = [None] * len(pcs)

@@ -1,14 +1,9 @@
 """Base surfaces ("faces") of the numeric layer and their foot points.
 
-A face is an oriented surface with a domain. Its foot point of a point p in space is the closest point f of the
-face, with the oriented unit normal n there and the signed distance d, so that ``p = f + d n`` (Jaiswal et al.
-2001, "dropping normals"; the ball of a blend lies on the side the normals point to, ``d = r > 0``). The
-orientation conventions are those of :mod:`symgeom.laguerre`: an oriented plane ``n . x = h`` has normal n; an
-oriented sphere or cone with positive radius has normals pointing inside.
-
-:class:`Foot` is the result of a projection; :class:`Face` the interface implemented by
-:mod:`symgeom.numeric.quadrics` (planes, spheres, cones and cylinders, closed-form feet) and
-:mod:`symgeom.numeric.parametric` (Bezier and B-spline surfaces, Newton with a subdivision start).
+The foot point of p on a face is its closest point f, with the oriented unit normal n and the signed distance d,
+``p = f + d n`` (Jaiswal et al. 2001, "dropping normals"; the ball lies on the side the normals point to,
+``d = r > 0``), the orientations being those of :mod:`symgeom.laguerre`. :class:`Foot` is the result;
+:class:`Face` the interface of :mod:`symgeom.numeric.quadrics` and :mod:`symgeom.numeric.parametric`.
 """
 
 from __future__ import annotations
@@ -17,6 +12,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from symgeom.errors import InputError
+from symgeom.numeric.context import real_value
 
 
 class FootError(ArithmeticError):
@@ -26,10 +22,8 @@ class FootError(ArithmeticError):
 
 @dataclass
 class Foot:
-    """The foot point of ``query`` on a face: ``point`` (closest point), ``normal`` (oriented unit normal),
-    ``distance`` (signed: query = point + distance * normal), ``params`` (surface parameters, for
-    parametric faces and quadric charts) and ``excess`` (> 0: the foot lies outside the face's domain by that
-    much, in units of the domain size; <= 0 inside)."""
+    """The foot point of ``query`` on a face: ``point``, oriented unit ``normal``, signed ``distance`` (query = point
+    + distance * normal), surface ``params`` and ``excess`` (> 0: outside the domain by that much, relative)."""
 
     query: tuple
     point: tuple
@@ -76,6 +70,10 @@ class Face:
         """An n x n grid of (params, point) over the domain, for the search of a starting point."""
         raise NotImplementedError
 
+    def grid(self, us: Any, vs: Any, ctx: Any) -> list[list[tuple]]:
+        """The samples (params, point) at the parameters us x vs."""
+        return [[((u, v), self.evaluate((u, v), ctx)[0]) for v in vs] for u in us]
+
     def evaluate(self, params: tuple, ctx: Any) -> tuple[tuple, tuple]:
         """(point, oriented unit normal) at surface parameters."""
         raise NotImplementedError
@@ -103,11 +101,14 @@ def box_excess(point: tuple, bounds: tuple | None) -> float:
 
 def parse_bounds(b: Any, where: str = "bounds") -> tuple | None:
     """``[[xmin, ymin, zmin], [xmax, ymax, zmax]]`` (exact strings or ints) as a pair of float tuples; ``where``
-    names the value in messages (a JSON Pointer)."""
+    names the value in messages (a JSON Pointer).
+
+    >>> bounds = parse_bounds([["-1", "-1", "-1"], ["1", "1", "1"]])
+    >>> bounds, box_excess((3, 0, 0), bounds) > 0
+    (((-1.0, -1.0, -1.0), (1.0, 1.0, 1.0)), True)
+    """
     if b is None:
         return None
-    from symgeom.numeric.context import real_value
-
     if not isinstance(b, (list, tuple)) or len(b) != 2 or any(not isinstance(x, list) or len(x) != 3 for x in b):
         raise InputError(f"{where}: must be [[xmin, ymin, zmin], [xmax, ymax, zmax]]")
     lo = tuple(real_value(x, f"{where}/0/{i}") for i, x in enumerate(b[0]))

@@ -1,17 +1,12 @@
 """Fitting the marched spine and trimlines as exact rational curves (Jaiswal et al. 2001, "Construction of
 blend surface": "These data points are required to be fitted in smooth curves").
 
-The spine points c_i, the foot points a_i (trimline I, on surface 1) and b_i (trimline II, on surface 2) are
-interpolated by C^2 cubic B-splines on the common chord-length parameter lambda of the spine (clamped ends with
-end tangents from the cubic through the four end points; periodic for a closed spine). The float control points
-and knots are then written as exact decimals (the shortest decimal that reads back as the same float), so the
-curves are exact :class:`~symgeom.bspline.BSplineCurve` objects: the blend surface of eq. (5) is built from
-them in exact arithmetic, and they go to the geometry JSON unchanged.
-
-**Measured fitting error and refinement**: at the midpoint of every parameter interval the fitted spine point
-is corrected onto the spine (the corrector of Algorithm Spine, started there); the distance is the fitting
-error of the spine, and the distances of the fitted trimlines from the corrected foot points are theirs. Where
-an error exceeds the tolerance the corrected point is inserted and the curves refitted (up to ``rounds``).
+The spine points and the foot points (trimlines I and II) are interpolated by C^2 cubic B-splines on the common
+chord-length parameter of the spine (clamped, end tangents from the cubic through four end points; periodic for a
+closed spine), whose float knots and control points become exact decimals (the shortest that read back as the same
+float): exact :class:`~symgeom.bspline.BSplineCurve` objects, for the exact eq. (5) and the JSON. At the midpoint
+of every interval the fitted spine point is corrected onto the spine: the distances are the measured fitting
+errors, and where one exceeds the tolerance the corrected point is inserted and the curves refitted.
 """
 
 from __future__ import annotations
@@ -31,7 +26,11 @@ from symgeom.numeric.trace import Branch, Sample
 
 
 def exact_decimal(x: float):
-    """The shortest decimal string that reads back as the float x, as an exact rational."""
+    """The shortest decimal string that reads back as the float x, as an exact rational.
+
+    >>> exact_decimal(0.1), exact_decimal(1e-20)
+    (1/10, 1/100000000000000000000)
+    """
     x = float(x)
     if x != x or x in (float("inf"), float("-inf")):
         raise MarchingError("no-fit", f"cannot write the non-finite value {x} exactly")

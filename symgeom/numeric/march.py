@@ -79,12 +79,10 @@ def march(
     options: MarchOptions | None = None,
     progress: Any = None,
 ) -> MarchResult:
-    """March the rolling-ball spine of the two faces for a radius or radius law (``radius=0``: the edge).
-
-    ``start``: a point near the edge to start from (default: the first edge point found); ``components``:
-    ``"first"`` or ``"all"`` (every component of the edge that the grid search meets); ``precision``: ``"float"``
-    or a number of decimal digits (mpmath); ``angle_tolerance``: the target angle between the fitted blend's and
-    the base normals (radians, default 100 x tolerance), which also bounds the step."""
+    """March the rolling-ball spine of the two faces for a radius or radius law (``radius=0``: the edge) from the
+    edge point nearest ``start`` (default: the first found), for the ``"first"`` or ``"all"`` ``components`` the grid
+    search meets, in ``"float"`` or mpmath ``precision`` (digits); ``angle_tolerance`` (radians, default 100 x
+    tolerance), the target angle between the fitted blend's and the base normals, also bounds the step."""
     t0 = time.perf_counter()
     f1, f2 = face_from(face1), face_from(face2)
     law = as_law(radius)
@@ -143,9 +141,7 @@ def march(
         if first_error is not None:
             raise first_error
         raise MarchingError("no-start", "no edge point led to a spine")
-    out = MarchResult((f1, f2), law, ctx, opts, branches, len(edges), time.perf_counter() - t0)
-    out.failures = failures
-    return out
+    return MarchResult((f1, f2), law, ctx, opts, branches, len(edges), time.perf_counter() - t0, failures=failures)
 
 
 def polyline_distance(q: Any, pts: Any) -> float:

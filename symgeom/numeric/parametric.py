@@ -1,18 +1,12 @@
 """Bezier and B-spline surfaces as faces: robust closest-point projection (foot points).
 
-**Subdivision start** (the right foot point, not a local one): branch and bound over the Bezier patches of the
-surface. A patch with positive weights lies in the axis-parallel box of its Cartesian control points, so the
-distance from p to that box bounds the distance to the patch from below; the corner control points lie on the
-surface and bound it from above. Patches are split (de Casteljau at 1/2, homogeneous, in the longer direction)
-best first; a patch whose lower bound exceeds the best distance found is discarded, and small patches start a
-Newton iteration. The result carries the certificate ``lower_bound_elsewhere``: no point of the surface outside
-the Newton basins is closer than that.
-
-**Newton with safeguards** for the stationarity conditions (S - p) . S_u = (S - p) . S_v = 0 of
-f(u, v) = |S(u, v) - p|^2 / 2: the Hessian H = [[S_u.S_u + (S-p).S_uu, ...]] when it is positive definite,
-else a Levenberg-Marquardt shift H + mu I; a backtracking (Armijo) line search on f; steps clipped to the domain
-enlarged by a margin (the polynomial pieces extend naturally), so that a foot just outside the domain is found
-and reported (``excess > 0``) instead of being clamped: that is how a march notices the boundary.
+**Subdivision start** (the right foot, not a local one): branch and bound over the Bezier patches. A patch with
+positive weights lies in the box of its control points (a lower bound of the distance) and its corners lie on it
+(an upper bound); patches are split at 1/2 in the longer direction, best first, pruned by the best distance found,
+and small ones start Newton; the foot carries ``lower_bound_elsewhere``. **Newton with safeguards** for
+(S - p) . S_u = (S - p) . S_v = 0: the Hessian when positive definite, else a Levenberg-Marquardt shift;
+Armijo backtracking; steps clipped to the domain enlarged by a margin, so that a foot just outside the domain is
+reported (``excess > 0``), not clamped: that is how a march notices the boundary.
 """
 
 from __future__ import annotations
@@ -22,6 +16,8 @@ import math
 
 import numpy as np
 
+from symgeom import io
+from symgeom.analysis.properties import SurfaceAnalysis
 from symgeom.bezier import BezierSurface
 from symgeom.bspline import BSplineSurface
 from symgeom.errors import InputError
@@ -34,12 +30,8 @@ MARGIN = 0.25
 
 
 def check_marchable(surface: BezierSurface | BSplineSurface, label: str) -> None:
-    """Refuse, exactly and before any float is computed, a surface the marcher cannot project onto: a single
-    point or a curve (F_u x F_v = 0 identically: no normal anywhere) or a rational surface whose weight vanishes
-    in its domain (a pole: the surface runs off to infinity). Isolated singular points are allowed (the march
-    reports them)."""
-    from symgeom.analysis.properties import SurfaceAnalysis
-
+    """Refuse, exactly and before any float, a surface the marcher cannot project onto: a point or a curve
+    (F_u x F_v = 0 identically) or a rational one whose weight vanishes in its domain; isolated singular points pass."""
     patches = [(None, surface)] if isinstance(surface, BezierSurface) else surface.bezier_patches()
     for dom, S in patches:
         if S.field.params or S.field.has_imaginary_unit:
@@ -54,7 +46,13 @@ def check_marchable(surface: BezierSurface | BSplineSurface, label: str) -> None
 
 class ParametricFace(Face):
     """A Bezier or B-spline surface (polynomial or rational) with orientation +1 (normal along S_u x S_v)
-    or -1; the domain is its parameter rectangle."""
+    or -1; the domain is its parameter rectangle.
+
+    >>> square = ParametricFace(BezierSurface([[[0, 0, 0], [0, 1, 0]], [[1, 0, 0], [1, 1, 0]]]))   # z = 0
+    >>> ft = square.foot((0.25, 0.5, 2.0), FLOAT)
+    >>> ft.point, ft.normal, ft.distance
+    ((0.25, 0.5, 0.0), (0.0, 0.0, 1.0), 2.0)
+    """
 
     kind = "parametric"
 
@@ -74,11 +72,15 @@ class ParametricFace(Face):
     # -- basic evaluation ------------------------------------------------------------------------------------
     def evaluate(self, params, ctx):
         S, Su, Sv, *_rest = self.ev.derivatives(params[0], params[1], ctx)
+        return S, self._normal(Su, Sv, params, ctx)
+
+    def _normal(self, Su, Sv, params, ctx) -> tuple:
+        """The oriented unit normal from the partial derivatives."""
         N = cross(Su, Sv)
         nn = norm(ctx, N)
         if nn == 0:
             raise FootError(f"the surface normal is undefined at (u, v) = ({float(params[0])}, {float(params[1])})")
-        return S, scale(self.orientation / nn, N)
+        return scale(self.orientation / nn, N)
 
     def excess_at(self, point, params) -> float:
         u0, u1, v0, v1 = self.domain
@@ -87,16 +89,9 @@ class ParametricFace(Face):
 
     def samples(self, n, ctx):
         u0, u1, v0, v1 = self.domain
-        out = []
-        for i in range(n):
-            u = u0 + (u1 - u0) * i / (n - 1)
-            out.append(
-                [
-                    ((u, v0 + (v1 - v0) * j / (n - 1)), self.ev.point(u, v0 + (v1 - v0) * j / (n - 1), ctx))
-                    for j in range(n)
-                ]
-            )
-        return out
+        us = [u0 + (u1 - u0) * i / (n - 1) for i in range(n)]
+        vs = [v0 + (v1 - v0) * j / (n - 1) for j in range(n)]
+        return [[((u, v), self.ev.point(u, v, ctx)) for v in vs] for u in us]
 
     def scale(self) -> float:
         if self._scale is None:
@@ -105,8 +100,6 @@ class ParametricFace(Face):
         return self._scale
 
     def describe(self) -> dict:
-        from symgeom import io
-
         d = io.to_dict(self.surface)
         d["orientation"] = self.orientation
         return d
@@ -187,14 +180,8 @@ class ParametricFace(Face):
         return self._make_foot(p, u, v, D, ctx, it)
 
     def _make_foot(self, p, u, v, D, ctx, iterations) -> Foot:
-        S, Su, Sv = D[0], D[1], D[2]
-        N = cross(Su, Sv)
-        nn = norm(ctx, N)
-        if nn == 0:
-            raise FootError(f"the surface normal is undefined at (u, v) = ({float(u)}, {float(v)})")
-        n = scale(self.orientation / nn, N)
-        d = dot(sub(p, S), n)
-        return Foot(p, S, n, d, (u, v), self.excess_at(S, (u, v)), iterations)
+        S, n = D[0], self._normal(D[1], D[2], (u, v), ctx)
+        return Foot(p, S, n, dot(sub(p, S), n), (u, v), self.excess_at(S, (u, v)), iterations)
 
     # -- global projection -------------------------------------------------------------------------------------
     def _float_nets(self):

@@ -1,16 +1,11 @@
 """Natural quadrics as faces: closed-form foot points of oriented planes, spheres, cones and cylinders.
 
-The data are symgeom's exact Laguerre objects (:mod:`symgeom.laguerre.surfaces`); only the foot computation is
-numeric. For a cone through the inscribed oriented spheres p0 = (c0; r0), p1 = (c1; r1) (direction
-d = (dc; dr), ||d||^2 = |dc|^2 - dr^2 > 0), the signed distance delta of a point p is the radius for which the
-sphere (p; delta) is in oriented contact with the cone (Cor. 2.5 of Dahl 2014, eq. (2.7)). It is computed without
-the cancellation of Lemma 2.4's touching-point formula near the axis: every oriented normal satisfies
-n . dc = dr (the envelope condition n . c' = r'), so in the plane of p and the axis n = alpha e +- sqrt(1 - alpha^2) u
-(e the axis direction, u the unit radial direction of p, alpha = dr/|dc|); each of the two normals is constant
-along its generator (c0 - r0 n) + t (dc - dr n), the foot is the projection of p onto that line, and
-delta = (p - f) . n. Of the two (the near and the far side) the smaller |delta| is the closest point (on the nappe
-of the previous foot when one is given). A point on the axis has a whole circle of feet
-(:class:`~symgeom.numeric.faces.FootError`).
+The data are exact Laguerre objects; only the feet are numeric. On a cone through p0 = (c0; r0), p1 (direction
+d = (dc; dr)) the signed distance delta of p is the radius for which (p; delta) touches the cone (Cor. 2.5), computed
+without the cancellation of Lemma 2.4 near the axis: every oriented normal has n . dc = dr, so in the plane of p
+and the axis n = alpha e +- sqrt(1 - alpha^2) u (alpha = dr/|dc|), each constant along its generator
+(c0 - r0 n) + t (dc - dr n); the foot is the projection of p on it, delta = (p - f) . n, and the smaller |delta|
+wins (on the nappe of the previous foot if given). A point on the axis has a circle of feet (``FootError``).
 """
 
 from __future__ import annotations
@@ -104,15 +99,8 @@ class PlaneFace(_QuadricFace):
         c = sub(centre, scale(dot(D["n"], centre) - D["h"], D["n"]))
         cq = sub(c, D["o"])
         s0, t0 = dot(cq, D["e1"]), dot(cq, D["e2"])
-        out = []
-        for i in range(n):
-            row = []
-            for j in range(n):
-                s = s0 - half + 2 * half * i / (n - 1)
-                t = t0 - half + 2 * half * j / (n - 1)
-                row.append(((s, t), self.evaluate((s, t), ctx)[0]))
-            out.append(row)
-        return out
+        ss = [s0 - half + 2 * half * i / (n - 1) for i in range(n)]
+        return self.grid(ss, [t0 - half + 2 * half * j / (n - 1) for j in range(n)], ctx)
 
     def scale(self) -> float:
         return max(1.0, abs(float(self.surface.h)))
@@ -153,11 +141,8 @@ class SphereFace(_QuadricFace):
         return add(D["c"], scale(abs(rho), u)), scale(-1 if rho > 0 else 1, u)
 
     def samples(self, n, ctx):
-        out = []
-        for i in range(n):
-            th = ctx.pi * (i + ctx.const("1/2")) / n
-            out.append([((th, 2 * ctx.pi * j / n), self.evaluate((th, 2 * ctx.pi * j / n), ctx)[0]) for j in range(n)])
-        return out
+        ths = [ctx.pi * (i + ctx.const("1/2")) / n for i in range(n)]
+        return self.grid(ths, [2 * ctx.pi * j / n for j in range(n)], ctx)
 
     def bounded(self) -> bool:
         return True
@@ -275,22 +260,21 @@ class ConeFace(_QuadricFace):
         corners = [(x, y, z) for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])]
         ss = [dot(sub(tuple(ctx.num(c) for c in k), D["c0"]), D["e"]) for k in corners]
         smin, smax = min(ss), max(ss)
-        out = []
-        for i in range(n):
-            s = smin + (smax - smin) * i / (n - 1)
-            row = []
-            for j in range(n):
-                phi = 2 * ctx.pi * j / n
-                row.append(((s, phi), self.evaluate((s, phi), ctx)[0]))
-            out.append(row)
-        return out
+        us = [smin + (smax - smin) * i / (n - 1) for i in range(n)]
+        return self.grid(us, [2 * ctx.pi * j / n for j in range(n)], ctx)
 
     def scale(self) -> float:
         return max(abs(float(self.surface.p0.radius)), abs(float(self.surface.p1.radius)), 1e-3)
 
 
 def quadric_face(surface: NaturalQuadric, bounds: tuple | None = None, label: str | None = None) -> Face:
-    """The face of a Laguerre natural quadric (plane, sphere, cone or cylinder)."""
+    """The face of a Laguerre natural quadric (plane, sphere, cone or cylinder).
+
+    >>> from symgeom.numeric.context import FLOAT
+    >>> ft = quadric_face(SphereSurface((0, 0, 0, -1))).foot((0.0, 0.0, 3.0), FLOAT)   # normals point outwards
+    >>> ft.point, ft.normal, ft.distance
+    ((0.0, 0.0, 1.0), (0.0, 0.0, 1.0), 2.0)
+    """
     if isinstance(surface, OrientedPlane):
         return PlaneFace(surface, bounds, label)
     if isinstance(surface, SphereSurface):

@@ -1,14 +1,8 @@
-"""Radius laws of rolling-ball blends: constant, and the variable laws r(theta) = c / f(theta) of Jaiswal et al.
-2001, eq. (8) (after Chuang and Hwang 1997), theta the angle between the two normals dropped from the ball centre.
-
-* ``constant:R``      r = R;
-* ``arc-length:C``    r = C / theta: the cross-section arc from one contact point to the other (it subtends the
-  angle theta at the centre, the contact points being centre - r n_i) has the constant length r theta = C;
-* ``range:C``         r = C / tan(theta / 2): the contact points lie at the constant distance r tan(theta / 2) = C
-  from the edge of the two tangent planes (measured in the tangent planes, in the plane of the normals).
-
-The two geometric statements are re-derived in ``derivations/jaiswal2001.py``. The constant ``c`` is exact
-(it is written to the output exactly); the law is evaluated in the marching context's numbers.
+"""Radius laws r(theta) = c / f(theta) of Jaiswal et al. 2001, eq. (8) (after Chuang and Hwang 1997), theta the
+angle between the normals dropped from the ball centre: ``constant:R`` (r = R), ``arc-length:C`` (r = C / theta:
+the cross-section arc between the contact points has length C) and ``range:C`` (r = C / tan(theta / 2): the
+contact points lie at distance C from the edge of the tangent planes), re-derived in ``derivations/jaiswal2001.py``.
+The constant is exact (written to the output exactly); the law is evaluated in the marching context's numbers.
 """
 
 from __future__ import annotations
@@ -18,6 +12,7 @@ from typing import Any
 
 from symgeom.errors import InputError
 from symgeom.exact.field import exact
+from symgeom.exact.grammar import number_to_string
 
 
 class RadiusLaw:
@@ -45,8 +40,6 @@ class RadiusLaw:
         raise NotImplementedError
 
     def describe(self) -> str:
-        from symgeom.exact.grammar import number_to_string
-
         c = self.c if isinstance(self.c, float) else number_to_string(self.c)
         return f"{self.kind}:{c}"
 
@@ -125,7 +118,13 @@ _LAWS = {"constant": ConstantRadius, "arc-length": ArcLengthRadius, "range": Ran
 
 def parse_radius_law(text: str, what: str = "radius law") -> RadiusLaw:
     """``"arc-length:1"``, ``"range:1/2"`` or ``"constant:3/10"`` (the constant is exact, read by the input
-    grammar); ``what`` names the option or JSON Pointer in messages."""
+    grammar); ``what`` names the option or JSON Pointer in messages.
+
+    >>> from symgeom.numeric.context import FLOAT
+    >>> law = parse_radius_law("arc-length:1")
+    >>> law.describe(), abs(law(FLOAT.pi / 2, FLOAT) - 2 / FLOAT.pi) < 1e-15      # r = 1 / theta
+    ('arc-length:1', True)
+    """
     if not isinstance(text, str) or ":" not in text:
         raise InputError(f"{what}: a radius law is 'arc-length:C', 'range:C' or 'constant:R', got {text!r:.60}")
     kind, _, c = text.partition(":")

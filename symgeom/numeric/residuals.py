@@ -1,16 +1,12 @@
 """Measured accuracy of a marched blend (issue 9, item 6): everything the output claims is measured here.
 
-* **spine points**: |d_i - r| for both faces at every marched point (r the radius of the law there);
-* **fitted spine**: the same at points of the fitted curve (the midpoints of its parameter intervals and the
-  quarter points), its foot points dropped afresh;
-* **trimlines**: the distance of the fitted trimlines from their faces (they are fitted in space, so they lie
-  on the faces only up to the fitting error);
-* **normals** (the continuity plots of Fig. 12): the angle between the blend surface's normal and the base
-  normal along both trimlines. The blend is the rational quadratic of eq. (5), so along mu = 0 its tangents are
-  a'(lambda) and s(lambda) - a(lambda) with s = c + r^2 (A + B) / (r^2 + A . B), A = a - c, B = b - c (the
-  middle control point; its weight only scales the derivative), and likewise along mu = 1;
-* **exact spine** (when the faces are natural quadrics with a closed-form blend): the distance of the marched
-  points and of the fitted spine from the exact spine (:mod:`symgeom.numeric.exact_spine`).
+* marched spine points: |d_i - r| for both faces (r the law's radius there);
+* fitted spine: the same at points between the samples, the feet dropped afresh; fitted trimlines: their
+  distances from their faces;
+* normals (Fig. 12): the angle between the normals of the blend and of the faces along the trimlines; along mu = 0
+  the eq. (5) blend has the tangents a'(lambda) and s - a, s = c + r^2 (A + B) / (r^2 + A . B), A = a - c, B = b - c
+  (likewise along mu = 1);
+* the exact spine, where one exists: distances of the marched and fitted points (:mod:`.exact_spine`).
 """
 
 from __future__ import annotations
@@ -20,7 +16,8 @@ from typing import Any
 import numpy as np
 
 from symgeom.errors import MarchingError
-from symgeom.numeric.context import FLOAT
+from symgeom.numeric.context import FLOAT, mp
+from symgeom.numeric.exact_spine import distances_to_curves
 from symgeom.numeric.fit import FittedBranch, blend_normal_angles
 from symgeom.numeric.spine import Pair, target_radius
 
@@ -34,16 +31,12 @@ def _check_params(fb: FittedBranch, per_interval: int = 2) -> np.ndarray:
 def point_residuals(
     samples: list, law: Any, pair: Pair | None = None, recheck_dps: int | None = None, recheck_count: int = 200
 ) -> dict:
-    """Residuals at the marched points. With ``pair`` and ``recheck_dps`` the distances of the (float) points
-    are recomputed in mpmath at that many digits, from the points' exact binary values: the residuals are then
-    those of the points themselves, free of the rounding of the float foot computation (at most
-    ``recheck_count`` points, evenly spread)."""
+    """Residuals at the marched points; with ``pair`` and ``recheck_dps`` also recomputed in mpmath at that many
+    digits from the points' exact binary values, free of the float feet's rounding (``recheck_count`` points)."""
     d1 = np.array([float(s.a.r1) - float(s.radius) for s in samples])
     d2 = np.array([float(s.a.r2) - float(s.radius) for s in samples])
     recheck = None
     if pair is not None and recheck_dps is not None:
-        from symgeom.numeric.context import mp
-
         ctx = mp(recheck_dps)
         hi = Pair(*pair.faces, ctx)
         e1, e2 = [], []
@@ -137,9 +130,14 @@ def normal_angles(pair: Pair, law: Any, fb: FittedBranch, count: int = 400) -> d
 
 
 def exact_residuals(points: list, fitted_points: np.ndarray | None, curves: list, dps: int = 30) -> dict:
-    """Distances of marched points (and fitted spine points) from the exact spine."""
-    from symgeom.numeric.exact_spine import distances_to_curves
+    """Distances of marched points (and fitted spine points) from the exact spine.
 
+    >>> from symgeom.laguerre import OrientedPlane
+    >>> from symgeom.numeric.exact_spine import exact_spines
+    >>> spine = exact_spines(OrientedPlane((0, 0, 1), 0), OrientedPlane((0, 1, 0), 0), 1)   # the line y = z = 1
+    >>> exact_residuals([(0.0, 1.0, 1.5), (2.0, 1.0, 1.0)], None, spine)
+    {'marched_points_max_distance': 0.5, 'marched_points': 2}
+    """
     d = distances_to_curves(points, curves, dps)
     out = {"marched_points_max_distance": max(d), "marched_points": len(d)}
     if fitted_points is not None and len(fitted_points):

@@ -1,10 +1,8 @@
 """A marched blend end to end: march, fit, blend surface, residuals and (where it exists) the exact spine.
-
-:func:`marched_blend` is what ``symgeom march`` runs; :class:`MarchedBlend` holds the objects (for notebooks
-and tests) and writes the JSON: the first branch's blend surface at the top level in the foundation's geometry
-schema (so ``symgeom.io.loads`` reads it, and ``symgeom eval`` evaluates it), with ``"spine"``,
-``"trimlines"`` and ``"radius_curve"`` (exact B-spline curves), ``"branches"`` (all components),
-``"residuals"``, ``"exact_comparison"`` and the terminations.
+:func:`marched_blend` is what ``symgeom march`` runs; :class:`MarchedBlend` holds the objects and writes the JSON:
+the first branch's blend surface at the top level in the geometry schema (``symgeom.io.loads`` reads it), with
+the exact ``"spine"``, ``"trimlines"``, ``"radius_curve"``, all ``"branches"``, ``"residuals"``,
+``"exact_comparison"`` and the terminations.
 """
 
 from __future__ import annotations
@@ -15,9 +13,12 @@ from typing import Any
 
 import numpy as np
 
+from symgeom import io
+from symgeom.blends.classify import classify
 from symgeom.errors import SymgeomError
 from symgeom.laguerre.surfaces import NaturalQuadric
 from symgeom.numeric.blend import blend_surface
+from symgeom.numeric.exact_spine import exact_spines
 from symgeom.numeric.fit import FittedBranch, fit_branch
 from symgeom.numeric.march import MarchResult, march
 from symgeom.numeric.residuals import exact_residuals, fitted_residuals, point_residuals
@@ -39,8 +40,6 @@ class MarchedBlend:
         return self.march.options.tolerance
 
     def to_json(self, samples: bool = False) -> dict:
-        from symgeom import io
-
         br_json = []
         for k, (br, fb) in enumerate(zip(self.march.branches, self.fitted)):
             d = {
@@ -188,7 +187,15 @@ def marched_blend(
 ) -> MarchedBlend:
     """March, fit (to ``tolerance``), build the eq. (5) surfaces, measure; compare with the exact spine when the
     faces are natural quadrics with a closed-form blend (``exact_objects``: the Laguerre objects).
-    ``recheck_dps``: recompute the residuals of (up to 200) marched points in mpmath at that many digits."""
+    ``recheck_dps``: recompute the residuals of (up to 200) marched points in mpmath at that many digits.
+
+    >>> from symgeom.laguerre import OrientedPlane, SphereSurface
+    >>> from symgeom.numeric.march import face_from
+    >>> plane = face_from(OrientedPlane((0, 0, 1), 0), bounds=((-2, -2, -2), (2, 2, 2)))
+    >>> mb = marched_blend(plane, face_from(SphereSurface((0, 0, 0, -1))), 0, surface=False, recheck_dps=None)
+    >>> mb.fitted[0].closed, mb.residuals[0]["fitted"]["spine_max_abs_distance_minus_r"] < 1e-8   # the unit circle
+    (True, True)
+    """
     t0 = time.perf_counter()
     m = march(face1, face2, law, tolerance=tolerance, progress=progress, **march_kwargs)
     t1 = time.perf_counter()
@@ -221,9 +228,6 @@ def marched_blend(
 
 def compare_with_exact(m: MarchResult, fitted: list[FittedBranch], objs: list) -> tuple[dict | None, list]:
     """Distances of the marched and fitted spines from symgeom's exact spine (None if the pair has none)."""
-    from symgeom.blends.classify import classify
-    from symgeom.numeric.exact_spine import exact_spines
-
     if not all(isinstance(o, NaturalQuadric) for o in objs):
         return None, []
     R = m.law.c
@@ -236,10 +240,7 @@ def compare_with_exact(m: MarchResult, fitted: list[FittedBranch], objs: list) -
         return {"error": str(err)}, []
     # the marched points as they are (mpmath numbers in an mpmath march), measured at 10 more digits
     pts = [list(s.a.p) for br in m.branches for s in br.samples]
-    fpts = []
-    for fb in fitted:
-        lam = fb.lam
-        fpts.append(fb.evaluate("spine", (lam[:-1] + lam[1:]) / 2))
+    fpts = [fb.evaluate("spine", (fb.lam[:-1] + fb.lam[1:]) / 2) for fb in fitted]
     dps = max(30, m.ctx.dps + 10)
     out = exact_residuals(pts, np.concatenate(fpts), curves, dps)
     out["digits"] = dps

@@ -22,10 +22,11 @@ from __future__ import annotations
 
 from typing import Any
 
+from symgeom import io
 from symgeom.errors import InputError
 from symgeom.exact.jsondata import number_from_json
 from symgeom.laguerre.surfaces import Cone, NaturalQuadric, OrientedPlane, SphereSurface, quadric_from_json
-from symgeom.numeric.context import real_value
+from symgeom.numeric.context import FLOAT, MAX_DIGITS, real_value
 from symgeom.numeric.faces import Face, parse_bounds
 from symgeom.numeric.parametric import ParametricFace
 from symgeom.numeric.quadrics import quadric_face
@@ -42,8 +43,6 @@ def _surface(d: Any, k: int) -> tuple[Any, dict]:
     if t in LAGUERRE_TYPES:
         return quadric_from_json(d, f"/surfaces/{k}"), d
     if t in GEOMETRY_TYPES:
-        from symgeom import io
-
         obj = io.from_dict(d, f"/surfaces/{k}")
         return obj, d
     raise InputError(
@@ -54,8 +53,6 @@ def _surface(d: Any, k: int) -> tuple[Any, dict]:
 
 def precision_option(v: Any, what: str) -> Any:
     """``"float"`` or a whole number of digits (1 to :data:`~symgeom.numeric.context.MAX_DIGITS`)."""
-    from symgeom.numeric.context import MAX_DIGITS
-
     if v == "float":
         return v
     if isinstance(v, str) and v.strip().isascii() and v.strip().isdigit() and len(v.strip()) < 6:
@@ -68,8 +65,6 @@ def precision_option(v: Any, what: str) -> Any:
 def default_bounds(objs: list[Any]) -> tuple:
     """A box for unbounded quadrics (see the module docstring)."""
     import numpy as np
-
-    from symgeom.numeric.context import FLOAT
 
     boxes = []
     for o in objs:
@@ -86,11 +81,8 @@ def default_bounds(objs: list[Any]) -> tuple:
     for o in objs:
         if isinstance(o, OrientedPlane):
             pts.append([float(x) * float(o.h) for x in o.normal])
-        elif isinstance(o, SphereSurface):
-            pts.append([float(x) for x in o.sphere.center])
-            rads.append(abs(float(o.sphere.radius)))
-        elif isinstance(o, Cone):
-            for s in (o.p0, o.p1):
+        elif isinstance(o, (SphereSurface, Cone)):
+            for s in (o.sphere,) if isinstance(o, SphereSurface) else (o.p0, o.p1):
                 pts.append([float(x) for x in s.center])
                 rads.append(abs(float(s.radius)))
     P = np.array(pts)

@@ -1,23 +1,17 @@
 """Algorithm *Spine* of Jaiswal, Ghosal and Gurumoorthy 2001: from a point of the edge to a point of the spine.
 
-Points in assignment (:class:`Assignment`): a point p with its foot points on both faces, the oriented normals
-n1, n2 and the signed distances r1, r2 (p = f_i + r_i n_i). A point of the spine of radius R has r1 = r2 = R.
+Points in assignment (:class:`Assignment`): p with its feet on both faces, normals n1, n2 and signed distances r1,
+r2 (p = f_i + r_i n_i); on the spine of radius R, r1 = r2 = R.
 
-* **Step vector**, eq. (4): dT = (n1 + n2) / (1 + n1 . n2) dr. Since n_i . dT = dr, the step raises both
-  distances by dr to first order, and dT lies in the tangent plane of the Voronoi surface (normal n1 - n2).
-* **Algorithm Spine**, steps 1-5: a fourth-order Runge-Kutta integration of dp/dr = (n1 + n2)/(1 + n1 . n2)
-  from the edge (r = 0) with dr = R/5; if the mean distance r overshoots R the step is rolled back and dr
-  reduced by linear interpolation; when R - r < dr, dr = R - r, until dr < TOL.
-* **Point refinement** (section "Point refinement and blend termination"): if |r1 - r2| > eps,
-  p' = p - d n1 with d = (r1 - r2) / (1 - n1 . n2).
-* **Corrector**: the refinement followed by the step of eq. (4) with dr = R - (r1 - d) is exactly the
-  minimum-norm Newton step for (r1, r2) = (R, R): Delta = -d n1 + (R - r1 + d)(n1 + n2)/(1 + n1 . n2) solves
-  n_i . Delta = R - r_i (re-derived in ``derivations/jaiswal2001.py``), so iterating it converges quadratically;
-  :func:`correct` does that, with a residual-decrease safeguard.
-* **Variable radius** r = rho(theta): the paper iterates "dr = rho(theta) at this point minus the distance", a
-  fixed-point iteration that converges only when |rho'(theta) d theta/dr| < 1 along the path;
-  :func:`correct_law` solves the same equation g(r) = rho(theta(p(r))) - r = 0 by the secant method, p(r) the
-  corrected point at fixed r (``method="paper"`` runs the paper's iteration, for comparison).
+* eq. (4): dT = (n1 + n2) / (1 + n1 . n2) dr raises both distances by dr (n_i . dT = dr), in the tangent plane
+  of the Voronoi surface;
+* Algorithm Spine: fourth-order Runge-Kutta on dp/dr = (n1 + n2)/(1 + n1 . n2) from the edge, dr = R/5, rolled
+  back and reduced by linear interpolation on overshoot, dr = R - r near the end, until dr < TOL;
+* point refinement: p' = p - d n1, d = (r1 - r2) / (1 - n1 . n2); followed by eq. (4) to R it is the minimum-norm
+  Newton step Delta = -d n1 + (R - r1 + d)(n1 + n2)/(1 + n1 . n2) for (r1, r2) = (R, R) (re-derived in
+  ``derivations/jaiswal2001.py``), iterated with a safeguard by :func:`correct`;
+* variable radius r = rho(theta): the paper's fixed-point iteration converges only if |rho' dtheta/dr| < 1;
+  :func:`correct_law` solves rho(theta(p(r))) = r by the secant method (``method="paper"``: the paper's).
 """
 
 from __future__ import annotations
@@ -300,7 +294,15 @@ def spine_from_edge(
 ) -> tuple[Assignment, Any]:
     """Algorithm Spine: from a point on the edge to a point on the spine (within ``tol`` in radius, the
     paper's TOL), then the corrector to ``point_tol``. ``trace`` (a list) receives (r, point) after every
-    accepted step."""
+    accepted step.
+
+    >>> from symgeom.laguerre import OrientedPlane
+    >>> from symgeom.numeric import FLOAT, as_law, quadric_face
+    >>> pair = Pair(quadric_face(OrientedPlane((0, 0, 1), 0)), quadric_face(OrientedPlane((0, 1, 0), 0)), FLOAT)
+    >>> a, R = spine_from_edge(pair, pair.assign((0.0, 0.0, 0.0)), as_law("1/2"), 1e-12)
+    >>> [round(x, 12) for x in a.p], R                           # the ball of radius 1/2 in the corner
+    ([0.0, 0.5, 0.5], 0.5)
+    """
     ctx = pair.ctx
     a = edge
     ptol = point_tol if point_tol is not None else tol

@@ -1,26 +1,14 @@
 """Tracing of the spine (Jaiswal et al. 2001, "Tracing of the spine curve", eqs. (6)-(7), "Variable radius
 blending", "Point refinement and blend termination").
 
-From a point p_k of the spine the next one is predicted along the tangent of the Voronoi surface normal to the
-plane of reference, eq. (6):
-
-    p_{k+1}^0 = p_k + dlambda (n1 x n2) / |n1 x n2|
-
-(for a constant radius n1 x n2 is the spine tangent, since the offsets' normals are the base normals; for a
-variable radius it is the paper's "direction perpendicular to the plane of reference") and corrected onto the
-spine by Algorithm Spine's corrector (:func:`symgeom.numeric.spine.correct_law`). A step is accepted when
-
-* the corrector converged (else the step is halved);
-* eq. (7): the corrected point advanced along the tangent by dlambda within the distance tolerance epsilon,
-  |(p - p_k) . t - dlambda| < epsilon;
-* the tangent turned by at most ``max_turn`` and the foot points moved continuously;
-
-and the next step is chosen from the turning rate so that the cubic fit of the points meets the tolerance
-((5/384) h^4 kappa^3 <= tol). Termination: the spine closes (the start point is reached again), a foot point
-leaves the domain of its face (the boundary point is then found by bisection on the step), or the length / point
-limits. Through a *singular point* (the two faces touch, n1 = n2: the trimlines meet, n1 x n2 vanishes and
-changes sign relative to the direction of travel) the march steps across along the travel direction and
-records the point. Failures are :class:`~symgeom.errors.MarchingError` with the last good state.
+The next point is predicted along the tangent of the Voronoi surface normal to the plane of reference, eq. (6),
+p_{k+1}^0 = p_k + dlambda (n1 x n2) / |n1 x n2|, and corrected onto the spine by
+:func:`~symgeom.numeric.spine.correct_law`. A step is accepted when the corrector converged, eq. (7) holds,
+|(p - p_k) . t - dlambda| < epsilon, the tangent turned by at most ``max_turn`` and the feet moved continuously;
+else it is halved. The next step keeps the cubic fit within the tolerance ((5/384) h^4 kappa^3 <= tol).
+Termination: the spine closes, a foot leaves its face's domain (the boundary point found by bisection), or the
+length / point limits. Through a *singular point* (the faces touch, n1 = n2, n1 x n2 changes sign) the march
+steps across and records it.
 """
 
 from __future__ import annotations
@@ -320,7 +308,15 @@ def trace_branch(
     opts: MarchOptions,
     progress=None,
 ) -> Branch:
-    """Trace the spine through ``first`` in both directions (one direction if it closes)."""
+    """Trace the spine through ``first`` in both directions (one direction if it closes).
+
+    >>> from symgeom.laguerre import OrientedPlane, SphereSurface
+    >>> from symgeom.numeric import FLOAT, as_law, quadric_face
+    >>> pair = Pair(quadric_face(OrientedPlane((0, 0, 1), 0)), quadric_face(SphereSurface((0, 0, 0, -1))), FLOAT)
+    >>> branch = trace_branch(pair, as_law(0), pair.assign((1.0, 0.0, 0.0)), 0.0, MarchOptions())
+    >>> branch.closed, abs(branch.samples[-1].lam - 2 * FLOAT.pi) < 1e-3     # the unit circle
+    (True, True)
+    """
     tr = Tracer(pair, law, opts, progress)
     check_concave_radius(pair, first, R)
     tr.check_global(first, R, Sample(0.0, first, R, (0, 0, 0)))

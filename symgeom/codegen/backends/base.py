@@ -14,6 +14,7 @@ import keyword
 import textwrap
 from collections.abc import Callable
 from dataclasses import dataclass
+from itertools import product
 from typing import Any
 
 from symgeom.codegen.constants import to_double
@@ -45,17 +46,12 @@ def _c_standard_library() -> frozenset[str]:
             M_1_PI M_2_PI M_2_SQRTPI M_SQRT2 M_SQRT1_2"""
         )
     )
-    ints = {f"{p}int{n}_t" for p in ("", "u") for n in (8, 16, 32, 64)}
-    ints |= {f"{p}int_{k}{n}_t" for p in ("", "u") for k in ("least", "fast") for n in (8, 16, 32, 64)}
-    ints |= {f"{p}INT{n}_{m}" for p in ("", "U") for n in (8, 16, 32, 64) for m in ("MIN", "MAX", "C")}
-    ints |= {
-        f"{p}INT_{k}{n}_{m}"
-        for p in ("", "U")
-        for k in ("LEAST", "FAST")
-        for n in (8, 16, 32, 64)
-        for m in ("MIN", "MAX")
-    }
-    ints |= {f"{io}{c}{n}" for io in ("PRI", "SCN") for c in "diouxX" for n in (8, 16, 32, 64, "MAX", "PTR")}
+    bits, limits = (8, 16, 32, 64), ("MIN", "MAX")
+    ints = {f"{p}int{n}_t" for p, n in product(("", "u"), bits)}
+    ints |= {f"{p}int_{k}{n}_t" for p, k, n in product(("", "u"), ("least", "fast"), bits)}
+    ints |= {f"{p}INT{n}_{m}" for p, n, m in product(("", "U"), bits, (*limits, "C"))}
+    ints |= {f"{p}INT_{k}{n}_{m}" for p, k, n, m in product(("", "U"), ("LEAST", "FAST"), bits, limits)}
+    ints |= {f"{io}{c}{n}" for io, c, n in product(("PRI", "SCN"), "diouxX", (*bits, "MAX", "PTR"))}
     other = _words(
         """intptr_t uintptr_t intmax_t uintmax_t INTPTR_MIN INTPTR_MAX UINTPTR_MAX INTMAX_MIN INTMAX_MAX UINTMAX_MAX
         INTMAX_C UINTMAX_C PTRDIFF_MIN PTRDIFF_MAX SIZE_MAX SIG_ATOMIC_MIN SIG_ATOMIC_MAX WCHAR_MIN WCHAR_MAX
@@ -202,9 +198,7 @@ SYMBOLS = {"add": "+", "sub": "-", "mul": "*", "div": "/"}
 
 
 def print_program(
-    prog: Program,
-    literal: Callable[[float], str],
-    inputs: tuple[str, ...],
+    prog: Program, literal: Callable[[float], str], inputs: tuple[str, ...]
 ) -> tuple[list[Statement], list[str]]:
     """(statements, output expressions) of a program: operands are temporaries, inputs or literals."""
     names = dict(enumerate(inputs))

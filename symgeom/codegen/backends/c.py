@@ -54,7 +54,7 @@ TEMPLATE_HEADER = """\
 {header}
  *
  * void {name}({plain_signature});
- *   {inputs_doc}
+ *   evaluates at the n points ({call_args}), k < n;
  *   writes out[{dim} * k + c] for k < n and the outputs c = {outputs_doc}
  *   (an n x {dim} row-major array). out must not overlap the inputs. No allocation, no global state:
  *   thread-safe.
@@ -136,7 +136,6 @@ class CBackend(Backend):
             "plain_signature": "size_t n, " + ", ".join(f"const double *{x}" for x in inputs) + ", double *out",
             "call_args": ", ".join(f"{x}[k]" for x in inputs),
             "launch_args": ", ".join(inputs),
-            "inputs_doc": "evaluates at the n points (" + ", ".join(f"{x}[k]" for x in inputs) + "), k < n;",
             "dim": len(pw.outputs),
             "outputs_doc": ", ".join(f"{c}: {o}" for c, o in enumerate(pw.outputs)),
         }

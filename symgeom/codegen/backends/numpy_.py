@@ -13,7 +13,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from symgeom.codegen.backends.base import Backend, header_lines, piece_switch
+from symgeom.codegen.backends.base import Backend, header_lines, piece_name, piece_switch
 from symgeom.codegen.constants import decimal_literal, to_double
 
 TEMPLATE = '''\
@@ -190,19 +190,13 @@ def _tuple(items: list[str]) -> str:
     return "(" + ", ".join(items) + ("," if len(items) == 1 else "") + ")"
 
 
-def _piece_fname(idx) -> str:
-    return "_piece_" + "_".join(str(i) for i in idx)
-
-
 class NumpyBackend(Backend):
     """The numpy printer; ``build`` executes the module text instead of compiling it.
 
-    >>> import numpy as np
     >>> from symgeom.bezier import BezierCurve
     >>> from symgeom.codegen.kernel import build_kernel
-    >>> be = NumpyBackend()
-    >>> files = be.render(build_kernel(BezierCurve([[0, 0], [1, 2]])), "ramp")
-    >>> be.build(None, files, "ramp", [], 1).function(np.array([0.0, 0.25]))
+    >>> files = NumpyBackend().render(build_kernel(BezierCurve([[0, 0], [1, 2]])), "ramp")
+    >>> NumpyBackend().build(None, files, "ramp", [], 1).function([0.0, 0.25])
     array([[0.  , 0.  ],
            [0.25, 0.5 ]])
     """
@@ -218,15 +212,12 @@ class NumpyBackend(Backend):
         pw = kernel.piecewise
         inputs = pw.inputs
         dim = len(pw.outputs)
-        funcs = []
-        constants = []
-        for idx, p in sorted(pw.pieces.items()):
-            text, cs = _py_piece(_piece_fname(idx), p.program, inputs)
-            funcs.append(text)
-            constants += cs
+        printed = [_py_piece(piece_name("", idx), p.program, inputs) for idx, p in sorted(pw.pieces.items())]
+        funcs = [text for text, _cs in printed]
+        constants = [c for _text, cs in printed for c in cs]
         args = ", ".join(inputs)
         if len(pw.pieces) == 1:
-            sel = f"    {_piece_fname(next(iter(pw.pieces)))}({args}, out)"
+            sel = f"    {piece_name('', next(iter(pw.pieces)))}({args}, out)"
         else:
             sums, number, pieces = piece_switch(
                 pw, decimal_literal, "({x} >= {b}).astype(np.intp)", "np.zeros({x}.shape, np.intp)"
@@ -236,7 +227,7 @@ class NumpyBackend(Backend):
                 lines.append(f"    sel = np.nonzero(idx == {k})[0]")
                 lines.append("    if sel.size:")
                 lines.append(f"        part = np.empty((sel.size, {dim}))")
-                lines.append(f"        {_piece_fname(pidx)}({', '.join(f'{x}[sel]' for x in inputs)}, part)")
+                lines.append(f"        {piece_name('', pidx)}({', '.join(f'{x}[sel]' for x in inputs)}, part)")
                 lines.append("        out[sel] = part")
             sel = "\n".join(lines)
         funcs.append(f"def _point({args}, out):\n{sel}")

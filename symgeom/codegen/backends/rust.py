@@ -24,7 +24,7 @@ TEMPLATE = """\
 pub fn {name}_slice({slice_params}, out: &mut [f64]) {{
 {length_checks}
     for (k, o) in out.chunks_exact_mut({dim}).enumerate() {{
-        {name}_point({slice_args}, o);
+        {name}_point({inputs_doc}, o);
     }}
 }}
 
@@ -44,24 +44,24 @@ pub unsafe extern "C" fn {name}(n: usize, {ffi_params}, out: *mut f64) {{
 """
 
 
-def _function(fname: str, inputs: tuple[str, ...], lines: list[str]) -> str:
+def _function(fname: str, inputs: tuple[str, ...], body: str) -> str:
     params = ", ".join(f"{x}: f64" for x in inputs)
-    return f"#[inline(always)]\nfn {fname}({params}, out: &mut [f64]) {{\n" + "\n".join(lines) + "\n}"
+    return f"#[inline(always)]\nfn {fname}({params}, out: &mut [f64]) {{\n{body}\n}}"
 
 
-def _rust_piece(prog, inputs) -> list[str]:
+def _rust_piece(prog, inputs) -> str:
     stmts, outs = print_program(prog, decimal_literal, inputs)
     lines = [f"    let {s.target}: f64 = {s.expression};" for s in stmts]
-    return lines + [f"    out[{c}] = {e};" for c, e in enumerate(outs)]
+    return "\n".join(lines + [f"    out[{c}] = {e};" for c, e in enumerate(outs)])
 
 
-def _rust_selection(pw, name: str, call: str) -> list[str]:
+def _rust_selection(pw, name: str, call: str) -> str:
     if len(pw.pieces) == 1:
-        return [f"    {piece_name(name, next(iter(pw.pieces)))}({call}, out);"]
+        return f"    {piece_name(name, next(iter(pw.pieces)))}({call}, out);"
     sums, number, pieces = piece_switch(pw, decimal_literal, "(({x} >= {b}) as usize)")
     lines = [f"    let i{d}: usize = {s};" for d, s in enumerate(sums)] + [f"    match {number} {{"]
     lines += [f"        {k} => {piece_name(name, idx)}({call}, out)," for k, idx in pieces[:-1]]
-    return [*lines, f"        _ => {piece_name(name, pieces[-1][1])}({call}, out),", "    }"]
+    return "\n".join([*lines, f"        _ => {piece_name(name, pieces[-1][1])}({call}, out),", "    }"])
 
 
 class RustBackend(Backend):
@@ -103,7 +103,6 @@ class RustBackend(Backend):
             outputs_doc=", ".join(pw.outputs),
             slice_params=", ".join(f"{x}: &[f64]" for x in inputs),
             length_checks="\n".join(checks),
-            slice_args=", ".join(f"{x}[k]" for x in inputs),
             c_params=", ".join(f"const double *{x}" for x in inputs),
             ffi_params=", ".join(f"{x}: *const f64" for x in inputs),
             ffi_slices="\n".join(f"    let {x} = unsafe {{ core::slice::from_raw_parts({x}, n) }};" for x in inputs),
