@@ -42,8 +42,7 @@ from symgeom.bezier import BezierCurve
 from symgeom.bezier.form import BernsteinForm
 from symgeom.bspline import BSplineCurve, KnotVector
 from symgeom.errors import DegenerateConfigurationError, InputError
-from symgeom.exact.field import FieldElement, Scalar, exact, shrink
-from symgeom.exact.grammar import decimal
+from symgeom.exact.field import FieldElement, Scalar, decimal, exact, shrink
 from symgeom.exact.vectors import add, norm2, scale
 
 # ----------------------------------------------------------------------------------------------------------

@@ -32,11 +32,12 @@ from symgeom.canal.coefficient import (
 )
 from symgeom.canal.patch import BlendPatch
 from symgeom.canal.stereographic import lift, liftable, stereographic_projection
+from symgeom.canal.verify import ball_curve, on_minor_arc
 from symgeom.errors import DegenerateConfigurationError, InputError
-from symgeom.exact.field import exact, shrink
+from symgeom.exact.field import shrink
 from symgeom.exact.realroots import positive_on
 from symgeom.exact.upoly import UPoly
-from symgeom.exact.vectors import cross, dot3, sign, sub
+from symgeom.exact.vectors import dot3, sub
 from symgeom.laguerre.contact import contact_residual, touching_curve
 from symgeom.laguerre.minkowski import minkowski_norm_squared
 from symgeom.laguerre.regularity import describe_root
@@ -104,15 +105,6 @@ def _rotate_back(v: Sequence[list[UPoly]], M) -> list[list[UPoly]]:
 
 def _unit_point(h: Sequence) -> list:
     return [shrink(x / h[0]) for x in h[1:]]
-
-
-def on_minor_arc(n0: Sequence, m: Sequence, n1: Sequence) -> bool | None:
-    """Is m between n0 and n1 on their minor arc (vectors from the centre of one circle)? Exact signs; None if n0
-    and n1 are parallel."""
-    w = cross(n0, n1)
-    if all(shrink(x) == 0 for x in w):
-        return None
-    return sign(dot3(cross(n0, m), w)) > 0 and sign(dot3(cross(m, n1), w)) > 0
 
 
 def minor_arc(lam: UPoly, X, Y, centre, t: fmpq) -> bool | None:
@@ -351,13 +343,6 @@ def blend_from_curve(
     return BlendPatch(
         surf, spine, const, surfaces, configuration, bidegree_minimal, params, radius_curve, info.bidegree_claimed
     )
-
-
-def ball_curve(spine: BezierCurve, radius: Any) -> BezierCurve:
-    """f(t) = (s(t); R) for a spine and a constant radius, as a rational Bezier curve of dimension 4."""
-    R = exact(radius)
-    sp = spine.to_rational_form()
-    return BezierCurve([[*p, p[0] * R] for p in sp.points], rational=True)
 
 
 __all__ = ["CanalConstruction", "ball_curve", "blend_from_curve", "canal_patch", "gaussian_image", "homogeneous_upolys"]

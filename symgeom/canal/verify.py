@@ -27,16 +27,16 @@ coefficients, signs exactly in the coefficient field:
 from __future__ import annotations
 
 import random
+from collections.abc import Sequence
 from dataclasses import asdict, dataclass, field
 from typing import Any
 
 from flint import fmpq
 
 from symgeom.bezier import BezierCurve, BezierSurface
-from symgeom.canal.algorithm import ball_curve, on_minor_arc
 from symgeom.errors import DegenerateConfigurationError, FieldError, InputError, VerificationError
 from symgeom.exact.field import exact, shrink
-from symgeom.exact.vectors import dot3, sub
+from symgeom.exact.vectors import cross, dot3, sign, sub
 from symgeom.laguerre.contact import contact_residual, point_residual, touching_curve
 from symgeom.laguerre.surfaces import NaturalQuadric
 
@@ -77,6 +77,22 @@ class Certificate:
     def summary(self) -> str:
         ok = sum(c.passed for c in self.checks)
         return f"{ok}/{len(self.checks)} checks passed"
+
+
+def on_minor_arc(n0: Sequence, m: Sequence, n1: Sequence) -> bool | None:
+    """Is m between n0 and n1 on their minor arc (vectors from the centre of one circle)? Exact signs; None if n0
+    and n1 are parallel."""
+    w = cross(n0, n1)
+    if all(shrink(x) == 0 for x in w):
+        return None
+    return sign(dot3(cross(n0, m), w)) > 0 and sign(dot3(cross(m, n1), w)) > 0
+
+
+def ball_curve(spine: BezierCurve, radius: Any) -> BezierCurve:
+    """f(t) = (s(t); R) for a spine and a constant radius, as a rational Bezier curve of dimension 4."""
+    R = exact(radius)
+    sp = spine.to_rational_form()
+    return BezierCurve([[*p, p[0] * R] for p in sp.points], rational=True)
 
 
 def extrude(curve: BezierCurve) -> BezierSurface:
@@ -247,4 +263,12 @@ def _circle_centre(spine: BezierCurve, radius_curve: BezierCurve | None, t: Any)
     return tuple(shrink(a - k * b) for a, b in zip(s, sd))
 
 
-__all__ = ["Certificate", "Check", "check_not_degenerate", "extrude", "verify_blend_patch"]
+__all__ = [
+    "Certificate",
+    "Check",
+    "ball_curve",
+    "check_not_degenerate",
+    "extrude",
+    "on_minor_arc",
+    "verify_blend_patch",
+]

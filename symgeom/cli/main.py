@@ -214,7 +214,7 @@ def _cmd_eval(args: argparse.Namespace) -> int:
     from symgeom.bezier import BezierSurface
     from symgeom.bspline import BSplineSurface
     from symgeom.cli._common import exact_option
-    from symgeom.exact.grammar import decimal
+    from symgeom.exact.field import decimal
 
     if len(args.at) > 10_000:
         raise InputError("--at: at most 10000 parameter values")

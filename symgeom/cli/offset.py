@@ -29,7 +29,7 @@ from typing import Any
 
 from symgeom.cli._common import bounded_int, exact_option, positive_rational_option, write_output
 from symgeom.errors import InputError
-from symgeom.exact.grammar import decimal
+from symgeom.exact.field import decimal
 
 COMMAND = "offset"
 

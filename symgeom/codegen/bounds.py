@@ -213,7 +213,6 @@ def uniform_bound(piece: Piece, splits: int = SPLITS) -> PieceBound:
     prog = piece.program
     prog.validate()
     box = piece.box
-    k = len(prog.inputs)
     an = analyze(prog, box)
     V, M, E, worst = an.V, an.M, an.E, an.max_magnitude
     absolute = []
@@ -230,7 +229,7 @@ def uniform_bound(piece: Piece, splits: int = SPLITS) -> PieceBound:
             wnets[W] = _denominator_subnets(piece, W, V[W], box, splits)
         worst_c = fmpq(0)
         for key, sb in subs.items():
-            wmin = net_lower_bound(wnets[W][key], k, "denominator (weight)")[1]
+            wmin = net_lower_bound(wnets[W][key], len(box), "denominator (weight)")[1]
             lows[W] = min(lows.get(W, wmin), wmin)
             ex, mx, ew = upper_bound(E[X], sb), upper_bound(M[X], sb), upper_bound(E[W], sb)
             if ew >= wmin:
@@ -358,9 +357,7 @@ class PointwiseAnalyzer:
 
 def upper_of(x: Any) -> fmpq:
     """A rational upper bound of an exact rational or a ball."""
-    if isinstance(x, arb):
-        return arb_upper(x)
-    return fmpq(x)
+    return arb_upper(x) if isinstance(x, arb) else fmpq(x)
 
 
 __all__ = ["Analysis", "PieceBound", "PointwiseAnalyzer", "analyze", "gamma", "uniform_bound", "upper_of"]

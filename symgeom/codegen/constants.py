@@ -54,9 +54,7 @@ def _arb_of(c: FieldElement, prec: int) -> arb:
     if c.field.has_imaginary_unit and c.imag != 0:
         raise FieldError(f"{c} is not real: a kernel computes real doubles")
     val = c.real if c.field.has_imaginary_unit else c
-    if not isinstance(val, FieldElement):
-        return arb(fmpq(val).p) / arb(fmpq(val).q)
-    return val._arb(prec)
+    return val._arb(prec) if isinstance(val, FieldElement) else arb(fmpq(val).p) / arb(fmpq(val).q)
 
 
 def arb_to_fmpq(x: arb) -> fmpq:
@@ -99,14 +97,11 @@ def to_double(c: Scalar) -> float:
         except OverflowError:
             digits = len(str(abs(int(q.p)))) - len(str(int(q.q)))
             raise ResourceLimitError(f"a constant of about 10^{digits} is too large for a double") from None
-    prec = 128
-    while prec <= 1 << 16:
+    for prec in (128, 512, 2048, 8192, 32768):
         b = _arb_of(c, prec)
-        lo, hi = arb_lower(b), arb_upper(b)
-        dlo, dhi = to_double(lo), to_double(hi)
+        dlo, dhi = to_double(arb_lower(b)), to_double(arb_upper(b))
         if dlo == dhi:
             return dlo
-        prec *= 4
     raise FieldError(f"could not round {c} to a double")  # pragma: no cover - needs a tie of an irrational
 
 
@@ -114,17 +109,15 @@ def rounding_error(c: Scalar) -> fmpq:
     """A rational upper bound of |c - fl(c)| (exact for rationals, 0 when c is a double)."""
     c = shrink(c)
     d = double_to_fmpq(to_double(c))
-    if not isinstance(c, FieldElement):
-        return abs(fmpq(c) - d)
-    return arb_upper(abs(_arb_of(c, 256) - arb(d.p) / arb(d.q)))
+    if isinstance(c, FieldElement):
+        return arb_upper(abs(_arb_of(c, 256) - arb(d.p) / arb(d.q)))
+    return abs(fmpq(c) - d)
 
 
 def magnitude(c: Scalar) -> fmpq:
     """A rational upper bound of |c| (|c| itself for rationals)."""
     c = shrink(c)
-    if not isinstance(c, FieldElement):
-        return abs(fmpq(c))
-    return arb_upper(abs(_arb_of(c, 128)))
+    return arb_upper(abs(_arb_of(c, 128))) if isinstance(c, FieldElement) else abs(fmpq(c))
 
 
 def magnitude_interval(c: Scalar) -> tuple[fmpq, fmpq]:
@@ -170,8 +163,7 @@ def c_literal(d: float) -> str:
         return "0.0"
     if d == int(d) and abs(d) < 2**24:
         return f"{d:.1f}"
-    h = d.hex()  # e.g. '0x1.5555555555555p-2'
-    mant, exp = h.split("p")
+    mant, exp = d.hex().split("p")  # e.g. '0x1.5555555555555p-2'
     if "." in mant:
         mant = mant.rstrip("0").rstrip(".")
     return f"{mant}p{exp}"

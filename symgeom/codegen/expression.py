@@ -224,9 +224,7 @@ def nest(coeffs: dict, degs: tuple[int, ...]) -> Any:
     """A dense nested list from {index: value} at the given degrees."""
 
     def build(prefix, d):
-        if d == len(degs):
-            return coeffs[prefix]
-        return [build((*prefix, i), d + 1) for i in range(degs[d] + 1)]
+        return coeffs[prefix] if d == len(degs) else [build((*prefix, i), d + 1) for i in range(degs[d] + 1)]
 
     return build((), 0)
 
@@ -303,17 +301,13 @@ def expression_from_json(d: dict) -> Expression:
     for i, x in enumerate(exprs):
         if not isinstance(x, str):
             raise InputError(f'/expressions/{i}: must be a string such as "u**2 - v"')
-    variables = d["variables"]
-    if not isinstance(variables, list):
-        raise InputError("/variables: must be a list of names")
-    for i, v in enumerate(variables):
-        _at(f"/variables/{i}", check_identifier, v, "variable")
-    names = d.get("names")
-    if names is not None:
-        if not isinstance(names, list):
-            raise InputError("/names: must be a list of names")
-        for i, n in enumerate(names):
-            _at(f"/names/{i}", check_identifier, n, "output name")
+    for key, what in (("variables", "variable"), ("names", "output name")):  # names are optional
+        if key == "variables" or d.get(key) is not None:
+            if not isinstance(d[key], list):
+                raise InputError(f"/{key}: must be a list of names")
+            for i, v in enumerate(d[key]):
+                _at(f"/{key}/{i}", check_identifier, v, what)
+    variables, names = d["variables"], d.get("names")
     if not isinstance(d["domain"], list):
         raise InputError("/domain: must be a list of [lo, hi] pairs")
     domain = []

@@ -1,11 +1,9 @@
 """The fixed inputs whose generated code (and one oracle) is checked in under ``tests/codegen/golden/``.
 
-Every printer, strategy and input kind appears at least once: the elliptic plane/cone blend of Dahl 2014,
-Fig. 2.6 (``symgeom blend plane-cone --spine elliptic --a 5 --b 3 --R 1 --v0 7/20``) on all four targets, a
-rational quarter circle, a cubic B-spline curve with interior knots 1/3 and 1/2 (pieces selected at exact
-thresholds), a biquadratic B-spline surface (a 2 x 2 switch), the factored Gaussian-curvature numerator of a
-bicubic patch, and a vector expression. Rendering needs no compiler. The tests compare the files byte for
-byte; ``python -m pytest tests/codegen --update-golden`` rewrites them after an intended change.
+Every printer, strategy and input kind appears at least once in :data:`CASES`, the elliptic plane/cone blend of
+Dahl 2014, Fig. 2.6 (``symgeom blend plane-cone --spine elliptic --a 5 --b 3 --R 1 --v0 7/20``) on all four
+targets. Rendering needs no compiler. The tests compare the files byte for byte;
+``python -m pytest tests/codegen --update-golden`` rewrites them after an intended change.
 """
 
 from __future__ import annotations
@@ -90,9 +88,7 @@ def render_case(name: str) -> dict[str, str]:
     case = CASES[name]
     obj = case.make()
     kernel = build_kernel(obj, case.quantity, case.strategy)
-    files: dict[str, str] = {}
-    for t in case.targets:
-        files.update(backend(t).render(kernel, name))
+    files = {f: text for t in case.targets for f, text in backend(t).render(kernel, name).items()}
     if case.oracle:
         files["oracle.json"] = json.dumps(oracle(obj, 8, 0, 20, case.oracle), indent=1) + "\n"
     return files

@@ -187,10 +187,7 @@ def verify(
     rep.target, rep.toolchain, rep.flags, rep.seed = target, tool_desc, fl, seed
     if time_points:
         rep.timing = time_kernel(fn, kernel, time_points, repeat, seed)
-    if keep_errors:
-        rep.sample_points = samples
-    else:
-        rep.errors = None
+    rep.sample_points, rep.errors = (samples, rep.errors) if keep_errors else (None, None)
     if rep.status == "failed" and raise_on_failure:
         raise VerificationError(f"kernel {name} ({target}) failed verification: {rep.violations[0]}")
     return rep
@@ -224,8 +221,7 @@ def _compare(kernel: Any, samples, out: np.ndarray) -> VerificationReport:
         exact_vals = kernel.reference(s.point)
         idx = kernel.piecewise.piece_index(s.point)
         pvals, pbounds = analyzers[idx].run(s.point)
-        errs_u = []
-        mags = []
+        errs_u, mags = [], []
         for c in range(nout):
             q = exact_vals[c]
             f = float(out[si, c])

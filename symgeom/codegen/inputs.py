@@ -16,9 +16,7 @@ from symgeom.exact.jsondata import read_json
 
 
 def from_json_data(d: Any) -> Any:
-    if isinstance(d, dict) and d.get("type") == "expression":
-        return expression_from_json(d)
-    return io.from_dict(d)
+    return expression_from_json(d) if isinstance(d, dict) and d.get("type") == "expression" else io.from_dict(d)
 
 
 def load_input(path: str | Path) -> Any:

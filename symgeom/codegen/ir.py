@@ -104,9 +104,7 @@ class Program:
         n = self.nodes[a]
         if n.op == "const":
             return self.const(-n.value)
-        if n.op == "neg":
-            return n.args[0]
-        return self._make(Node("neg", (a,)))
+        return n.args[0] if n.op == "neg" else self._make(Node("neg", (a,)))
 
     def _unneg(self, a: int) -> tuple[int, bool]:
         n = self.nodes[a]
@@ -125,9 +123,7 @@ class Program:
             return self.neg(self.add(x, y))
         if nb:
             return self.sub(a, y)
-        if na:
-            return self.sub(b, x)
-        return self._make(Node("add", (min(a, b), max(a, b))))
+        return self.sub(b, x) if na else self._make(Node("add", (min(a, b), max(a, b))))
 
     def sub(self, a: int, b: int) -> int:
         if self._is(b, 0):
@@ -142,9 +138,7 @@ class Program:
         if nb:
             return self.add(a, y)
         x, na = self._unneg(a)
-        if na:
-            return self.neg(self.add(x, b))
-        return self._make(Node("sub", (a, b)))
+        return self.neg(self.add(x, b)) if na else self._make(Node("sub", (a, b)))
 
     def mul(self, a: int, b: int) -> int:
         if self._is(a, 0) or self._is(b, 0):
@@ -184,9 +178,7 @@ class Program:
         keep = [(a, b) for a, b in pairs if not (self._is(a, 0) or self._is(b, 0))]
         if not keep:
             return self.const(0)
-        if len(keep) == 1:
-            return self.mul(*keep[0])
-        return self._make(Node("dot", tuple(x for ab in keep for x in ab)))
+        return self.mul(*keep[0]) if len(keep) == 1 else self._make(Node("dot", tuple(x for ab in keep for x in ab)))
 
     # -- compound helpers -------------------------------------------------------------------------------
     def lerp(self, s: int, t: int, a: int, b: int) -> int:

@@ -146,10 +146,6 @@ class Kernel:
         return self.piecewise.outputs
 
     @property
-    def kind(self) -> str:
-        return self.source.kind
-
-    @property
     def domain(self) -> Box:
         return self.piecewise.domain
 
@@ -166,7 +162,7 @@ class Kernel:
         if any(not a <= x <= b for x, (a, b) in zip(point, self.domain)):
             raise InputError(f"{tuple(str(p) for p in point)} is outside the domain")
         obj, q = self.source.obj, self.quantity
-        if self.kind == "expression":
+        if self.source.kind == "expression":
             return obj.value(point)
         if isinstance(obj, (BSplineCurve, BSplineSurface)) and q in (
             "point",
@@ -250,14 +246,10 @@ def _output_scale(source: Source, forms: dict, pw: Piecewise) -> fmpq:
     for idx, piece in pw.pieces.items():
         for p in _grid(piece.box, [4] * source.k):
             try:
-                if source.kind == "expression":
-                    vals = source.obj.value(p)
-                else:
-                    vals = forms[idx].point(_local(p, piece.box))
+                vals = source.obj.value(p) if source.kind == "expression" else forms[idx].point(_local(p, piece.box))
             except InputError:
                 continue  # a point at infinity of a rational object: not a sample of its size
-            for v in vals:
-                best = max(best, magnitude(v))
+            best = max([best, *map(magnitude, vals)])
     return best if best > 0 else fmpq(1)
 
 
@@ -339,11 +331,10 @@ def _local(point: Sequence[fmpq], box: Box) -> list[fmpq]:
 
 # -- the proof -----------------------------------------------------------------------------------------------
 def _grid(box: Box, degrees: Sequence[int]) -> list[tuple[fmpq, ...]]:
-    axes = []
-    for (a, b), d in zip(box, degrees):
-        d = max(d, 0)
-        axes.append([a + (b - a) * fmpq(i, d) for i in range(d + 1)] if d else [(a + b) / 2])
-    return [tuple(p) for p in product(*axes)]
+    axes = [
+        [a + (b - a) * fmpq(i, d) for i in range(d + 1)] if d > 0 else [(a + b) / 2] for (a, b), d in zip(box, degrees)
+    ]
+    return list(product(*axes))
 
 
 def _homogeneous_reference(kernel: Kernel, idx):
@@ -358,19 +349,13 @@ def _homogeneous_reference(kernel: Kernel, idx):
         def ev(p):
             return [n(*p) for n, _d in fr], [d(*p) for _n, d in fr]
 
-        nd, dd = [0] * k, [0] * k
-        for n, d in fr:
-            if not n.is_zero():
-                nd = [max(x, int(y)) for x, y in zip(nd, n.degrees())]
-            dd = [max(x, int(y)) for x, y in zip(dd, d.degrees())]
-        return ev, nd, dd
+        nd = [max([0, *(int(n.degrees()[i]) for n, _d in fr if not n.is_zero())]) for i in range(k)]
+        return ev, nd, [max([0, *(int(d.degrees()[i]) for _n, d in fr)]) for i in range(k)]
     form = kernel.forms[idx]
 
     def evh(p):
         h = form.evaluate_exact(_local(p, box))
-        if form.rational:
-            return h[1:], [h[0]] * (len(h) - 1)
-        return h, [fmpq(1)] * len(h)
+        return (h[1:], [h[0]] * (len(h) - 1)) if form.rational else (h, [fmpq(1)] * len(h))
 
     degs = list(form.degrees)
     return evh, degs, (degs if form.rational else [0] * k)

@@ -1,10 +1,9 @@
 r"""Exact oracles: parameter values and exact values of points, derivatives and curvatures, for other
 libraries' tests.
 
-At every test point (:func:`symgeom.codegen.sampling.sample_points`: corners, breakpoint neighbours, boundary,
-random dyadic points, all exact doubles) the oracle gives exact values as strings (``p/q``; algebraic numbers
-as sympy expressions such as ``3/5 + sqrt(2)/7``) and as decimals correctly rounded to ``digits`` significant
-digits. Quantities:
+At every test point (:func:`~symgeom.codegen.sampling.sample_points`) the oracle gives exact values as strings
+(``p/q``; algebraic numbers as sympy expressions such as ``3/5 + sqrt(2)/7``) and as decimals correctly rounded
+to ``digits`` significant digits. Quantities:
 
 * ``point``: the Cartesian point (``x, y, z``);
 * ``d1``, ``d2``: first and second partial derivatives with respect to the global parameters (``du_x``,
@@ -34,7 +33,7 @@ import math
 from collections.abc import Sequence
 from typing import Any
 
-from flint import arb, fmpq
+from flint import fmpq
 
 from symgeom.bezier import BezierCurve, BezierSurface
 from symgeom.codegen.constants import decimal_literal, decimal_string, enclosure, exact_string
@@ -143,16 +142,13 @@ def columns(source: Source, quantities: Sequence[str]) -> list[tuple[str, str]]:
         if q == "point":
             cols += [(c, "exact") for c in _out_names(source)]
         elif q in ("d1", "d2"):
-            cols += [
-                (f"d{p}_{c}", "exact") for _key, p in _derivative_names(source, int(q[1])) for c in _out_names(source)
-            ]
+            names = _derivative_names(source, int(q[1]))
+            cols += [(f"d{p}_{c}", "exact") for _key, p in names for c in _out_names(source)]
         elif q == "normal":
             cols += [("nx", "exact"), ("ny", "exact"), ("nz", "exact")]
         elif q == "curvature":
-            if source.k == 2:
-                cols += [("K", "exact"), ("H2", "exact"), ("H", "decimal")]
-            else:
-                cols += [("kappa2", "exact"), ("kappa", "decimal")]
+            surface = [("K", "exact"), ("H2", "exact"), ("H", "decimal")]
+            cols += surface if source.k == 2 else [("kappa2", "exact"), ("kappa", "decimal")]
     return cols
 
 
@@ -274,12 +270,7 @@ def _signed_sqrt(sign: int, square: Scalar):
     """sign * sqrt(square) as a function prec -> arb (for correctly rounded decimals), or 0."""
     if sign_of(square) == 0 or sign == 0:
         return fmpq(0)
-
-    def ball(prec: int) -> arb:
-        b = enclosure(square, prec).sqrt()
-        return b if sign > 0 else -b
-
-    return ball
+    return lambda prec: enclosure(square, prec).sqrt() * sign  # sign = +-1: exact
 
 
 def to_csv(data: dict) -> str:

@@ -42,12 +42,9 @@ def context(k: int) -> fmpq_mpoly_ctx:
 
 def to_box_coordinates(P: fmpq_mpoly, box: Sequence[tuple[fmpq, fmpq]]) -> fmpq_mpoly:
     """P(a + (b - a) y) as a polynomial in y (same ring)."""
-    ctx = P.context()
-    g = ctx.gens()
-    imgs = [a + (b - a) * g[i] for i, (a, b) in enumerate(box)]
     if all(a == 0 and b == 1 for a, b in box):
         return P
-    return P.compose(*imgs)
+    return P.compose(*[a + (b - a) * g for g, (a, b) in zip(P.context().gens(), box)])
 
 
 def bernstein_coefficients(P: fmpq_mpoly, box: Sequence[tuple[fmpq, fmpq]]) -> tuple[tuple[int, ...], Net]:
@@ -77,8 +74,7 @@ def _indices(degs: Sequence[int]) -> list[tuple[int, ...]]:
 
 def upper_bound(P: fmpq_mpoly, box: Sequence[tuple[fmpq, fmpq]]) -> fmpq:
     """A rational >= max of P on the box (the largest Bernstein coefficient)."""
-    _d, net = bernstein_coefficients(P, box)
-    return max(net.values())
+    return max(bernstein_coefficients(P, box)[1].values())
 
 
 def crude_upper_bound(P: fmpq_mpoly, box: Sequence[tuple[fmpq, fmpq]]) -> fmpq:

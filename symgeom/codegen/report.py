@@ -1,11 +1,9 @@
 """A generated kernel with its files and its report (``report.json``), and :func:`generate`, the one call.
 
-``report.json`` (format ``symgeom-codegen-report/1``) holds: what was generated (object, quantity, inputs,
-outputs, domain, pieces), the strategy and why (the candidates with their costs and bounds), the operation
-counts, the proof that the program equals the exact object, the promised error bound with its model and
-derivation, and the verification: compiler, flags, test points, measured errors (absolute, relative, ulps),
-error / bound ratios, and the timing. :meth:`GeneratedKernel.write` writes the folder atomically
-(:func:`write_folder`): an error or an interrupt leaves the destination as it was and no temporary folder behind.
+``report.json`` (format ``symgeom-codegen-report/1``, :meth:`GeneratedKernel.report`) holds what was generated,
+the strategy and why, the operation counts, the proof, the promised bound with its model and derivation, and the
+verification (compiler, flags, test points, measured errors, error / bound ratios, timing).
+:meth:`GeneratedKernel.write` writes the folder atomically (:func:`write_folder`).
 
 >>> float_up(fmpq(1, 3)) == math.nextafter(1 / 3, 1), float_up(fmpq(1, 10)) == 0.1
 (True, True)
@@ -58,9 +56,7 @@ DERIVATION = (
 def float_up(x: fmpq) -> float:
     """The smallest double >= x (a bound printed as a float stays a bound)."""
     f = float(x)
-    if fmpq(*f.as_integer_ratio()) < x:
-        f = math.nextafter(f, math.inf)
-    return f
+    return math.nextafter(f, math.inf) if fmpq(*f.as_integer_ratio()) < x else f
 
 
 @dataclass
@@ -103,9 +99,7 @@ class GeneratedKernel:
     def write(self, directory: str | Path) -> list[Path]:
         """Write the source files and ``report.json`` into the folder ``directory`` with :func:`write_folder`; its
         parents are created if needed. Returns the paths written."""
-        texts = dict(self.files)
-        texts["report.json"] = json.dumps(self.report(), indent=2) + "\n"
-        write_folder(directory, texts)
+        write_folder(directory, {**self.files, "report.json": json.dumps(self.report(), indent=2) + "\n"})
         out = Path(directory)
         return [out / f for f in sorted(self.files)] + [out / "report.json"]
 

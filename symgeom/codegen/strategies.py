@@ -1,7 +1,7 @@
 """Evaluation strategies: exact Bernstein nets turned into straight-line programs.
 
 A scalar tensor-product polynomial sum_ij b_ij B_i^m(s) B_j^n(r) (a homogeneous coordinate of a curve or
-surface, in the local parameters s, r of its box) is written as a program in one of three ways:
+surface, in the local parameters s, r of its box) is written as a program in one of four ways:
 
 * ``de-casteljau``: repeated convex combinations (1 - s) b_i + s b_{i+1}, with 1 - s computed once; the
   direction with the cheaper reduction goes first. Stable: its error bound is a small multiple of
@@ -49,10 +49,8 @@ def bernstein_basis(prog: Program, n: int, s: int, t: int) -> list[int]:
     """Nodes B_0^n .. B_n^n at t, with s = 1 - t, by B_i^r = s B_i^{r-1} + t B_{i-1}^{r-1}."""
     level = [prog.const(1)]
     for _r in range(n):
-        nxt = [prog.mul(s, level[0])]
-        nxt += [prog.lerp(s, t, level[i], level[i - 1]) for i in range(1, len(level))]
-        nxt.append(prog.mul(t, level[-1]))
-        level = nxt
+        lerps = (prog.lerp(s, t, level[i], level[i - 1]) for i in range(1, len(level)))  # after s * B_0
+        level = [prog.mul(s, level[0]), *lerps, prog.mul(t, level[-1])]
     return level
 
 
@@ -74,17 +72,14 @@ def powers(prog: Program, x: int, n: int) -> list[int]:
 
 def _grid(net: Any, k: int, c: int) -> Any:
     """Coordinate c of a nested net of points (depth k, then coordinates)."""
-    if k == 0:
-        return net[c]
-    return [_grid(x, k - 1, c) for x in net]
+    return net[c] if k == 0 else [_grid(x, k - 1, c) for x in net]
 
 
 def _to_power(grid: Any, k: int) -> Any:
     """Exact power-basis coefficients of a scalar Bernstein grid (nested lists, depth k)."""
     if k == 1:
         return bernstein_to_power(list(grid))
-    m = len(grid) - 1
-    n = len(grid[0]) - 1
+    m, n = len(grid) - 1, len(grid[0]) - 1
     rows = [bernstein_to_power(list(r)) for r in grid]  # power basis in the second parameter, per i
     cols = [bernstein_to_power([rows[i][j] for i in range(m + 1)]) for j in range(n + 1)]
     return [[cols[j][i] for j in range(n + 1)] for i in range(m + 1)]
@@ -142,9 +137,7 @@ def net_program(
     """Output nodes (Cartesian coordinates) of a Bezier net of points (weight points if ``rational``) and the
     denominator node (None for polynomial nets)."""
     values = vector_program(prog, net, k, strategy, params, comps)
-    if not rational:
-        return values, None
-    return [prog.div(x, values[0]) for x in values[1:]], values[0]
+    return ([prog.div(x, values[0]) for x in values[1:]], values[0]) if rational else (values, None)
 
 
 def weight_grid(net: Any, k: int) -> Any:

@@ -8,10 +8,8 @@
 A missing compiler is not an error of the kernel: :func:`find` returns None and the harness reports the
 verification as skipped, with the reason. A compiler that rejects a generated source is an error
 (:class:`~symgeom.errors.VerificationError` with the compiler's first message). Loading uses ctypes (cffi is
-not required). Libraries are built in one temporary directory per process, removed at exit.
-
-Only the first word of ``$CC``, ``$NVCC`` and ``$RUSTC`` is used (the compiler, never flags), and the flags of
-every build pass :func:`symgeom.codegen.flags.check_flags` (a whitelist) before they reach the compiler's argv.
+not required). Only the first word of ``$CC``, ``$NVCC`` and ``$RUSTC`` is used (the compiler, never flags), and
+the flags of every build pass :func:`symgeom.codegen.flags.check_flags` (a whitelist) before they reach argv.
 """
 
 from __future__ import annotations
@@ -66,10 +64,8 @@ def _version(path: str) -> str | None:
     if r.returncode != 0:
         return None
     lines = [x.strip() for x in (r.stdout or r.stderr).splitlines() if x.strip()]
-    if not lines:
-        return "unknown version"
     # nvcc prints a banner; its last line names the release
-    return lines[-1] if "nvcc" in path else lines[0]
+    return "unknown version" if not lines else lines[-1] if "nvcc" in path else lines[0]
 
 
 def find(kind: str) -> Toolchain | None:
@@ -87,7 +83,7 @@ def find(kind: str) -> Toolchain | None:
 
 @functools.cache
 def workdir() -> Path:
-    """The temporary folder of this process's builds, removed at exit."""
+    """The one temporary folder of this process's builds, removed at exit."""
     d = tempfile.mkdtemp(prefix="symgeom-codegen-")
     atexit.register(shutil.rmtree, d, True)
     return Path(d)

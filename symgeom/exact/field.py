@@ -971,6 +971,26 @@ def exact(x: Any, field: Field | None = None, what: str = "value") -> Scalar:
     return to_rational(x, what)
 
 
+def decimal(x: Any) -> Any:
+    """A float for the ``decimal`` fields of outputs, or, beyond the range of floats, a 17-digit string.
+
+    >>> decimal("1/4"), decimal("10**400")
+    (0.25, '1.0e+400')
+    """
+    import mpmath
+
+    v = exact(x)
+    try:
+        f = float(v)
+        if f not in (float("inf"), float("-inf")):
+            return f
+    except OverflowError:
+        pass
+    with mpmath.workdps(40):
+        m = v.to_mpmath(40) if hasattr(v, "to_mpmath") else mpmath.mpf(int(v.p)) / int(v.q)
+        return mpmath.nstr(m, 17)
+
+
 def from_sympy(e: Any, field: Field | None = None) -> Scalar:
     """Convert a sympy expression (rationals, symbols, I, square roots, + - * / and integer powers); a string
     is read by :func:`symgeom.exact.grammar.parse_expression` (never by sympy's parser)."""
@@ -1134,6 +1154,7 @@ __all__ = [
     "FieldElement",
     "Radical",
     "Scalar",
+    "decimal",
     "exact",
     "field_of",
     "from_sympy",

@@ -515,28 +515,6 @@ def number_to_string(x: Any) -> str:
     return sympy.sstr(as_sympy(x))
 
 
-def decimal(x: Any) -> Any:
-    """A float for the ``decimal`` fields of outputs, or, beyond the range of floats, a 17-digit string.
-
-    >>> decimal("1/4"), decimal("10**400")
-    (0.25, '1.0e+400')
-    """
-    import mpmath
-
-    from symgeom.exact.field import exact
-
-    v = exact(x)
-    try:
-        f = float(v)
-        if f not in (float("inf"), float("-inf")):
-            return f
-    except OverflowError:
-        pass
-    with mpmath.workdps(40):
-        m = v.to_mpmath(40) if hasattr(v, "to_mpmath") else mpmath.mpf(int(v.p)) / int(v.q)
-        return mpmath.nstr(m, 17)
-
-
 def parse_angle(text: str, what: str = "angle") -> Any:
     """An angle in radians: rationals, ``pi``, and ``sqrt`` and the trigonometric functions and their inverses of
     such (``"pi/3"``, ``"7/10"``, ``"atan(3/4)"``).
@@ -559,7 +537,6 @@ __all__ = [
     "FUNCTIONS_ANGLE",
     "RESERVED",
     "as_sympy",
-    "decimal",
     "number_to_string",
     "parse_angle",
     "parse_expression",

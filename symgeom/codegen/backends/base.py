@@ -150,11 +150,6 @@ RUST_NAMES = _words(
 )
 
 
-def _python_names() -> frozenset[str]:
-    """Python's keywords, soft keywords and builtins (as of the running interpreter, plus ``type``)."""
-    return frozenset(keyword.kwlist) | frozenset(keyword.softkwlist) | frozenset(dir(builtins)) | {"type"}
-
-
 GENERATED_NAMES = _words("""n k o s e out idx sel part first threads blocks stream R OUTPUTS DOMAIN""")
 """Local and module-level names of the templates (the loop index, the output array, numpy's chunk bounds and
 register file, CUDA's launch configuration): an input with one of these names would be overwritten."""
@@ -163,7 +158,7 @@ RESERVED_BY_LANGUAGE: dict[str, frozenset[str]] = {
     "C": C_KEYWORDS | _c_standard_library(),
     "C++/CUDA": CPP_KEYWORDS | _cuda_names(),
     "Rust": RUST_NAMES,
-    "Python": _python_names(),
+    "Python": frozenset(keyword.kwlist + keyword.softkwlist + dir(builtins) + ["type"]),  # as of this interpreter
     "numpy": frozenset({"np", "numpy"}),
     "the generated code": GENERATED_NAMES,
 }
@@ -294,8 +289,7 @@ def header_lines(kernel: Any, name: str, target: str, compile_hint: str) -> list
     what += f", coefficients in {obj.get('field', 'QQ')}"
     lines.append(f"Object: {what}.")
     if obj["type"] == "expression":
-        for nm, e in zip(obj["names"], obj["expressions"]):
-            lines.append(f"  {nm} = {e}")
+        lines += [f"  {nm} = {e}" for nm, e in zip(obj["names"], obj["expressions"])]
     lines.append(f"Quantity: {kernel.quantity}; outputs per point: {', '.join(kernel.outputs)}.")
     dom = " x ".join(f"{v} in [{a}, {b}]" for v, (a, b) in zip(kernel.inputs, d["domain"]))
     lines.append(f"Domain: {dom}.")

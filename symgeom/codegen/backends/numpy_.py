@@ -121,10 +121,9 @@ def _py_piece(fname: str, prog, inputs) -> tuple[str, list[str]]:
         if i in fam_first:
             k = fam_first[i]
             ds, xs = families[k]
-            for j, x in enumerate(xs):
-                if names.get(x, "").startswith(f"G{k}["):
-                    continue
-                lines.append(f"    G{k}[{j}] = {operand(x)}")
+            lines += [
+                f"    G{k}[{j}] = {operand(x)}" for j, x in enumerate(xs) if not names.get(x, "").startswith(f"G{k}[")
+            ]
             rows = []
             for d in ds:
                 coef = dict(_terms(prog, nodes[d]))
@@ -174,15 +173,10 @@ def _py_piece(fname: str, prog, inputs) -> tuple[str, list[str]]:
         if names.get(o) != f"out[:, {c}]":
             lines.append(f"    out[:, {c}] = {operand(o)}")
     first = inputs[0]
-    head = []
-    if nreg:
-        regs = ", ".join(f"r{j}" for j in range(nreg))
-        head.append(f"    R = np.empty(({nreg}, {first}.shape[0]))")
-        head.append(f"    {regs} = R" if nreg > 1 else "    (r0,) = R")
-    for k, (_ds, xs) in enumerate(families):
-        head.append(f"    G{k} = np.empty(({len(xs)}, {first}.shape[0]))")
-    body = head + lines
-    return f"def {fname}({', '.join(inputs)}, out):\n" + "\n".join(body or ["    pass"]), consts
+    regs = ", ".join(f"r{j}" for j in range(nreg)) if nreg > 1 else "(r0,)"
+    head = [f"    R = np.empty(({nreg}, {first}.shape[0]))", f"    {regs} = R"] if nreg else []
+    head += [f"    G{k} = np.empty(({len(xs)}, {first}.shape[0]))" for k, (_ds, xs) in enumerate(families)]
+    return f"def {fname}({', '.join(inputs)}, out):\n" + "\n".join(head + lines or ["    pass"]), consts
 
 
 def _tuple(items: list[str]) -> str:
