@@ -264,18 +264,21 @@ OPTION_CASES = [
     (["analyze", "curvature", "--input", "surface.json", "--orientation=X"], "--orientation"),
     (["analyze", "curvature", "--input=X"], None),
     (["codegen", "--target", "numpy", "--input", "expression.json", "--name=X", "-o", "out"], "--name"),
-    (["codegen", "--target", "c", "--input", "expression.json", "--name", "k", "-o", "out", "--flags=X"], None),
+    (["codegen", "--target", "c", "--input", "expression.json", "--name", "kern", "-o", "out", "--flags=X"], None),
     (
-        ["codegen", "--target", "numpy", "--input", "expression.json", "--name", "k", "-o", "out", "--tolerance=X"],
+        ["codegen", "--target", "numpy", "--input", "expression.json", "--name", "kern", "-o", "out", "--tolerance=X"],
         "--tolerance",
     ),
     (
-        ["codegen", "--target", "numpy", "--input", "expression.json", "--name", "k", "-o", "out", "--points=X"],
+        ["codegen", "--target", "numpy", "--input", "expression.json", "--name", "kern", "-o", "out", "--points=X"],
         "--points",
     ),
-    (["codegen", "--target", "numpy", "--input", "expression.json", "--name", "k", "-o", "out", "--seed=X"], "--seed"),
-    (["codegen", "--target", "numpy", "--input=X", "--name", "k", "-o", "out"], None),
-    (["codegen", "--target=X", "--input", "expression.json", "--name", "k", "-o", "out"], "--target"),
+    (
+        ["codegen", "--target", "numpy", "--input", "expression.json", "--name", "kern", "-o", "out", "--seed=X"],
+        "--seed",
+    ),
+    (["codegen", "--target", "numpy", "--input=X", "--name", "kern", "-o", "out"], None),
+    (["codegen", "--target=X", "--input", "expression.json", "--name", "kern", "-o", "out"], "--target"),
     (["verify", "--", "X"], None),
     (["bench", "--repeat=X"], "--repeat"),
     (["bench", "--", "X"], None),
@@ -404,8 +407,8 @@ OUTPUT_CASES = [
     ["offset", "--input", "curve.json", "--distance", "1/10", "--tolerance", "1/100", "-o", "curve.json"],
     ["offset", "--input", "curve.json", "--distance", "1/10", "--tolerance", "1/100", "-o", "./curve.json"],
     ["oracle", "--input", "expression.json", "--points", "2", "-o", "expression.json"],
-    ["codegen", "--target", "numpy", "--input", "expression.json", "--name", "k", "-o", "expression.json"],
-    ["codegen", "--target", "numpy", "--input", "expression.json", "--name", "k", "-o", "."],
+    ["codegen", "--target", "numpy", "--input", "expression.json", "--name", "kern", "-o", "expression.json"],
+    ["codegen", "--target", "numpy", "--input", "expression.json", "--name", "kern", "-o", "."],
 ]
 
 
@@ -516,7 +519,18 @@ PROBE_CASES = [
     (["oracle", "--input", "expression.json", "--points", "2", "--quantity=point,point"], "--quantity"),
     (["analyze", "curvature", "--input", "surface.json", "--levels=1,,4"], "--levels"),
     (
-        ["codegen", "--target", "numpy", "--input", "expression.json", "--name", "k", "-o", "out", "--tolerance=1e300"],
+        [
+            "codegen",
+            "--target",
+            "numpy",
+            "--input",
+            "expression.json",
+            "--name",
+            "kern",
+            "-o",
+            "out",
+            "--tolerance=1e300",
+        ],
         "--tolerance",
     ),
 ]
@@ -567,3 +581,29 @@ def test_values_beyond_floats_are_exact_and_printed(work):
     assert rc == 0, err
     row = json.loads(out)[0]
     assert row["point"][0] == "1" + "0" * 300 and isinstance(row["decimal"][1], str)
+
+
+@pytest.mark.parametrize(
+    "argv",
+    [
+        ["oracle", "--input", "point.json", "--points", "3", "--quantity", "curvature"],
+        ["oracle", "--input", "point.json", "--points", "3", "--quantity", "normal"],
+        [
+            "codegen",
+            "--target",
+            "numpy",
+            "--input",
+            "point.json",
+            "-o",
+            "out",
+            "--name",
+            "kern",
+            "--quantity",
+            "normal",
+        ],
+    ],
+)
+def test_a_point_surface_has_no_normal(work, argv):
+    p = [["0", "0", "0"], ["0", "0", "0"]]
+    (work / "point.json").write_text(json.dumps({"type": "bezier-surface", "degree": [1, 1], "points": [p, p]}))
+    assert_refused(argv, work, "S_u x S_v = 0")

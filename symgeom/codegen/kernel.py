@@ -41,7 +41,7 @@ from symgeom.codegen.expression import Expression
 from symgeom.codegen.ir import Box, Piece, Piecewise, Program
 from symgeom.codegen.quantities import Quantity, factored_strategies, factored_sub_strategy, quantity
 from symgeom.codegen.strategies import BASIC_STRATEGIES, net_program, weight_grid
-from symgeom.errors import InputError, ResourceLimitError, VerificationError
+from symgeom.errors import DegenerateConfigurationError, InputError, ResourceLimitError, VerificationError
 from symgeom.exact.field import FieldElement, Scalar, exact
 
 STRATEGIES = ("auto", *BASIC_STRATEGIES, "factored", "factored-horner")
@@ -69,6 +69,20 @@ class Source:
     breakpoints: tuple[tuple[fmpq, ...], ...]
     pieces: list[SourcePiece]
     obj: Any
+
+    def check_regular(self, quantity: str) -> None:
+        """Refuse a normal or a curvature of a degenerate object: a surface whose S_u x S_v vanishes identically
+        (a point or a curve), a curve whose C' vanishes identically (a point)."""
+        if self.kind == "expression" or ("normal" not in quantity and "curvature" not in quantity):
+            return
+        if self.k == 2 and all(p.bezier.derivative(0).cross(p.bezier.derivative(1)).is_zero() for p in self.pieces):
+            raise DegenerateConfigurationError(
+                f"the surface is a point or a curve (S_u x S_v = 0 identically): it has no {quantity}"
+            )
+        if self.k == 1 and all(p.bezier.derivative(0).is_zero() for p in self.pieces):
+            raise DegenerateConfigurationError(
+                f"the curve is a single point (C' = 0 identically): it has no {quantity}"
+            )
 
     @property
     def inputs(self) -> tuple[str, ...]:
@@ -212,6 +226,8 @@ def _build_pieces(source: Source, q: Quantity | None, strategy: str) -> tuple[Pi
             outs, dens = source.obj.build(prog, strategy, params, comps)
             forms[sp.index] = None
         else:
+            if sp is source.pieces[0]:
+                source.check_regular(q.name)
             widths = [b - a for a, b in sp.box]
             forms[sp.index] = form = q.form(sp.bezier, widths)
             dens = {}

@@ -154,6 +154,7 @@ def columns(source: Source, quantities: Sequence[str]) -> list[tuple[str, str]]:
 
 def _check(source: Source, quantities: Sequence[str]) -> None:
     for q in quantities:
+        source.check_regular(q)
         if q not in QUANTITIES:
             raise InputError(f"unknown oracle quantity {q!r}; available: {', '.join(QUANTITIES)}")
         if source.kind == "expression" and q not in ("point", "d1", "d2"):

@@ -247,3 +247,20 @@ def test_generated_c_is_warning_free_c99(tmp_path):
             text=True,
         )
         assert r.returncode == 0, f"{c.name}: {r.stderr[:500]}"
+
+
+def test_numpy_basis_strategy_on_a_surface_with_interleaved_dot_families():
+    """The basis strategy on a surface makes dots whose operands are computed between them; the numpy backend
+    used to stack an operand before it existed (KeyError). Such families are evaluated dot by dot."""
+    from symgeom.bezier import BezierSurface
+    from symgeom.codegen.report import generate
+
+    S = BezierSurface(
+        [
+            [[0, 0, 0], [0, fmpq(1, 2), fmpq(1, 4)], [0, 1, 0]],
+            [[fmpq(1, 2), 0, fmpq(1, 4)], [fmpq(1, 2), fmpq(1, 2), fmpq(-1, 2)], [fmpq(1, 2), 1, fmpq(1, 4)]],
+            [[1, 0, 0], [1, fmpq(1, 2), fmpq(1, 4)], [1, 1, 0]],
+        ]
+    )
+    g = generate(S, "numpy", "kern", strategy="basis", time_points=0)
+    assert g.verification.status == "passed"

@@ -88,7 +88,9 @@ def _py_piece(fname: str, prog, inputs) -> tuple[str, list[str]]:
     """(function text, module-level constant matrices) of one piece: one ufunc call per operation, in place on
     preallocated registers (rows of one array) reused once dead, and BLAS for the dot families."""
     nodes = prog.nodes
-    families = _dot_families(prog)
+    # a family's product runs before its first dot, so every value it stacks must be computed by then; a family
+    # whose dots interleave with their operands is evaluated dot by dot instead
+    families = [(ds, xs) for ds, xs in _dot_families(prog) if max(xs) < min(ds)]
     in_family = {x: (k, j) for k, (_ds, xs) in enumerate(families) for j, x in enumerate(xs)}  # values, not dots
     uses: dict[int, list[int]] = {i: [] for i in range(len(nodes))}
     for i, n in enumerate(nodes):
