@@ -607,3 +607,8 @@ def test_a_point_surface_has_no_normal(work, argv):
     p = [["0", "0", "0"], ["0", "0", "0"]]
     (work / "point.json").write_text(json.dumps({"type": "bezier-surface", "degree": [1, 1], "points": [p, p]}))
     assert_refused(argv, work, "S_u x S_v = 0")
+
+
+@pytest.mark.parametrize("path", [("radius",), ("surfaces", 0, "offset"), ("surfaces", 1, "spheres", 0, 3)])
+def test_a_blend_spec_takes_numbers_not_parameters(work, path):
+    _run_field(work, "blend-plane-cone.json", ["blend", "--spec", "F"], path, "(1+a)**999")

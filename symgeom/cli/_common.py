@@ -79,6 +79,22 @@ def check_spec_size(spec: Any, option: str) -> None:
 
     if not isinstance(spec, dict):
         return
+    from symgeom.exact.field import FieldElement
+
+    def numbers(v: Any, where: str):
+        if isinstance(v, dict):
+            for k, x in v.items():
+                if k != "type":
+                    yield from numbers(x, f"{where}/{k}")
+        elif isinstance(v, list):
+            for i, x in enumerate(v):
+                yield from numbers(x, f"{where}/{i}")
+        else:
+            yield number_from_json(v, where), where
+
+    for x, where in numbers({k: spec[k] for k in ("surfaces", "radius") if k in spec}, ""):
+        if isinstance(x, FieldElement) and x.field.params:
+            raise InputError(f"{option} {where}: a blend spec takes numbers, not the parameters {x.field.params}")
     spine = spec.get("spine")
     if isinstance(spine, dict) and isinstance(spine.get("points"), list):
         n = len(spine["points"]) - 1
