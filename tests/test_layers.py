@@ -112,3 +112,27 @@ def test_the_checks_can_fail():
     g.remove_import(importer="symgeom.exact.field", imported="symgeom.cli.main")
     g.add_import(importer="symgeom.exact.coerce", imported="symgeom.exact.field")
     assert {"symgeom.exact.coerce", "symgeom.exact.field"} <= set(max(_cycles(g), key=len))
+
+
+def _private_imports(root: Path) -> list[str]:
+    """``from symgeom.P... import _name`` in a module of another package (private names stay home)."""
+    import ast
+
+    out = []
+    for path in sorted((root / "symgeom").rglob("*.py")):
+        parts = path.relative_to(root).with_suffix("").parts
+        home = parts[1] if len(parts) > 2 else None
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.ImportFrom) and node.module and node.module.startswith("symgeom."):
+                pkg = node.module.split(".")[1]
+                for a in node.names:
+                    if a.name.startswith("_") and pkg != home:
+                        out.append(f"{path.relative_to(root)}: {node.module}.{a.name}")
+    return out
+
+
+def test_no_package_imports_another_packages_private_names(tmp_path):
+    assert _private_imports(ROOT) == []
+    (tmp_path / "symgeom" / "cli").mkdir(parents=True)
+    (tmp_path / "symgeom" / "cli" / "x.py").write_text("from symgeom.exact.field import _PLAIN_RATIONAL\n")
+    assert _private_imports(tmp_path) == ["symgeom/cli/x.py: symgeom.exact.field._PLAIN_RATIONAL"]

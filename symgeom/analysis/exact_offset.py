@@ -14,7 +14,7 @@ from typing import Any
 
 from symgeom.analysis._forms import elevate_common, homogeneous_parts, require_bezier
 from symgeom.analysis.properties import SurfaceAnalysis
-from symgeom.bezier.form import BernsteinForm, _lcm
+from symgeom.bezier.form import BernsteinForm, denominator_lcm
 from symgeom.errors import InputError, NotRationalError
 from symgeom.exact.field import exact
 
@@ -88,7 +88,7 @@ def _rational(C: BernsteinForm, W: BernsteinForm, *X: BernsteinForm) -> Bernstei
     parts = elevate_common([W, *X])
     degs = parts[0].degrees
     dens = [p._den_or_one() for p in parts]
-    lcm = _lcm(dens[0], dens[1:])
+    lcm = denominator_lcm(dens[0], dens[1:])
     coords = [p.coords[0] * (lcm / dn) for p, dn in zip(parts, dens)]
     return parts[0]._like(degs, True, coords).reduce_degree()
 

@@ -18,7 +18,7 @@ from typing import Any
 
 from flint import fmpq_mpoly
 
-from symgeom.bezier.form import _lcm
+from symgeom.bezier.form import denominator_lcm
 from symgeom.errors import InputError
 from symgeom.exact.field import Field, FieldElement, exact
 
@@ -75,7 +75,7 @@ def homogeneous_polynomials(exprs: Sequence[Any], variables: Sequence[str]):
         if not e.den.is_zero() and any(e.den.degrees()[i] > 0 for i in range(F.nrad)):
             raise InputError("internal: denominator with radicals")  # pragma: no cover
     # common denominator
-    D = _lcm(F.ctx.constant(1), [e.den for e in els])
+    D = denominator_lcm(F.ctx.constant(1), [e.den for e in els])
     nums = [e.num * (D / e.den) for e in els]
     rest = Field.get([p for p in F.params if p not in variables], F.radicals)
     wd = _split_polynomial(D, F, var_idx, rest)

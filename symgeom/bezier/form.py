@@ -197,7 +197,7 @@ class BernsteinForm:
         else:
             # common denominator of all coordinates (polynomial forms); rational forms may scale freely
             splits = [(idx, [_split(v, F) for v in cs]) for idx, cs in flat]
-            D = _lcm(F.ctx.constant(1), [dn for _, sp in splits for _n, dn in sp if not dn.is_constant()])
+            D = denominator_lcm(F.ctx.constant(1), [dn for _, sp in splits for _n, dn in sp if not dn.is_constant()])
             fnv = F.ctx.nvars()
             for c in range(ncoord):
                 d: dict = {}
@@ -427,12 +427,12 @@ class BernsteinForm:
         one = bc.one_power(obj.degrees)
         if obj.rational:
             W = obj.coords[0]
-            D = _lcm(Ff.ctx.constant(1), [dn for _n, dn in splits])
+            D = denominator_lcm(Ff.ctx.constant(1), [dn for _n, dn in splits])
             Dc = bc.from_field(D)
             coords = [W * Dc] + [x * Dc + bc.from_field(n * (D / dn)) * W for x, (n, dn) in zip(obj.coords[1:], splits)]
             return obj._like(obj.degrees, True, coords)
         Do = obj._den_or_one()
-        D = _lcm(bc.to_field(Do), [dn for _n, dn in splits])
+        D = denominator_lcm(bc.to_field(Do), [dn for _n, dn in splits])
         Dc = bc.from_field(D)
         scale = Dc / Do
         coords = [x * scale + bc.from_field(n * (D / dn)) * one for x, (n, dn) in zip(obj.coords, splits)]
@@ -466,7 +466,7 @@ class BernsteinForm:
         Ff, bc = obj.field, obj.bctx
         entries = [x for row in M for x in row] + tvec
         sp = [_split(Ff(x) if not Ff.is_rational else x, Ff) for x in entries]
-        D = _lcm(Ff.ctx.constant(1), [dn for _n, dn in sp])
+        D = denominator_lcm(Ff.ctx.constant(1), [dn for _n, dn in sp])
         ints = [bc.from_field(n * (D / dn)) for n, dn in sp]
         Mi = [ints[r * dim : (r + 1) * dim] for r in range(len(M))]
         ti = ints[len(M) * dim :]
@@ -560,7 +560,7 @@ class BernsteinForm:
             return cls._new(F, degs, True, coords)
         degs = tuple(max(p.degrees[d] for p in ps) for d in range(ps[0].k))
         ps = [p.elevate_to(degs) for p in ps]
-        D = _lcm(ps[0]._den_or_one(), [p._den_or_one() for p in ps[1:]])
+        D = denominator_lcm(ps[0]._den_or_one(), [p._den_or_one() for p in ps[1:]])
         coords = []
         for p in ps:
             s = D / p._den_or_one()
@@ -723,7 +723,7 @@ class BernsteinForm:
         obj = self.to_rational_form().with_field(_field_of_scalars([x for r in m for x in r]))
         F, bc = obj.field, obj.bctx
         sp = [_split(x if F.is_rational else F(x), F) for r in m for x in r]
-        D = _lcm(F.ctx.constant(1), [dn for _n, dn in sp])
+        D = denominator_lcm(F.ctx.constant(1), [dn for _n, dn in sp])
         ints = [bc.from_field(n * (D / dn)) for n, dn in sp]
         g = list(bc.gens)
         ia, ib = bc.a(direction), bc.b(direction)
@@ -1028,8 +1028,9 @@ class BernsteinForm:
         return exprs
 
 
-def _lcm(D: fmpq_mpoly, polys: Sequence[fmpq_mpoly]) -> fmpq_mpoly:
-    """A least common multiple of D and the polynomials (D times the new factors of each in turn)."""
+def denominator_lcm(D: fmpq_mpoly, polys: Sequence[fmpq_mpoly]) -> fmpq_mpoly:
+    """A least common multiple of D and the polynomials (D times the new factors of each in turn): the common
+    denominator of a control net."""
     for p in polys:
         D = D * (p / D.gcd(p))
     return D

@@ -20,7 +20,12 @@ from symgeom.exact.field import Field, Scalar
 _DIRS = {0: 0, 1: 1, "u": 0, "v": 1}
 
 
-def _dir(direction: Any) -> int:
+def surface_direction(direction: Any) -> int:
+    """The index (0 or 1) of a surface direction given as 0/1 or 'u'/'v'.
+
+    >>> surface_direction("v")
+    1
+    """
     try:
         return _DIRS[direction]
     except (KeyError, TypeError):
@@ -58,28 +63,28 @@ class BezierSurface(_Algebra, BernsteinForm):
     # -- operations ----------------------------------------------------------------------------------------
     def derivative(self, direction: Any = 0) -> BezierSurface:
         """Partial derivative in u (0) or v (1), Elber 1992, eq. (2.3); rational by the quotient rule."""
-        return BernsteinForm.derivative(self, _dir(direction))
+        return BernsteinForm.derivative(self, surface_direction(direction))
 
     def elevate(self, by: Any) -> BezierSurface:
         """Degree elevation by an int (both directions) or a pair (du, dv)."""
         return BernsteinForm.elevate(self, by)
 
     def subdivide(self, direction: Any, t: Any = "1/2") -> tuple[BezierSurface, BezierSurface]:
-        return BernsteinForm.subdivide(self, _dir(direction), t)
+        return BernsteinForm.subdivide(self, surface_direction(direction), t)
 
     def segment(self, direction: Any, t0: Any, t1: Any) -> BezierSurface:
-        return BernsteinForm.segment(self, _dir(direction), t0, t1)
+        return BernsteinForm.segment(self, surface_direction(direction), t0, t1)
 
     def patch(self, u0: Any, u1: Any, v0: Any, v1: Any) -> BezierSurface:
         """The sub-patch over [u0, u1] x [v0, v1], reparametrized to the unit square."""
         return self.segment(0, u0, u1).segment(1, v0, v1)
 
     def moebius(self, direction: Any, matrix: Sequence[Sequence[Any]]) -> BezierSurface:
-        return BernsteinForm.moebius(self, _dir(direction), matrix)
+        return BernsteinForm.moebius(self, surface_direction(direction), matrix)
 
     def isocurve(self, direction: Any, value: Any) -> BezierCurve:
         """The isoparametric curve with parameter ``direction`` fixed at ``value`` (u = value for 0)."""
-        return self.restrict(_dir(direction), value)
+        return self.restrict(surface_direction(direction), value)
 
     def boundary(self) -> dict[str, BezierCurve]:
         """The four boundary curves: 'u=0', 'u=1' (curves in v) and 'v=0', 'v=1' (curves in u)."""

@@ -14,7 +14,7 @@ import numpy as np
 from flint import fmpq
 
 from symgeom.bezier import BezierSurface
-from symgeom.bezier.surface import _dir
+from symgeom.bezier.surface import surface_direction
 from symgeom.bspline.blossom import lincomb, points_from_pieces, spline_blossom, spline_pieces
 from symgeom.bspline.curve import BSplineCurve, SplineAlgebra, _merge_knots, elevated_knots, exact_point
 from symgeom.bspline.knots import KnotVector, product_knots
@@ -199,7 +199,7 @@ class BSplineSurface(SplineAlgebra):
 
     # -- knots ----------------------------------------------------------------------------------------------------
     def insert_knot(self, direction: Any, x: Any, times: int = 1) -> BSplineSurface:
-        d = _dir(direction)
+        d = surface_direction(direction)
         nv, nc = len(self.points[0]), self.ncoords
         if d == 0:
             C = BSplineCurve(self.knots_u.degree, self.knots_u, _flatten_rows(self.points))
@@ -218,7 +218,7 @@ class BSplineSurface(SplineAlgebra):
     # -- derivative -------------------------------------------------------------------------------------------
     def derivative(self, direction: Any = 0) -> BSplineSurface:
         """Partial derivative, Elber (2.5) with the corrected denominator t_{i+k+1} - t_{i+1}."""
-        d = _dir(direction)
+        d = surface_direction(direction)
         if self.rational:
             return self._rational_derivative(d)
         if d == 1:
@@ -303,7 +303,7 @@ class BSplineSurface(SplineAlgebra):
 
     def isocurve(self, direction: Any, value: Any) -> BSplineCurve:
         """The isoparametric B-spline curve with ``direction`` fixed at ``value``."""
-        d = _dir(direction)
+        d = surface_direction(direction)
         S = self if d == 0 else self.transpose()
         val = exact(value, what="parameter")
         ku = S.knots_u.degree
