@@ -2,8 +2,8 @@
 
 The scan walks the syntax tree of every module of ``symgeom`` and ``derivations`` and fails on a call of
 ``sympify``, ``parse_expr``, ``eval``, ``exec``, ``compile``, ``__import__``, ``literal_eval`` or
-``sympy.S(...)``, and on any import from ``sympy.parsing``, outside an explicit allow-list: the numpy backend
-executes the module it has just generated itself (never user text).
+``sympy.S(...)``, and on any import from ``sympy.parsing``. The allow-list is empty: even the numpy backend
+imports the module it has generated from its file, as a user would.
 """
 
 from __future__ import annotations
@@ -15,11 +15,7 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 SINKS = {"sympify", "parse_expr", "eval", "exec", "compile", "__import__", "literal_eval", "S"}
-ALLOWED = {
-    # the numpy backend runs the Python module it generated a moment before (its own code, never user text)
-    ("symgeom/codegen/backends/numpy_.py", "exec"),
-    ("symgeom/codegen/backends/numpy_.py", "compile"),
-}
+ALLOWED: set[tuple[str, str]] = set()
 
 
 def _modules() -> list[Path]:

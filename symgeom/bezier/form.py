@@ -64,7 +64,23 @@ def _split(x: Scalar, F: Field) -> tuple[fmpq_mpoly, fmpq_mpoly]:
     return F.ctx.constant(x), F.ctx.constant(1)
 
 
-class BernsteinForm:
+class Coordinates:
+    """What every representation of ``ncoords`` homogeneous coordinates (the weight first when ``rational``) has:
+    Bezier forms here, B-splines in :mod:`symgeom.bspline`."""
+
+    __slots__ = ()
+
+    @property
+    def dimension(self) -> int:
+        """Dimension of the Cartesian points (the weight not counted)."""
+        return self.ncoords - 1 if self.rational else self.ncoords
+
+    @property
+    def is_scalar(self) -> bool:
+        return self.dimension == 1
+
+
+class BernsteinForm(Coordinates):
     """Homogeneous binomial-scaled Bernstein representation (internal; see the module docstring)."""
 
     __slots__ = ("_cache", "bctx", "coords", "degrees", "den", "field", "rational")
@@ -231,15 +247,6 @@ class BernsteinForm:
     def ncoords(self) -> int:
         """Number of homogeneous coordinates (including the weight for rational forms)."""
         return len(self.coords)
-
-    @property
-    def dimension(self) -> int:
-        """Dimension of the Cartesian points (the weight not counted)."""
-        return self.ncoords - 1 if self.rational else self.ncoords
-
-    @property
-    def is_scalar(self) -> bool:
-        return self.dimension == 1
 
     def _den_or_one(self) -> fmpq_mpoly:
         return self.den if self.den is not None else self.bctx.ctx.constant(1)

@@ -33,6 +33,7 @@ from symgeom.canal.algorithm import ball_curve, blend_from_curve
 from symgeom.canal.patch import BlendPatch, check_spine_poles, parameter_interval
 from symgeom.errors import DegenerateConfigurationError, FieldError, InputError, NotRationalError, SymgeomError
 from symgeom.exact.field import FieldElement, exact, shrink
+from symgeom.exact.guards import check_construction_size
 from symgeom.exact.jsondata import number_from_json
 from symgeom.exact.vectors import cross, dot3, sign, sub
 from symgeom.laguerre.curves import value_at
@@ -97,10 +98,44 @@ def _swap(patch: BlendPatch) -> BlendPatch:
     return dataclasses.replace(patch, surface=patch.surface.segment(1, 1, 0), surfaces=patch.surfaces[::-1])
 
 
+def check_spec_size(spec: dict) -> None:
+    """Refuse, before any work, a spec too large or too symbolic to blend: symbolic parameters in the surfaces or
+    the radius (the classification needs exact signs), and the size checks of
+    :func:`~symgeom.exact.guards.check_construction_size` on the curve of spheres and the parameter interval (a
+    huge interval makes every patch check expensive)."""
+
+    def numbers(v: Any, where: str):
+        if isinstance(v, dict):
+            for k, x in v.items():
+                if k != "type":
+                    yield from numbers(x, f"{where}/{k}")
+        elif isinstance(v, list):
+            for i, x in enumerate(v):
+                yield from numbers(x, f"{where}/{i}")
+        else:
+            yield number_from_json(v, where), where
+
+    for x, where in numbers({k: spec[k] for k in ("surfaces", "radius") if k in spec}, ""):
+        if isinstance(x, FieldElement) and x.field.params:
+            raise InputError(f"{where}: a blend spec takes numbers, not the parameters {x.field.params}")
+    spine = spec.get("spine")
+    if isinstance(spine, dict) and isinstance(spine.get("points"), list):
+        n = len(spine["points"]) - 1
+        check_construction_size([], n, "/spine")
+    iv = spec.get("parameter_interval")
+    if isinstance(iv, list):
+        for i, x in enumerate(iv):
+            v = number_from_json(x, f"/parameter_interval/{i}")
+            check_construction_size([v], 0, f"/parameter_interval/{i}")
+            if not -(10**6) <= v <= 10**6:
+                raise InputError(f"/parameter_interval/{i}: at most 10^6 in magnitude")
+
+
 def blend_from_spec(spec: Any) -> BlendPatch:
     """Build the blend described by a spec dict (see the module docstring)."""
     if not isinstance(spec, dict):
         raise InputError("a blend spec is a JSON object")
+    check_spec_size(spec)
     surfs = spec.get("surfaces")
     if not isinstance(surfs, list) or len(surfs) != 2:
         raise InputError("the spec needs 'surfaces': a list of two surfaces")

@@ -15,6 +15,7 @@ import numpy as np
 from flint import fmpq
 
 from symgeom.bezier import BezierCurve
+from symgeom.bezier.form import Coordinates
 from symgeom.bspline.blossom import lincomb, points_from_pieces, spline_blossom, spline_pieces
 from symgeom.bspline.knots import KnotVector, product_knots
 from symgeom.errors import InputError
@@ -26,19 +27,11 @@ def exact_point(p: Any) -> list:
     return [exact(c) for c in p] if isinstance(p, (list, tuple, np.ndarray)) else [exact(p)]
 
 
-class SplineAlgebra:
+class SplineAlgebra(Coordinates):
     """What B-spline curves and surfaces share: exact evaluation, operators on the control points and the
     rational algebra on the homogeneous coordinates (module docstring)."""
 
     __slots__ = ()
-
-    @property
-    def dimension(self) -> int:
-        return self.ncoords - 1 if self.rational else self.ncoords
-
-    @property
-    def is_scalar(self) -> bool:
-        return self.dimension == 1
 
     def __call__(self, *params: Any):
         if any(isinstance(x, np.ndarray) for x in params):

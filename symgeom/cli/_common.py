@@ -35,79 +35,6 @@ def exact_option(text: Any, option: str, variables: Sequence[str] | None = ()) -
     return v
 
 
-def _bits_of(x: Any) -> int:
-    from symgeom.exact.field import FieldElement
-
-    if isinstance(x, FieldElement):
-        return max(
-            (max(int(c.p).bit_length(), int(c.q).bit_length()) for p in (x.num, x.den) for c in p.coeffs()), default=1
-        )
-    if hasattr(x, "coeffs"):  # a flint polynomial
-        return max((max(int(c.p).bit_length(), int(c.q).bit_length()) for c in x.coeffs()), default=1)
-    from flint import fmpq
-
-    q = fmpq(x) if isinstance(x, int) else x
-    return max(int(q.p).bit_length(), int(q.q).bit_length())
-
-
-def check_construction_size(values: Iterable[Any], degree: int, what: str) -> None:
-    """Refuse data too large for the costly constructions: degree above ``max_construction_degree`` or numbers
-    above ``max_construction_bits`` (:data:`symgeom.exact.guards.LIMITS`), before any work.
-
-    >>> check_construction_size([1, 2], 3, "--spine")
-    """
-    from symgeom.errors import ResourceLimitError
-    from symgeom.exact.guards import LIMITS
-
-    if degree > LIMITS.max_construction_degree:
-        raise ResourceLimitError(
-            f"{what}: degree {degree} is above the limit max_construction_degree = {LIMITS.max_construction_degree}"
-            " (--limit max_construction_degree=N raises it; the cost grows like a high power of the degree)"
-        )
-    bits = max((_bits_of(v) for v in values), default=1)
-    if bits > LIMITS.max_construction_bits:
-        raise ResourceLimitError(
-            f"{what}: numbers of {bits} bits, above the limit max_construction_bits = "
-            f"{LIMITS.max_construction_bits} (--limit max_construction_bits=N raises it)"
-        )
-
-
-def check_spec_size(spec: Any, option: str) -> None:
-    """The size checks of :func:`check_construction_size` on the curve of spheres of a blend spec and on its
-    parameter interval (a huge interval makes every patch check expensive)."""
-    from symgeom.exact.jsondata import number_from_json
-
-    if not isinstance(spec, dict):
-        return
-    from symgeom.exact.field import FieldElement
-
-    def numbers(v: Any, where: str):
-        if isinstance(v, dict):
-            for k, x in v.items():
-                if k != "type":
-                    yield from numbers(x, f"{where}/{k}")
-        elif isinstance(v, list):
-            for i, x in enumerate(v):
-                yield from numbers(x, f"{where}/{i}")
-        else:
-            yield number_from_json(v, where), where
-
-    for x, where in numbers({k: spec[k] for k in ("surfaces", "radius") if k in spec}, ""):
-        if isinstance(x, FieldElement) and x.field.params:
-            raise InputError(f"{option} {where}: a blend spec takes numbers, not the parameters {x.field.params}")
-    spine = spec.get("spine")
-    if isinstance(spine, dict) and isinstance(spine.get("points"), list):
-        n = len(spine["points"]) - 1
-        check_construction_size([], n, f"{option} /spine")
-    iv = spec.get("parameter_interval")
-    if isinstance(iv, list):
-        for i, x in enumerate(iv):
-            v = number_from_json(x, f"/parameter_interval/{i}")
-            check_construction_size([v], 0, f"{option} /parameter_interval/{i}")
-            if not -(10**6) <= v <= 10**6:
-                raise InputError(f"{option} /parameter_interval/{i}: at most 10^6 in magnitude")
-
-
 def list_option(text: Any, option: str, most: int = 32) -> list[str]:
     """A comma-separated list given on the command line: no empty item, no repeated item, at most ``most``.
 
@@ -235,9 +162,7 @@ def write_output(output: Any, text: str, inputs: Iterable[Any] = (), option: str
 
 __all__ = [
     "bounded_int",
-    "check_construction_size",
     "check_output",
-    "check_spec_size",
     "exact_option",
     "list_option",
     "positive_rational_option",

@@ -20,7 +20,7 @@ import argparse
 import json
 from typing import Any
 
-from symgeom.cli._common import check_spec_size, exact_option, rational_option, read_json_option, write_output
+from symgeom.cli._common import exact_option, rational_option, read_json_option, write_output
 from symgeom.errors import InputError, VerificationError
 
 COMMAND = "blend"
@@ -57,7 +57,6 @@ def run(args: argparse.Namespace) -> int:
         if args.kind is not None:
             raise InputError(f"give either a configuration ({args.kind}) or --spec, not both")
         spec = read_json_option(args.spec, "--spec")
-        check_spec_size(spec, "--spec")
         patch = blend_from_spec(spec)
     elif args.kind == "plane-cone":
         spine = _need(args, "spine")

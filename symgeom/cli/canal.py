@@ -32,13 +32,12 @@ from typing import Any
 
 from symgeom.cli._common import (
     bounded_int,
-    check_construction_size,
-    check_spec_size,
     exact_option,
     rational_option,
     read_json_option,
 )
 from symgeom.errors import InputError, VerificationError
+from symgeom.exact.guards import check_construction_size
 
 COMMAND = "canal"
 
@@ -194,7 +193,6 @@ def _run_spec(args: argparse.Namespace) -> int:
     from symgeom.canal_geometry.certify import certify_patch
 
     spec = read_json_option(args.spec, "--spec")
-    check_spec_size(spec, "--spec")
     patch = blend_from_spec(spec)
     cert = patch.verify()
     if not cert.passed:

@@ -26,8 +26,9 @@ import json
 import re
 from typing import Any
 
-from symgeom.cli._common import bounded_int, check_construction_size
+from symgeom.cli._common import bounded_int
 from symgeom.errors import InputError
+from symgeom.exact.guards import check_construction_size
 
 COMMAND = "isotropic"
 

@@ -726,9 +726,12 @@ class FieldElement:
             return _arb_to_mpmath(self, bits, dps)
 
     def __float__(self) -> float:
+        """The nearest double, from an 80-bit ball: a numeric output of an exact value, never an input to exact
+        arithmetic (operands that are floats are refused, see ``_other``)."""
         return float(self._arb(80).mid())
 
     def to_complex(self) -> complex:
+        """The value as a Python complex (numeric output, like ``float``)."""
         if not self.field.has_imaginary_unit:
             return complex(float(self))
         re, im = self.real, self.imag

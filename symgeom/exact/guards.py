@@ -12,9 +12,10 @@ The limits are deliberately generous for CAGD work (degrees in the thousands) an
 
 from __future__ import annotations
 
-from collections.abc import Iterator, Sequence
+from collections.abc import Iterable, Iterator, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass
+from typing import Any
 
 from symgeom.errors import InputError, ResourceLimitError
 
@@ -145,6 +146,34 @@ def check_degrees(degrees: Sequence[int], what: str = "result") -> None:
         )
 
 
+def _bits_of(x: Any) -> int:
+    """The size in bits of an exact number: the largest numerator or denominator among its coefficients."""
+    polys = (x.num, x.den) if hasattr(x, "num") and hasattr(x, "den") else (x,) if hasattr(x, "coeffs") else None
+    if polys is None:
+        q = x
+        return max(int(q.p).bit_length(), int(q.q).bit_length()) if hasattr(q, "q") else int(q).bit_length()
+    return max((max(int(c.p).bit_length(), int(c.q).bit_length()) for p in polys for c in p.coeffs()), default=1)
+
+
+def check_construction_size(values: Iterable[Any], degree: int, what: str) -> None:
+    """Refuse data too large for the costly constructions: degree above ``max_construction_degree`` or numbers
+    above ``max_construction_bits`` (:data:`symgeom.exact.guards.LIMITS`), before any work.
+
+    >>> check_construction_size([1, 2], 3, "--spine")
+    """
+    if degree > LIMITS.max_construction_degree:
+        raise ResourceLimitError(
+            f"{what}: degree {degree} is above the limit max_construction_degree = {LIMITS.max_construction_degree}"
+            " (--limit max_construction_degree=N raises it; the cost grows like a high power of the degree)"
+        )
+    bits = max((_bits_of(v) for v in values), default=1)
+    if bits > LIMITS.max_construction_bits:
+        raise ResourceLimitError(
+            f"{what}: numbers of {bits} bits, above the limit max_construction_bits = "
+            f"{LIMITS.max_construction_bits} (--limit max_construction_bits=N raises it)"
+        )
+
+
 def check_bezier_degrees(degrees: Sequence[int], what: str = "Bezier object") -> None:
     """Refuse Bezier degrees above ``max_bezier_degree`` (and dense sizes above the term limit)."""
     for d in degrees:
@@ -217,6 +246,7 @@ __all__ = [
     "MAX_LIMIT",
     "Limits",
     "check_bezier_degrees",
+    "check_construction_size",
     "check_degrees",
     "check_exponent",
     "checked_compose",

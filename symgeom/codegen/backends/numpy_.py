@@ -251,10 +251,21 @@ class NumpyBackend(Backend):
         return {f"{name}.py": text}
 
     def build(self, tool, files: dict[str, str], name: str, flags: list[str], ninputs: int):
-        """Execute the module text and wrap its function in the harness's calling convention."""
-        ns: dict = {"__name__": f"symgeom_generated_{name}"}
-        exec(compile(files[f"{name}.py"], f"{name}.py", "exec"), ns)
-        fn = ns[name]
+        """Import the generated module from a file, as a user would, and wrap its function in the harness's
+        calling convention."""
+        import hashlib
+        import importlib.util
+
+        from symgeom.codegen.toolchain import workdir
+
+        text = files[f"{name}.py"]
+        d = workdir() / hashlib.sha256(text.encode()).hexdigest()[:20]
+        d.mkdir(parents=True, exist_ok=True)
+        (d / f"{name}.py").write_text(text)
+        spec = importlib.util.spec_from_file_location(f"symgeom_generated_{name}", d / f"{name}.py")
+        module = importlib.util.module_from_spec(spec)
+        spec.loader.exec_module(module)
+        fn = getattr(module, name)
 
         def call(inputs, out):
             out[...] = fn(*inputs)
