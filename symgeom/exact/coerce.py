@@ -133,16 +133,27 @@ def decimal_literal(text: str) -> fmpq:
     return fmpq(n * 10**e) if e >= 0 else fmpq(n, 10**-e)
 
 
+def plain_rational(s: str, what: str = "value") -> fmpq | None:
+    """The value of ``s`` when it is written ``p`` or ``p/q`` (the fast path of every exact reader), else None.
+
+    >>> plain_rational(" -7/20 "), plain_rational("0.35")
+    (-7/20, None)
+    """
+    m = _RATIONAL_STRING.fullmatch(s)
+    if m is None:
+        return None
+    q = int(m.group(2)) if m.group(2) is not None else 1
+    if q == 0:
+        raise InputError(f"{what} {s!r} has a zero denominator")
+    return fmpq(int(m.group(1)), q)
+
+
 def _rational_from_string(s: str, what: str) -> fmpq:
     """A rational number written as text: ``p/q``, a decimal ``0.35`` / ``-1e-3``, or a decimal over an integer
     ``1.5/7``; bounded, never executed (expressions such as ``(1 + 2)/3`` go through :func:`symgeom.exact.exact`)."""
-    m = _RATIONAL_STRING.fullmatch(s)
-    if m:
-        p = int(m.group(1))
-        q = int(m.group(2)) if m.group(2) is not None else 1
-        if q == 0:
-            raise InputError(f"{what} {s!r} has a zero denominator")
-        return fmpq(p, q)
+    v = plain_rational(s, what)
+    if v is not None:
+        return v
     m = _SIGNED_DECIMAL.fullmatch(s)
     if m is None:
         raise InputError(
@@ -176,4 +187,12 @@ def rationalize(x: float, max_denominator: int = 10**6) -> fmpq:
     return fmpq(f.numerator, f.denominator)
 
 
-__all__ = ["decimal_literal", "from_float", "is_float_like", "rationalize", "refuse_float", "to_rational"]
+__all__ = [
+    "decimal_literal",
+    "from_float",
+    "is_float_like",
+    "plain_rational",
+    "rationalize",
+    "refuse_float",
+    "to_rational",
+]

@@ -36,12 +36,11 @@ from flint import arb, fmpq, fmpq_mpoly, fmpq_mpoly_ctx, fmpz
 from flint import ctx as flint_ctx
 
 from symgeom.errors import ExactnessError, FieldError, InputError, NotRationalError
-from symgeom.exact.coerce import is_float_like, refuse_float, to_rational
+from symgeom.exact.coerce import is_float_like, plain_rational, refuse_float, to_rational
 from symgeom.exact.grammar import as_sympy, parse_expression
 
 _IDENT = re.compile(r"^[A-Za-z][A-Za-z0-9_]*$")
 _MAX_FACTOR_DIGITS = 60
-_PLAIN_RATIONAL = re.compile(r"[ \t]*[+-]?[0-9]{1,300}[ \t]*(?:/[ \t]*[0-9]{1,300})?[ \t]*", re.ASCII)
 
 Scalar = Union[fmpq, "FieldElement"]
 
@@ -963,10 +962,8 @@ def exact(x: Any, field: Field | None = None, what: str = "value") -> Scalar:
     if isinstance(x, (int, fmpz, Fraction)) and not isinstance(x, bool):
         return to_rational(x)
     if isinstance(x, str):
-        m = _PLAIN_RATIONAL.fullmatch(x)
-        if m:
-            return to_rational(x, what)
-        return from_sympy(parse_expression(x, what=what))
+        v = plain_rational(x, what)
+        return v if v is not None else from_sympy(parse_expression(x, what=what))
     refuse_float(x, what)
     mod = type(x).__module__
     if mod.startswith("sympy"):
