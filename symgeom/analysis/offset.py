@@ -42,7 +42,7 @@ from symgeom.bezier import BezierCurve
 from symgeom.bezier.form import BernsteinForm
 from symgeom.bspline import BSplineCurve, KnotVector
 from symgeom.errors import DegenerateConfigurationError, InputError
-from symgeom.exact.field import FieldElement, Scalar, decimal, exact, shrink
+from symgeom.exact.field import FieldElement, Scalar, decimal, exact, shrink, to_mp
 from symgeom.exact.vectors import add, norm2, scale
 
 # ----------------------------------------------------------------------------------------------------------
@@ -427,12 +427,9 @@ def euclidean_bound(bound: Scalar, distance: Scalar) -> float | str | None:
     if b >= d2:
         return None
 
-    def mp(x: Scalar):
-        return x.to_mpmath(50) if isinstance(x, FieldElement) else mpmath.mpf(int(fmpq(x).p)) / int(fmpq(x).q)
-
     with mpmath.workdps(50):
         # sqrt(d^2) - sqrt(d^2 - b) = b / (sqrt(d^2) + sqrt(d^2 - b)) >= sqrt(d^2 + b) - sqrt(d^2): no cancellation
-        D2, B = mp(d2), mp(b)
+        D2, B = to_mp(d2, 50), to_mp(b, 50)
         v = B / (mpmath.sqrt(D2) + mpmath.sqrt(D2 - B)) * (1 + mpmath.mpf(10) ** -30)
         f = float(v)
         if math.isfinite(f) and f > 0:

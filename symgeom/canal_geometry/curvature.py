@@ -21,7 +21,7 @@ from operator import pos
 from typing import Any
 
 from symgeom.errors import DegenerateConfigurationError, ExactnessError, InputError
-from symgeom.exact.field import FieldElement, Scalar, exact, shrink, sqrt_of
+from symgeom.exact.field import FieldElement, Scalar, exact, shrink, sqrt_of, to_mp
 from symgeom.exact.vectors import dot3
 from symgeom.laguerre.curves import SphereCurve, value_at
 
@@ -133,17 +133,6 @@ class PointCurvatures:
     def as_mpmath(self, name: str):
         v = getattr(self, name)
         return to_mp(v, self.dps)
-
-
-def to_mp(v: Any, dps: int):
-    import mpmath
-
-    if isinstance(v, FieldElement):
-        return v.to_mpmath(dps)
-    if hasattr(v, "p") and hasattr(v, "q"):
-        with mpmath.workdps(dps + 10):
-            return mpmath.mpf(int(v.p)) / int(v.q)
-    return v
 
 
 def _try_sqrt(q: Scalar):

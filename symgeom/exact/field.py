@@ -971,6 +971,24 @@ def exact(x: Any, field: Field | None = None, what: str = "value") -> Scalar:
     return to_rational(x, what)
 
 
+def to_mp(v: Any, dps: int = 30):
+    """An exact real scalar as an mpmath number of about ``dps`` digits (FieldElements through their ball);
+    anything else (already mpmath) passes.
+
+    >>> to_mp(fmpq(1, 4))
+    mpf('0.25')
+    """
+    import mpmath
+
+    if isinstance(v, FieldElement):
+        return v.to_mpmath(dps)
+    if (hasattr(v, "p") and hasattr(v, "q")) or isinstance(v, int):
+        q = fmpq(v)
+        with mpmath.workdps(dps + 10):
+            return mpmath.mpf(int(q.p)) / int(q.q)
+    return v
+
+
 def decimal(x: Any) -> Any:
     """A float for the ``decimal`` fields of outputs, or, beyond the range of floats, a 17-digit string.
 
@@ -987,8 +1005,7 @@ def decimal(x: Any) -> Any:
     except OverflowError:
         pass
     with mpmath.workdps(40):
-        m = v.to_mpmath(40) if hasattr(v, "to_mpmath") else mpmath.mpf(int(v.p)) / int(v.q)
-        return mpmath.nstr(m, 17)
+        return mpmath.nstr(to_mp(v, 40), 17)
 
 
 def from_sympy(e: Any, field: Field | None = None) -> Scalar:

@@ -19,7 +19,7 @@ from typing import Any
 from flint import fmpq
 
 from symgeom.errors import DegenerateConfigurationError, FieldError, InputError
-from symgeom.exact.field import Field, FieldElement, Scalar, exact, shrink, sqrt_of
+from symgeom.exact.field import Field, FieldElement, Scalar, exact, shrink, sqrt_of, to_mp
 from symgeom.exact.vectors import cross, dot3, sign
 from symgeom.laguerre.minkowski import causal_type, minkowski_product
 from symgeom.laguerre.regularity import denominator, derivative
@@ -32,22 +32,11 @@ def value_at(x: Any, var: str, t: Any) -> Scalar:
     return x
 
 
-def _mp(x: Scalar, dps: int):
-    """An exact real scalar as an mpmath number (about ``dps`` digits)."""
-    import mpmath
-
-    x = shrink(x)
-    if isinstance(x, FieldElement):
-        return x.to_mpmath(dps)
-    with mpmath.workdps(dps + 10):
-        return mpmath.mpf(int(x.p)) / int(x.q)
-
-
 def _mpsqrt(x: Scalar, dps: int):
     import mpmath
 
     with mpmath.workdps(dps + 10):
-        return mpmath.sqrt(_mp(x, dps + 10))
+        return mpmath.sqrt(to_mp(x, dps + 10))
 
 
 @dataclass
@@ -260,7 +249,7 @@ class SphereCurve:
     def _div(x, d, exact_frame: bool, dps: int):
         if exact_frame:
             return shrink(x / d)
-        return _mp(x, dps) / d
+        return to_mp(x, dps) / d
 
     # -- spine (Euclidean) quantities ------------------------------------------------------------------
     @cached_property
@@ -335,9 +324,9 @@ class SphereCurve:
 
         tt = exact(t)
         with mpmath.workdps(dps + 10):
-            r1 = _mp(value_at(self.d1[3], self.var, tt), dps + 10)
-            r2 = _mp(value_at(self.d2[3], self.var, tt), dps + 10)
-            nu = mpmath.sqrt(_mp(value_at(self.nu_squared, self.var, tt), dps + 10))
+            r1 = to_mp(value_at(self.d1[3], self.var, tt), dps + 10)
+            r2 = to_mp(value_at(self.d2[3], self.var, tt), dps + 10)
+            nu = mpmath.sqrt(to_mp(value_at(self.nu_squared, self.var, tt), dps + 10))
             return (r1 * r1 - r2 * nu) / ((1 - (r1 / nu) ** 2) * nu**3)
 
     def value(self, name: str, t: Any):
