@@ -36,8 +36,10 @@ from symgeom.bspline import BSplineCurve, BSplineSurface
 from symgeom.errors import ExactnessError, InputError
 from symgeom.exact.grammar import number_to_string
 from symgeom.exact.jsondata import child, loads_json, number_from_json, read_json
+from symgeom.patchset import SIDES, Edge, Seam, SurfaceSet
 
-TYPES = ("bezier-curve", "bezier-surface", "bspline-curve", "bspline-surface")
+TYPES = ("bezier-curve", "bezier-surface", "bspline-curve", "bspline-surface", "surface-set")
+SURFACE_TYPES = ("bezier-surface", "bspline-surface")
 
 
 def _points_to_json(net: Any) -> Any:
@@ -47,7 +49,17 @@ def _points_to_json(net: Any) -> Any:
 
 
 def to_dict(obj: Any) -> dict:
-    """The JSON-ready dict of a Bezier or B-spline curve or surface."""
+    """The JSON-ready dict of a Bezier or B-spline curve or surface, or of a surface set."""
+    if isinstance(obj, SurfaceSet):
+        d = {
+            "type": "surface-set",
+            "patches": [to_dict(p) for p in obj.patches],
+            "seams": [
+                {"edges": [[s.a.patch, s.a.side], [s.b.patch, s.b.side]], "reversed": s.reversed} for s in obj.seams
+            ],
+        }
+        d.update({k: v for k, v in obj.meta.items() if k not in d})
+        return d
     if isinstance(obj, BezierCurve):
         return {
             "type": "bezier-curve",
@@ -123,6 +135,8 @@ def from_dict(d: Any, where: str = "") -> Any:
     t = d.get("type")
     if t not in TYPES:
         raise InputError(f"{child(where, 'type')}: must be one of {', '.join(TYPES)}; got {t!r:.60}")
+    if t == "surface-set":
+        return _surface_set(d, where)
     rational = d.get("rational", False)
     if not isinstance(rational, bool):
         raise InputError(f"{child(where, 'rational')}: must be true or false")
@@ -163,6 +177,49 @@ def from_dict(d: Any, where: str = "") -> Any:
     ku = [number_from_json(k, child(where, "knots", 0, i)) for i, k in enumerate(knots[0])]
     kv = [number_from_json(k, child(where, "knots", 1, i)) for i, k in enumerate(knots[1])]
     return BSplineSurface(deg, (ku, kv), net, rational=rational)
+
+
+def _edge(e: Any, where: str) -> Edge:
+    if not (isinstance(e, list) and len(e) == 2 and _is_int(e[0]) and isinstance(e[1], str)):
+        raise InputError(f'{where}: an edge is [patch index, side], e.g. [0, "u=1"]')
+    if e[1] not in SIDES:
+        raise InputError(f"{child(where, 1)}: a side is one of {', '.join(SIDES)}; got {e[1]!r:.40}")
+    return Edge(e[0], e[1])
+
+
+def _surface_set(d: dict, where: str) -> SurfaceSet:
+    """A surface set: {"type": "surface-set", "patches": [surfaces], "seams": [{"edges": [[i, side], [j, side]],
+    "reversed": false}]}; extra keys are kept in ``meta``."""
+    patches = d.get("patches")
+    if not isinstance(patches, list) or not patches:
+        raise InputError(f"{child(where, 'patches')}: a surface-set needs a non-empty list of patches")
+    objs = []
+    for i, p in enumerate(patches):
+        if not isinstance(p, dict) or p.get("type") not in SURFACE_TYPES:
+            raise InputError(f"{child(where, 'patches', i, 'type')}: a patch is one of {', '.join(SURFACE_TYPES)}")
+        objs.append(from_dict(p, child(where, "patches", i)))
+    seams = d.get("seams", [])
+    if not isinstance(seams, list):
+        raise InputError(f"{child(where, 'seams')}: must be a list")
+    out = []
+    for i, s in enumerate(seams):
+        at = child(where, "seams", i)
+        edges = s.get("edges") if isinstance(s, dict) else None
+        if not (isinstance(edges, list) and len(edges) == 2):
+            raise InputError(f"{child(at, 'edges')}: a seam needs 'edges': two [patch, side] pairs")
+        a, b = (_edge(e, child(at, "edges", k)) for k, e in enumerate(edges))
+        for k, e in enumerate((a, b)):
+            if not 0 <= e.patch < len(objs):
+                raise InputError(f"{child(at, 'edges', k, 0)}: patch {e.patch} is not in 0..{len(objs) - 1}")
+        rev = s.get("reversed", False)
+        if not isinstance(rev, bool):
+            raise InputError(f"{child(at, 'reversed')}: must be true or false")
+        out.append(Seam(a, b, rev))
+    meta = {k: v for k, v in d.items() if k not in ("type", "patches", "seams")}
+    try:
+        return SurfaceSet(objs, out, meta)
+    except InputError as err:
+        raise InputError(f"{child(where, 'seams')}: {err}") from None
 
 
 def loads(text: str, what: str = "geometry JSON") -> Any:
