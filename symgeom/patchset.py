@@ -489,6 +489,45 @@ def _assemble(patches, seams, cells, classes, splits, piece, todo, ratio_before)
     return Prepared(out, new_seams, origin, report)
 
 
+def prepare_curve_for_export(curve: Any, max_degree: int = OCCT_MAX_DEGREE) -> list:
+    """Exact pieces of a Bezier curve whose control weights are all > 0 (split at dyadic parameters, negative
+    pieces flipped, each Moebius-balanced), in order along the curve; polynomial curves and B-spline curves with
+    positive weights pass unchanged. Refused like :func:`prepare_for_export`.
+
+    >>> from symgeom.bezier import BezierCurve
+    >>> half = BezierCurve([[1, 1, 0], [0, 0, 1], [1, -1, 0]], rational=True)  # the upper half circle
+    >>> [[str(w) for w in c.weights] for c in prepare_curve_for_export(half)]
+    [['1', '1/2', '1/2'], ['1/2', '1/2', '1']]
+    """
+    if curve.degree > max_degree:
+        raise InputError(f"degree {curve.degree} exceeds the CAD limit of {max_degree}")
+    if getattr(curve, "parameters", ()):
+        raise InputError(f"symbolic parameters {curve.parameters} cannot be exported; substitute values")
+    if not curve.rational or (isinstance(curve, BSplineCurve) and all(_sign_of(p[0]) > 0 for p in curve.points)):
+        return [curve]
+    if isinstance(curve, BSplineCurve):
+        return [q for _a, _b, P in curve.bezier_pieces() for q in prepare_curve_for_export(P, max_degree)]
+    out, todo = [], [(fmpq(0), fmpq(1), curve)]
+    while todo:
+        a, b, C = todo.pop()
+        s = [_sign_of(p[0]) for p in C.points]
+        if all(x == s[0] for x in s) and s[0] != 0:
+            C = C.scale_homogeneous(-1) if s[0] < 0 else C
+            ws = [abs(_float(p[0])) for p in C.points]
+            c = _best_factor([([[w] for w in ws], 0)], 0)
+            out.append((a, C.moebius([[1, 0], [0, fmpq(c.numerator, c.denominator)]]) if c else C))
+            continue
+        if C.points[0][0] == 0 or C.points[-1][0] == 0:
+            what = "a base point (0/0)" if all(x == 0 for x in C.points[0]) else "a point at infinity"
+            raise InputError(f"the weight vanishes at the end of the piece [{a}, {b}]: {what}")
+        if b - a <= MIN_WIDTH or len(out) + len(todo) > MAX_PIECES:
+            raise InputError(f"the weight changes sign near t = {float(a):.6g}: the curve passes through infinity")
+        m = (a + b) / 2
+        L, R = C.subdivide("1/2")
+        todo += [(m, b, R), (a, m, L)]
+    return [C for _, C in sorted(out, key=lambda x: x[0])]
+
+
 def k_is_rational(P: Any) -> bool:
     return bool(getattr(P, "rational", False))
 
@@ -540,6 +579,7 @@ __all__ = [
     "boundary_curve",
     "net_cartesian",
     "net_weights",
+    "prepare_curve_for_export",
     "prepare_for_export",
     "same_curve",
 ]

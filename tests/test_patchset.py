@@ -140,3 +140,19 @@ def test_points_at_infinity_and_base_points_refused() -> None:
     sym = BezierSurface([[[0, 0, "a"], [1, 0, 0]], [[0, 1, 0], [1, 1, 1]]])
     with pytest.raises(InputError, match="symbolic"):
         prepare_for_export(sym)
+
+
+def test_curves_prepared_for_export() -> None:
+    from symgeom.bezier import BezierCurve
+    from symgeom.patchset import prepare_curve_for_export
+
+    quarter = BezierCurve([[1, 1, 0], [1, 1, 1], [2, 0, 2]], rational=True)  # (1 - t^2, 2t) / (1 + t^2)
+    circle = quarter.moebius([[-1, 0], [0, 1]])  # the other three quarters, through t = infinity: weights 1, -1, 2
+    pieces = prepare_curve_for_export(circle)
+    assert all(p[0] > 0 for c in pieces for p in c.points)
+    ends = [(c(0), c(1)) for c in pieces]
+    assert ends[0][0] == circle(0) and ends[-1][1] == circle(1)
+    assert all(ends[i][1] == ends[i + 1][0] for i in range(len(ends) - 1))  # in order, joined exactly
+    assert all(x * x + y * y == 1 for c in pieces for x, y in [c("1/3")])
+    with pytest.raises(InputError, match="infinity"):
+        prepare_curve_for_export(BezierCurve([[1, 0], [-1, 1]], rational=True))
