@@ -18,7 +18,7 @@ def _ruff() -> list[str] | None:
 
 @pytest.mark.skipif(_ruff() is None, reason="ruff is not installed")
 def test_ruff_clean():
-    paths = ["symgeom", "derivations", "tests", "notebooks"]
+    paths = ["symgeom", "derivations", "tests", "notebooks", "tools"]
     r = subprocess.run([*_ruff(), "check", *paths], cwd=ROOT, capture_output=True, text=True)
     assert r.returncode == 0, r.stdout[-3000:]
     r = subprocess.run([*_ruff(), "format", "--check", *paths], cwd=ROOT, capture_output=True, text=True)
@@ -35,3 +35,11 @@ def test_no_float_literals_in_exact_layers():
                 if isinstance(node, ast.Constant) and isinstance(node.value, float):
                     offenders.append(f"{f.relative_to(ROOT)}:{node.lineno}")
     assert not offenders, offenders
+
+
+def test_no_links_outside_the_repository():
+    """A user of the package has only the repository: no README, doc or docstring points into ``../shared``."""
+    files = [ROOT / "README.md", ROOT / "ARCHITECTURE.md", *sorted((ROOT / "symgeom").rglob("*.py"))]
+    files += sorted((ROOT / "docs").rglob("*.md")) if (ROOT / "docs").exists() else []
+    bad = [str(f.relative_to(ROOT)) for f in files if "../shared" in f.read_text(encoding="utf-8")]
+    assert not bad, bad

@@ -7,7 +7,7 @@ the exact values.
   ``BezierSurface.to_sympy``), with and without ``cse=True``, and of the expanded form (expanded numerator
   polynomials over the expanded weight polynomial).
 * ``codegen-curvature``: the Gaussian-curvature numerator L N - M^2 (unnormalized normal) of a bicubic patch
-  with random rational control points (the case of ``../shared/research/env.md``, sec. 3c). Baselines:
+  with random rational control points (the environment probe's case 3c). Baselines:
   ``lambdify`` of the structured expression (expanded patch coordinates, unexpanded determinants), with and
   without ``cse=True``, and of the fully expanded polynomial.
 
