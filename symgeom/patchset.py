@@ -476,7 +476,7 @@ def _assemble(patches, seams, cells, classes, splits, piece, todo, ratio_before)
                 cc = fmpq(c.numerator, c.denominator) if par == 0 else fmpq(c.denominator, c.numerator)
                 out[m] = out[m].moebius(d, [[1, 0], [0, cc]])
                 origin[m][2][d] = cc
-    out = [_scale_to_unit(P) if k_is_rational(P) else P for P in out]
+    out = [_scale_to_unit(P) if isinstance(P, BezierSurface) and P.rational else P for P in out]
     origin = [(a, b, tuple(fmpq(x) for x in c)) for a, b, c in origin]
     new_seams = _carry_seams(seams, grid, classes, splits, todo)
     report = {

@@ -156,3 +156,13 @@ def test_curves_prepared_for_export() -> None:
     assert all(x * x + y * y == 1 for c in pieces for x, y in [c("1/3")])
     with pytest.raises(InputError, match="infinity"):
         prepare_curve_for_export(BezierCurve([[1, 0], [-1, 1]], rational=True))
+
+
+def test_bsplines_with_positive_weights_pass_through() -> None:
+    from symgeom.bspline import BSplineSurface
+
+    rows = [[[1, i, j, i * j] for j in range(3)] for i in range(4)]
+    rows[1][1] = [2, 2, 2, 2]
+    S = BSplineSurface((2, 1), ([0, 0, 0, "1/2", 1, 1, 1], [0, 0, "1/2", 1, 1]), rows, rational=True)
+    P = prepare_for_export(S)
+    assert P.patches == [S] and P.rounded()[0]["multiplicities"] == [[3, 1, 3], [2, 1, 2]]
