@@ -27,7 +27,11 @@ symgeom.errors.ExactnessError: /points/1/1: 0.5 is a JSON float; write exact num
 
 from __future__ import annotations
 
+import contextlib
 import json
+import os
+import tempfile
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
@@ -240,20 +244,53 @@ def load(path: str | Path) -> Any:
         raise InputError(f"{path}: {err}") from None
 
 
-def dump(obj: Any, path: str | Path, **extra: Any) -> None:
-    """Write the JSON of a curve or surface to ``path`` (atomically: a temporary file, then a rename)."""
-    import os
-    import tempfile
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
 
-    p = Path(path)
-    fd, tmp = tempfile.mkstemp(prefix=f".{p.name}.", suffix=".tmp", dir=p.parent if str(p.parent) else ".")
+
+@contextlib.contextmanager
+def atomic_path(path: str | Path) -> Iterator[Path]:
+    """A temporary file next to ``path`` (same extension) that replaces ``path`` when the block succeeds, with
+    the permissions a new file gets (0666 minus the umask), and is removed when it fails: a reader never sees a
+    half-written file and a failed write leaves the old one.
+
+    >>> import tempfile
+    >>> out = Path(tempfile.mkdtemp()) / "x.txt"
+    >>> with atomic_path(out) as tmp:
+    ...     _ = tmp.write_text("done")
+    >>> out.read_text()
+    'done'
+    """
+    path = Path(path)
+    parent = path.parent if str(path.parent) else Path(".")
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.stem}.", suffix=path.suffix, dir=parent)
+    os.close(fd)
     try:
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            f.write(dumps(obj, **extra) + "\n")
-        os.replace(tmp, p)
+        yield Path(tmp)
+        os.chmod(tmp, 0o666 & ~_umask())
+        os.replace(tmp, path)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
 
 
-__all__ = ["TYPES", "dump", "dumps", "from_dict", "load", "loads", "number_from_json", "number_to_string", "to_dict"]
+def dump(obj: Any, path: str | Path, **extra: Any) -> None:
+    """Write the JSON of a curve or surface to ``path`` (atomically, :func:`atomic_path`)."""
+    with atomic_path(path) as tmp:
+        tmp.write_text(dumps(obj, **extra) + "\n", encoding="utf-8")
+
+
+__all__ = [
+    "TYPES",
+    "atomic_path",
+    "dump",
+    "dumps",
+    "from_dict",
+    "load",
+    "loads",
+    "number_from_json",
+    "number_to_string",
+    "to_dict",
+]

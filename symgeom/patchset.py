@@ -12,7 +12,8 @@ the weight vanishes). :func:`prepare_for_export` splits each patch exactly (de C
 until every control weight of every piece has one strict sign, flips negative pieces (the same surface), and
 reparametrizes each piece exactly, u -> c u / ((1 - u) + c u) with a rational c > 0 (the weights scale by c^i),
 where that lowers the ratio of the largest to the smallest weight. Splits and reparametrizations along a seam are
-applied to both sides, so shared boundaries stay the same exact curves (and round to the same doubles).
+applied to both sides, so shared boundaries stay the same exact curves (equal Cartesian control points, which
+:func:`~symgeom.exact.doubles.nearest_double` rounds to the same doubles).
 
 >>> from symgeom.bezier import BezierSurface
 >>> S = BezierSurface([[[1, 0, 0, 0], [0, 0, 0, 0], [1, 0, 1, 0]], [[1, 1, 0, 0], [1, 1, 1, 1], [1, 1, 1, 1]]],
@@ -34,7 +35,8 @@ from flint import fmpq
 from symgeom.bezier import BezierCurve, BezierSurface
 from symgeom.bspline import BSplineCurve, BSplineSurface
 from symgeom.errors import FieldError, InputError, VerificationError
-from symgeom.exact.field import FieldElement, shrink, to_mp
+from symgeom.exact.doubles import nearest_double
+from symgeom.exact.field import shrink
 from symgeom.exact.vectors import sign
 
 SIDES = ("u=0", "u=1", "v=0", "v=1")
@@ -173,11 +175,8 @@ def _sign_of(x: Any) -> int:
 
 
 def _float(x: Any) -> float:
-    """The nearest double of an exact real (FieldElements through a 40-digit ball)."""
-    if isinstance(x, FieldElement):
-        return float(to_mp(x, 40))
-    q = fmpq(x)
-    return int(q.p) / int(q.q)
+    """The nearest double of an exact real (sizes and ratios only; the CAD layer rounds what it writes)."""
+    return nearest_double(x, "weight")
 
 
 class _Classes:
@@ -217,27 +216,6 @@ class Prepared:
     seams: list[Seam]
     origin: list[tuple[int, tuple]]
     report: dict
-
-    def rounded(self) -> list[dict]:
-        """Every patch as doubles, each exact coordinate rounded once to the nearest double: ``poles`` (nu, nv, 3)
-        Cartesian, ``weights`` (nu, nv) or None, ``degree``, and for B-splines ``knots`` (distinct values) and
-        ``multiplicities`` per direction. Equal exact poles (shared boundaries) give identical doubles."""
-        import numpy as np
-
-        out = []
-        for P in self.patches:
-            pts = net_cartesian(P)
-            poles = np.array([[[_float(x) for x in p] for p in row] for row in pts], dtype=float)
-            w = np.array([[_float(x) for x in row] for row in net_weights(P)], dtype=float) if P.rational else None
-            d: dict = {"poles": poles, "weights": w, "degree": tuple(P.degree), "knots": None, "multiplicities": None}
-            if isinstance(P, BSplineSurface):
-                d["knots"], d["multiplicities"] = [], []
-                for kv in (P.knots_u, P.knots_v):
-                    vals = sorted(set(kv))
-                    d["knots"].append([_float(x) for x in vals])
-                    d["multiplicities"].append([list(kv).count(x) for x in vals])
-            out.append(d)
-        return out
 
 
 def net_weights(P: Any) -> list[list]:

@@ -57,3 +57,19 @@ def test_schema_fields():
 def test_strict_reading(text, err):
     with pytest.raises(err):
         io.loads(text)
+
+
+def test_written_files_get_the_usual_permissions(tmp_path):
+    """Atomic writes (a temporary file, then a rename) give the new file 0666 minus the umask, not mkstemp's 0600."""
+    import os
+
+    from symgeom.bezier import BezierCurve
+    from symgeom.cli._common import write_output
+
+    old = os.umask(0o022)
+    try:
+        io.dump(BezierCurve([[0], [1]]), tmp_path / "c.json")
+        write_output(str(tmp_path / "t.txt"), "x")
+    finally:
+        os.umask(old)
+    assert {oct((tmp_path / n).stat().st_mode & 0o777) for n in ("c.json", "t.txt")} == {"0o644"}

@@ -5,7 +5,6 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-import numpy as np
 import pytest
 from flint import fmpq
 from hypothesis import given, settings
@@ -89,15 +88,14 @@ def test_ring_prepared_for_export(ring: SurfaceSet) -> None:
     assert all(w > 0 for Q in P.patches for row in net_weights(Q) for w in row)
     SurfaceSet(P.patches, P.seams).check_seams()  # the carried and the inner seams hold exactly
     assert len(SurfaceSet(P.patches, P.seams).free_edges()) == 2 * len(P.patches)
-    rounded = P.rounded()
 
-    def row(k: int, side: str) -> np.ndarray:
-        po = rounded[k]["poles"]
-        return {"u=0": po[0], "u=1": po[-1], "v=0": po[:, 0], "v=1": po[:, -1]}[side]
+    def row(k: int, side: str) -> list:
+        pts = [[[x / p[0] for x in p[1:]] for p in r] for r in P.patches[k].points]
+        return {"u=0": pts[0], "u=1": pts[-1], "v=0": [r[0] for r in pts], "v=1": [r[-1] for r in pts]}[side]
 
-    for s in P.seams:  # shared boundaries round to the same doubles
+    for s in P.seams:  # shared boundaries have equal Cartesian control points (so they round to equal doubles)
         b = row(s.b.patch, s.b.side)
-        assert np.array_equal(row(s.a.patch, s.a.side), b[::-1] if s.reversed else b)
+        assert row(s.a.patch, s.a.side) == (b[::-1] if s.reversed else b)
     assert P.report["max_weight_ratio_before"] is None and P.report["max_weight_ratio"] < 10
 
 
@@ -165,4 +163,4 @@ def test_bsplines_with_positive_weights_pass_through() -> None:
     rows[1][1] = [2, 2, 2, 2]
     S = BSplineSurface((2, 1), ([0, 0, 0, "1/2", 1, 1, 1], [0, 0, "1/2", 1, 1]), rows, rational=True)
     P = prepare_for_export(S)
-    assert P.patches == [S] and P.rounded()[0]["multiplicities"] == [[3, 1, 3], [2, 1, 2]]
+    assert P.patches == [S] and P.seams == []

@@ -31,6 +31,8 @@ def test_no_float_literals_in_exact_layers():
         base = ROOT / "symgeom" / sub
         files = [base] if base.is_file() else sorted(base.glob("*.py"))
         for f in files:
+            if f.name == "doubles.py":  # the one module whose job is to make doubles (the nearest one, exactly)
+                continue
             for node in ast.walk(ast.parse(f.read_text())):
                 if isinstance(node, ast.Constant) and isinstance(node.value, float):
                     offenders.append(f"{f.relative_to(ROOT)}:{node.lineno}")

@@ -1,6 +1,6 @@
 """Benchmarks of the Bernstein algebra (foundation issue): product, derivative, composition.
 
-Data: random rationals p/q with |p| <= 1000, 1 <= q <= 1000 (seed 12345), as in the environment probe of the project (case 3a).
+Data: random rationals p/q with |p| <= 1000, 1 <= q <= 1000 (seed 12345), as in the environment probe (case 3a).
 Baselines on the same data in the same run: sympy ``Poly`` over QQ on the monomial form, and raw FLINT on the
 monomial form (``fmpq_mpoly`` / ``fmpq_poly``).
 

@@ -1,0 +1,748 @@
+"""OpenCASCADE's fillets against symgeom's exported blends (issue 14, item 7): ``symgeom bench occt-fillet``.
+
+For each configuration (plane/cone tilted and coaxial, plane/cylinder with a tilted axis, a cylinder/cylinder
+T-junction, cone/cone) the same run
+
+* builds the solid in OCCT from the configuration's exact data rounded to doubles (a box whose top face is the
+  plane, fused with a cone or cylinder frustum, or two frusta fused), finds the edges between a face on one
+  surface and a face on the other, fillets them with ``BRepFilletAPI_MakeFillet`` (radius R, default settings)
+  and takes the new faces (:func:`occt_fillet`);
+* builds symgeom's surface for the same data: the exact whole blend (:func:`symgeom.blends.whole.whole_blend`, its
+  :class:`~symgeom.patchset.SurfaceSet`), or the marched blend (:func:`symgeom.numeric.result.marched_blend`)
+  where the exact route is refused (genus 1), exports it with symgeom's CAD bridge
+  (:func:`symgeom.cad.exporting.export_geometry`: exact preparation, rounding once, sewing; BREP, and STEP once)
+  and reads the files back with OCCT (:func:`symgeom.cad.files.read_shape`);
+* measures both with the same code, :func:`ball_centre_error`: on a fixed 21 x 21 grid over each face's UV bounds,
+  ``| dist(P + R n, S_i) - R |`` over both original surfaces S_i (analytic distances in doubles,
+  :class:`Analytic`), n the unit face normal (``BRepLProp_SLProps``, face orientation applied) on the side of the
+  ball centre;
+* times OCCT's fillet (the fused solid and its edges are built once, untimed) and symgeom's construction + BREP
+  export: one warm-up each, then up to 5 timed runs of each, interleaved; medians with min and max.
+
+OCP (the ``cad`` extra) is imported only when the case runs; without it the case returns one row saying so.
+
+>>> from symgeom.bench.harness import cases
+>>> "occt-fillet" in cases(), [c.name for c in CONFIGURATIONS][:2]
+(True, ['plane/cone tilted', 'plane/cone coaxial'])
+"""
+
+from __future__ import annotations
+
+import gc
+import math
+import statistics
+import tempfile
+import time
+from dataclasses import dataclass, field
+from fractions import Fraction
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from symgeom.bench.harness import CaseResult, Timing, case
+
+GRID = 21
+
+
+# ----------------------------------------------------------------------------------------------------------------
+# the configurations, as exact data (the Laguerre JSON of a blend spec) plus the extent of the OCCT solids
+
+
+def _q(x: Any) -> str:
+    return str(Fraction(x))
+
+
+def _cone_json(apex: tuple, axis: tuple, sin_a: Fraction, s0: Any, s1: Any) -> dict:
+    """The cone with ``apex``, unit ``axis`` (pointing from the apex into the nappe used), half-angle asin(sin_a),
+    by its inscribed spheres at distances s0, s1 from the apex, oriented outwards (negative radii)."""
+    sph = []
+    for s in (Fraction(s0), Fraction(s1)):
+        c = [Fraction(a) + s * Fraction(d) for a, d in zip(apex, axis)]
+        sph.append([_q(x) for x in c] + [_q(-sin_a * s)])
+    return {"type": "cone", "spheres": sph}
+
+
+def _cylinder_json(point: tuple, axis: tuple, radius: Any) -> dict:
+    c1 = [Fraction(p) + Fraction(d) for p, d in zip(point, axis)]
+    r = _q(-Fraction(radius))
+    return {"type": "cone", "spheres": [[*(_q(x) for x in point), r], [*(_q(x) for x in c1), r]]}
+
+
+PLANE = {"type": "plane", "normal": ["0", "0", "1"], "offset": "0"}
+TILT = (Fraction(0), Fraction(-3, 5), Fraction(-4, 5))  # from the apex (above) down into the solid
+
+
+@dataclass
+class Configuration:
+    """A blend configuration: the spec's two surfaces, the radius, the OCCT solids (``("box", lo, hi)`` with its
+    top face on the plane, or ``("frustum", k, s_lo, s_hi)``: surface k between axial positions s_lo, s_hi
+    measured from its first sphere towards its second) and how symgeom builds its side (``exact`` or ``march``)."""
+
+    name: str
+    surfaces: list[dict]
+    radius: str
+    solids: list[tuple]
+    symgeom: str = "exact"
+    march_bounds: tuple | None = None
+    note: str = ""
+
+    def spec(self) -> dict:
+        return {"surfaces": self.surfaces, "radius": self.radius}
+
+
+CONFIGURATIONS = [
+    Configuration(
+        "plane/cone tilted",
+        [PLANE, _cone_json((0, 0, 8), TILT, Fraction(5, 13), 13, 26)],
+        "1",
+        [("box", (-20, -30, -25), (20, 20, 0)), ("frustum", 1, -11, 7)],
+        note="cone apex (0, 0, 8), axis (0, 3/5, 4/5) (36.9 deg from the normal), half-angle asin(5/13)",
+    ),
+    Configuration(
+        "plane/cone coaxial",
+        [PLANE, _cone_json((0, 0, 8), (0, 0, -1), Fraction(5, 13), 13, 26)],
+        "1",
+        [("box", (-20, -20, -25), (20, 20, 0)), ("frustum", 1, -11, -1)],
+        note="upright cone, apex (0, 0, 8), half-angle asin(5/13): OCCT's exact torus",
+    ),
+    Configuration(
+        "plane/cylinder tilted",
+        [PLANE, _cylinder_json((0, 0, 0), (0, Fraction(3, 5), Fraction(4, 5)), 3)],
+        "1",
+        [("box", (-20, -30, -25), (20, 30, 0)), ("frustum", 1, -10, 8)],
+        note="cylinder of radius 3, axis (0, 3/5, 4/5) through the origin",
+    ),
+    Configuration(
+        "cylinder/cylinder T-junction",
+        [_cylinder_json((0, 0, 0), (1, 0, 0), 3), _cylinder_json((0, 0, 0), (0, 0, 1), 2)],
+        "1/2",
+        [("frustum", 0, -10, 10), ("frustum", 1, 0, 8)],
+        symgeom="march",
+        march_bounds=((-8, -8, 0), (8, 8, 8)),
+        note="radii 3 and 2, perpendicular axes: genus 1, no exact blend; symgeom's side is the marched blend",
+    ),
+    Configuration(
+        "cone/cone",
+        [
+            _cone_json((0, 0, 8), (0, 0, -1), Fraction(5, 13), 13, 26),
+            _cone_json(
+                (Fraction(52, 5), 0, Fraction(14, 5)), (Fraction(-4, 5), 0, Fraction(-3, 5)), Fraction(5, 13), 13, 26
+            ),
+        ],
+        "1/2",
+        [("frustum", 0, -11, 7), ("frustum", 1, -11, -5)],
+        note="two cones of half-angle asin(5/13) around the common sphere (0, 0, -5; 5) (two touching points, "
+        "Thms 2.15-2.16), the second one's frustum ends before the touching points; symgeom's ring goes through "
+        "them, OCCT's fillet runs along the one edge of the fused frusta",
+    ),
+]
+
+
+# ----------------------------------------------------------------------------------------------------------------
+# the analytic surfaces in doubles, and the distance of points from them
+
+
+@dataclass
+class Analytic:
+    """A plane, cone or cylinder of a blend spec (its Laguerre JSON) in doubles, for distances: ``kind`` plane
+    (normal, h), cone (apex, unit axis e, sin and cos of the half-angle) or cylinder (point, unit axis e, radius);
+    ``c0``, ``r0``, ``k``: the first sphere and the radius change per unit of axial position."""
+
+    kind: str
+    data: dict = field(default_factory=dict)
+
+    @classmethod
+    def from_json(cls, d: dict) -> Analytic:
+        if d["type"] == "plane":
+            n = np.array([float(Fraction(x)) for x in d["normal"]])
+            return cls("plane", {"normal": n, "h": float(Fraction(d["offset"]))})
+        (c0, r0), (c1, r1) = (
+            (np.array([float(Fraction(x)) for x in s[:3]]), float(Fraction(s[3]))) for s in d["spheres"]
+        )
+        L = float(np.linalg.norm(c1 - c0))
+        e = (c1 - c0) / L
+        k = (r1 - r0) / L
+        if k == 0:
+            return cls("cylinder", {"point": c0, "axis": e, "radius": abs(r0), "c0": c0, "r0": r0, "k": 0.0})
+        apex = c0 - (r0 / k) * e
+        return cls(
+            "cone",
+            {"apex": apex, "axis": e, "sin": abs(k), "cos": math.sqrt(1 - k * k), "c0": c0, "r0": r0, "k": k},
+        )
+
+    def axial_frame(self, s: float) -> tuple[np.ndarray, float]:
+        """The axis point at axial position s (from the first sphere) and the surface's radius there."""
+        c = self.data["c0"] + s * self.data["axis"]
+        r = abs(self.data["r0"] + self.data["k"] * s)
+        return c, (r if self.kind == "cylinder" else r / self.data["cos"])
+
+    def distance(self, pts: np.ndarray) -> np.ndarray:
+        """Unsigned distance of points (..., 3) from the surface (both nappes of a cone)."""
+        d = self.data
+        if self.kind == "plane":
+            return np.abs(pts @ d["normal"] - d["h"])
+        base = d["point"] if self.kind == "cylinder" else d["apex"]
+        x = pts - base
+        a = x @ d["axis"]
+        rho = np.linalg.norm(x - a[..., None] * d["axis"], axis=-1)
+        if self.kind == "cylinder":
+            return np.abs(rho - d["radius"])
+        out = None
+        for g in ((d["cos"], d["sin"]), (-d["cos"], d["sin"])):
+            t = a * g[0] + rho * g[1]
+            line = np.abs(a * g[1] - rho * g[0])
+            dist = np.where(t >= 0, line, np.hypot(a, rho))
+            out = dist if out is None else np.minimum(out, dist)
+        return out
+
+
+# ----------------------------------------------------------------------------------------------------------------
+# the measure, the same for OCCT's fillet faces and symgeom's faces read back
+
+
+@dataclass
+class FaceError:
+    """The ball-centre error of one face: ``max_error`` over the grid points with a defined normal, how many
+    points had none, at how many the ball was on the side opposite to the face's orientation (``flipped``)."""
+
+    max_error: float
+    points: int
+    undefined: int
+    flipped: int
+    surface_type: str
+    poles: tuple | None
+    centres: np.ndarray | None = None
+    """The ball centres P + R n (n on the ball's side), one per point with a normal."""
+
+
+def face_description(face: Any) -> tuple[str, tuple | None]:
+    """OCCT's type of the face's surface, and (degree u, degree v, poles u, poles v) for Bezier/B-spline."""
+    from OCP.BRepAdaptor import BRepAdaptor_Surface
+    from OCP.GeomAbs import GeomAbs_SurfaceType as T
+
+    ad = BRepAdaptor_Surface(face)
+    t = ad.GetType()
+    name = str(t).rsplit(".", 1)[-1].replace("GeomAbs_", "")
+    if t in (T.GeomAbs_BSplineSurface, T.GeomAbs_BezierSurface):
+        return name, (ad.UDegree(), ad.VDegree(), ad.NbUPoles(), ad.NbVPoles())
+    return name, None
+
+
+def ball_centre_error(face: Any, surfaces: list[Analytic], R: float, grid: int = GRID) -> FaceError:
+    """max over a grid x grid sample of the face's UV bounds of | dist(P + R n, S_i) - R | over the surfaces S_i,
+    n the unit face normal (face orientation applied) oriented towards the ball centre: the face's side (the one
+    with the smaller error at most points), and at a point the other side where it has at most half the error (a
+    blend through a touching point of the surfaces turns its normal over there); ``flipped`` counts the points
+    where the side taken is against the face's orientation."""
+    from OCP.BRepAdaptor import BRepAdaptor_Surface
+    from OCP.BRepLProp import BRepLProp_SLProps
+    from OCP.BRepTools import BRepTools
+    from OCP.TopAbs import TopAbs_REVERSED
+
+    umin, umax, vmin, vmax = BRepTools.UVBounds_s(face)
+    ad = BRepAdaptor_Surface(face)
+    props = BRepLProp_SLProps(ad, 1, 1e-12)
+    sgn = -1.0 if face.Orientation() == TopAbs_REVERSED else 1.0
+    P, N = [], []
+    undefined = 0
+    for u in np.linspace(umin, umax, grid):
+        for v in np.linspace(vmin, vmax, grid):
+            props.SetParameters(float(u), float(v))
+            if not props.IsNormalDefined():
+                undefined += 1
+                continue
+            p, n = props.Value(), props.Normal()
+            P.append((p.X(), p.Y(), p.Z()))
+            N.append((sgn * n.X(), sgn * n.Y(), sgn * n.Z()))
+    kind, poles = face_description(face)
+    if not P:
+        return FaceError(math.inf, 0, undefined, 0, kind, poles)
+    P, N = np.array(P), np.array(N)
+    per_sign = []
+    for s in (1.0, -1.0):
+        centres = P + s * R * N
+        per_sign.append(np.max([np.abs(S.distance(centres) - R) for S in surfaces], axis=0))
+    # the face's side: the one giving the smaller error at most points; a point takes the other side only where it
+    # is a clear win (at most half the error), so ties (a contact where both balls fit) keep the face's side
+    major = 0 if np.sum(per_sign[1] < per_sign[0]) <= len(P) / 2 else 1
+    switch = per_sign[1 - major] < 0.5 * per_sign[major]
+    side = np.where(switch, 1 - major, major)
+    err = np.where(side == 1, per_sign[1], per_sign[0])
+    centres = P + np.where(side == 1, -1.0, 1.0)[:, None] * R * N
+    return FaceError(float(np.max(err)), len(P), undefined, int(np.sum(side == 1)), kind, poles, centres)
+
+
+def faces_of(shape: Any) -> list:
+    from OCP.TopAbs import TopAbs_FACE
+    from OCP.TopExp import TopExp_Explorer
+    from OCP.TopoDS import TopoDS
+
+    out = []
+    ex = TopExp_Explorer(shape, TopAbs_FACE)
+    while ex.More():
+        out.append(TopoDS.Face(ex.Current()))
+        ex.Next()
+    return out
+
+
+def centres_inside(solid: Any, centres: np.ndarray, every: int = 4) -> tuple[int, int]:
+    """How many of the ball centres (every ``every``-th) lie inside or on the solid, of how many classified
+    (``BRepClass3d_SolidClassifier``): 0 when the balls roll outside the fused solid, as OCCT's fillet does."""
+    from OCP.BRepClass3d import BRepClass3d_SolidClassifier
+    from OCP.gp import gp_Pnt
+    from OCP.TopAbs import TopAbs_OUT
+
+    cls = BRepClass3d_SolidClassifier(solid)
+    pts = centres[::every]
+    bad = 0
+    for c in pts:
+        cls.Perform(gp_Pnt(*(float(x) for x in c)), 1e-7)
+        bad += cls.State() != TopAbs_OUT
+    return bad, len(pts)
+
+
+def measure_faces(faces: list, surfaces: list[Analytic], R: float, grid: int = GRID, solid: Any = None) -> dict:
+    """The errors of a list of faces: the worst, per face, and a summary of the faces' surface types; with
+    ``solid``, how many ball centres are not outside it (the ball must roll outside the fused solid)."""
+    errs = [ball_centre_error(f, surfaces, R, grid) for f in faces]
+    side = None
+    if solid is not None:
+        counts = [centres_inside(solid, e.centres) for e in errs if e.centres is not None]
+        side = {"inside": sum(c[0] for c in counts), "classified": sum(c[1] for c in counts)}
+    types: dict[str, int] = {}
+    for e in errs:
+        key = (
+            e.surface_type
+            if e.poles is None
+            else f"{e.surface_type} ({e.poles[0]},{e.poles[1]}) {e.poles[2]}x{e.poles[3]}"
+        )
+        types[key] = types.get(key, 0) + 1
+    return {
+        "max_error": max((e.max_error for e in errs), default=math.inf),
+        "faces": len(errs),
+        "points": sum(e.points for e in errs),
+        "undefined_normals": sum(e.undefined for e in errs),
+        "flipped_points": sum(e.flipped for e in errs),
+        "centres_not_outside_solid": side,
+        "types": types,
+    }
+
+
+# ----------------------------------------------------------------------------------------------------------------
+# OCCT's side
+
+
+def _gp(v) -> tuple:
+    return tuple(float(x) for x in v)
+
+
+def build_solid(conf: Configuration, analytic: list[Analytic]) -> Any:
+    """The fused solid of the configuration, in OCCT."""
+    from OCP.BRepAlgoAPI import BRepAlgoAPI_Fuse
+    from OCP.BRepPrimAPI import BRepPrimAPI_MakeBox, BRepPrimAPI_MakeCone, BRepPrimAPI_MakeCylinder
+    from OCP.gp import gp_Ax2, gp_Dir, gp_Pnt
+
+    shapes = []
+    for sol in conf.solids:
+        if sol[0] == "box":
+            shapes.append(BRepPrimAPI_MakeBox(gp_Pnt(*_gp(sol[1])), gp_Pnt(*_gp(sol[2]))).Shape())
+            continue
+        _kind, k, s_lo, s_hi = sol
+        S = analytic[k]
+        c_lo, r_lo = S.axial_frame(s_lo)
+        _c_hi, r_hi = S.axial_frame(s_hi)
+        e = S.data["axis"]
+        # the seam of the lateral face along a direction perpendicular to the axis, away from +z where possible
+        ref = np.array([0.0, 0.0, -1.0]) if abs(e[2]) < 0.9 else np.array([-1.0, 0.0, 0.0])
+        xdir = ref - (ref @ e) * e
+        ax = gp_Ax2(gp_Pnt(*_gp(c_lo)), gp_Dir(*_gp(e)), gp_Dir(*_gp(xdir / np.linalg.norm(xdir))))
+        h = float(s_hi - s_lo)
+        if S.kind == "cylinder":
+            shapes.append(BRepPrimAPI_MakeCylinder(ax, r_lo, h).Shape())
+        else:
+            shapes.append(BRepPrimAPI_MakeCone(ax, r_lo, r_hi, h).Shape())
+    shape = shapes[0]
+    for other in shapes[1:]:
+        fuse = BRepAlgoAPI_Fuse(shape, other)
+        fuse.Build()
+        if not fuse.IsDone():
+            raise RuntimeError(f"{conf.name}: BRepAlgoAPI_Fuse failed")
+        shape = fuse.Shape()
+    return shape
+
+
+def _on_surface(face: Any, S: Analytic, tol: float = 1e-7) -> bool:
+    from OCP.BRepAdaptor import BRepAdaptor_Surface
+    from OCP.BRepTools import BRepTools
+
+    umin, umax, vmin, vmax = BRepTools.UVBounds_s(face)
+    ad = BRepAdaptor_Surface(face)
+    pts = []
+    for u in np.linspace(umin, umax, 3):
+        for v in np.linspace(vmin, vmax, 3):
+            p = ad.Value(float(u), float(v))
+            pts.append((p.X(), p.Y(), p.Z()))
+    return bool(np.max(S.distance(np.array(pts))) < tol)
+
+
+def blend_edges(shape: Any, analytic: list[Analytic]) -> list:
+    """The edges of ``shape`` between a face on the first surface and a face on the second."""
+    from OCP.collections import IndexedDataMap_TopoDS_Shape_List_TopoDS_Shape_TopTools_ShapeMapHasher as Map
+    from OCP.TopAbs import TopAbs_EDGE, TopAbs_FACE
+    from OCP.TopExp import TopExp
+    from OCP.TopoDS import TopoDS
+
+    m = Map()
+    TopExp.MapShapesAndAncestors_s(shape, TopAbs_EDGE, TopAbs_FACE, m)
+    seen: list[tuple[Any, tuple[bool, bool]]] = []
+
+    def flags_of(f: Any) -> tuple[bool, bool]:
+        for g, fl in seen:
+            if g.IsSame(f):
+                return fl
+        fl = (_on_surface(f, analytic[0]), _on_surface(f, analytic[1]))
+        seen.append((f, fl))
+        return fl
+
+    edges = []
+    for i in range(1, m.Extent() + 1):
+        faces = [TopoDS.Face(f) for f in m.FindFromIndex(i)]
+        if len(faces) != 2 or faces[0].IsSame(faces[1]):
+            continue
+        flags = [flags_of(f) for f in faces]
+        if (flags[0][0] and flags[1][1]) or (flags[0][1] and flags[1][0]):
+            edges.append(TopoDS.Edge(m.FindKey(i)))
+    return edges
+
+
+def occt_fillet(shape: Any, edges: list, R: float) -> tuple[Any, list]:
+    """``BRepFilletAPI_MakeFillet`` of the edges at radius R: the result and its new (fillet) faces, with the
+    orientation they have in the result."""
+    from OCP.BRepFilletAPI import BRepFilletAPI_MakeFillet
+    from OCP.TopoDS import TopoDS
+
+    mk = BRepFilletAPI_MakeFillet(shape)
+    for e in edges:
+        mk.Add(R, e)
+    mk.Build()
+    if not mk.IsDone():
+        raise RuntimeError(f"BRepFilletAPI_MakeFillet failed ({mk.NbFaultyContours()} faulty contours)")
+    result = mk.Shape()
+    new = []
+    for i in range(1, mk.NbContours() + 1):
+        for f in mk.NewFaces(i):
+            new.append(TopoDS.Face(f))
+    faces = [f for f in faces_of(result) if any(f.IsSame(g) for g in new)]
+    return result, faces
+
+
+# ----------------------------------------------------------------------------------------------------------------
+# symgeom's side
+
+
+@dataclass
+class SymgeomBuild:
+    """symgeom's surface for a configuration: the object exported, how it was built, its patches' bidegrees."""
+
+    obj: Any
+    route: str
+    patches: list[tuple[int, int]]
+    construct_s: float
+    configuration: str = ""
+
+
+def _patches_of(obj: Any) -> list[tuple[int, int]]:
+    from symgeom.patchset import as_surface_set
+
+    return [tuple(p.degree) for p in as_surface_set(obj).patches]
+
+
+def symgeom_build(conf: Configuration) -> SymgeomBuild:
+    """Build symgeom's blend of the configuration: the exact whole blend, or the marched blend (``march``)."""
+    t0 = time.perf_counter()
+    if conf.symgeom == "march":
+        from symgeom.laguerre import quadric_from_json
+        from symgeom.numeric import face_from, parse_bounds
+        from symgeom.numeric.result import marched_blend
+
+        box = parse_bounds([list(x) for x in conf.march_bounds])
+        q = [quadric_from_json(s) for s in conf.surfaces]
+        mb = marched_blend(
+            face_from(q[0], bounds=box),
+            face_from(q[1], bounds=box),
+            Fraction(conf.radius),
+            tolerance=1e-8,
+            compare_exact=False,
+            recheck_dps=None,
+        )
+        if len(mb.surfaces) != 1:
+            raise RuntimeError(f"the march found {len(mb.surfaces)} branches in the bounds, expected one")
+        obj = mb.surfaces[0]
+        dt = time.perf_counter() - t0
+        return SymgeomBuild(obj, "marched blend (symgeom march, tolerance 1e-8)", _patches_of(obj), dt, "marched")
+    from symgeom.blends.whole import whole_blend
+
+    w = whole_blend(conf.spec())
+    obj = w.surface_set()
+    dt = time.perf_counter() - t0
+    route = f"exact whole blend, {'closed ring' if w.closed else 'open'} (whole_blend)"
+    name = w.configuration + (f" [{w.special_case}]" if w.special_case else "")
+    return SymgeomBuild(obj, route, _patches_of(obj), dt, name)
+
+
+def symgeom_export(obj: Any, path: Path, fmt: str, prepare: bool = True) -> tuple[dict, float]:
+    """Export through symgeom's CAD bridge; the report and the seconds it took. ``prepare=False`` for a marched
+    blend: its B-spline already has positive weights, there is nothing to split."""
+    from symgeom.cad.exporting import export_geometry
+
+    t0 = time.perf_counter()
+    rep = export_geometry(obj, path, fmt, prepare=prepare)
+    return rep, time.perf_counter() - t0
+
+
+def read_faces(path: Path) -> list:
+    from symgeom.cad.files import read_shape
+
+    return faces_of(read_shape(path))
+
+
+# ----------------------------------------------------------------------------------------------------------------
+# the case
+
+
+def _timing(name: str, runs: list[float]) -> Timing:
+    ms = [r * 1e3 for r in runs]
+    return Timing(name, statistics.median(ms), min(ms), max(ms), len(ms))
+
+
+def _fmt_types(types: dict) -> str:
+    return ", ".join(f"{n} x {k}" if n > 1 else k for k, n in types.items()) or "-"
+
+
+def run_configuration(conf: Configuration, repeat: int, workdir: Path, grid: int = GRID) -> dict:
+    """One row: OCCT's fillet and symgeom's exported surface for ``conf``, measured by the same code, timed in
+    interleaved runs (one warm-up of each, then ``repeat`` timed runs of each, alternating)."""
+    analytic = [Analytic.from_json(s) for s in conf.surfaces]
+    R = float(Fraction(conf.radius))
+    row: dict[str, Any] = {"case": conf.name, "radius": conf.radius, "note": conf.note}
+    occ: dict[str, Any] = {}
+    sg: dict[str, Any] = {}
+    # OCCT: the solid and its edges are built once, untimed; the fillet is timed
+    solid: dict[str, Any] = {}
+
+    def occt_run() -> tuple[list, Any]:
+        if not solid:
+            solid["shape"] = build_solid(conf, analytic)
+            solid["edges"] = blend_edges(solid["shape"], analytic)
+            occ["edges"] = len(solid["edges"])
+        result, faces = occt_fillet(solid["shape"], solid["edges"], R)
+        return faces, result
+
+    def symgeom_run() -> tuple[SymgeomBuild, dict, float]:
+        b = symgeom_build(conf)
+        rep, dt = symgeom_export(b.obj, workdir / "blend.brep", "brep", prepare=conf.symgeom != "march")
+        return b, rep, dt
+
+    runners = {"occt": occt_run, "symgeom": symgeom_run}
+    first: dict[str, Any] = {}
+    errors: dict[str, str] = {}
+    warm: dict[str, float] = {}
+    for name, fn in runners.items():  # warm-up, and the result measured below
+        try:
+            t0 = time.perf_counter()
+            first[name] = fn()
+            warm[name] = time.perf_counter() - t0
+        except Exception as err:  # a failed fillet or construction is a result of the benchmark, shown as such
+            errors[name] = f"{type(err).__name__}: {str(err)[:300]}"
+    runs: dict[str, list[float]] = {n: [] for n in first}
+    construct: list[float] = []
+    export: list[float] = []
+    if repeat <= 0:  # no timed runs (tests): the warm-up run is the only one (OCCT's includes building the solid)
+        for name in first:
+            runs[name].append(warm[name])
+        if "symgeom" in first:
+            construct.append(first["symgeom"][0].construct_s)
+            export.append(first["symgeom"][2])
+    for k in range(max(0, repeat)):
+        order = list(first) if k % 2 == 0 else list(first)[::-1]
+        for name in order:
+            if name in errors:
+                continue
+            gc.collect()
+            t0 = time.perf_counter()
+            try:
+                out = runners[name]()
+            except Exception as err:  # it worked once: a later failure is reported, not hidden
+                errors[name] = f"timed run {k + 1}: {type(err).__name__}: {str(err)[:300]}"
+                first.pop(name)
+                continue
+            runs[name].append(time.perf_counter() - t0)
+            if name == "symgeom":
+                construct.append(out[0].construct_s)
+                export.append(out[2])
+    if "occt" in first:
+        try:
+            m = measure_faces(first["occt"][0], analytic, R, grid, solid=first["occt"][1])
+            occ.update(status="ok", error=m["max_error"], faces=m["faces"], types=m["types"], measure=m)
+            occ["time"] = _timing(f"OCCT fillet: {conf.name}", runs["occt"]).to_json()
+        except Exception as err:
+            errors["occt"] = f"measuring: {type(err).__name__}: {str(err)[:300]}"
+    if "occt" in errors:
+        occ.update(status="failed", reason=errors["occt"], error=None)
+    if "symgeom" in first:
+        try:
+            fused = solid.get("shape")
+            _symgeom_row(sg, conf, first["symgeom"], runs["symgeom"], construct, export, workdir, analytic, grid, fused)
+        except Exception as err:
+            errors["symgeom"] = f"measuring: {type(err).__name__}: {str(err)[:300]}"
+    if "symgeom" in errors:
+        sg.update(status="failed", reason=errors["symgeom"], error=None)
+    row["occt"], row["symgeom"] = occ, sg
+    return row
+
+
+def _symgeom_row(
+    sg: dict,
+    conf: Configuration,
+    first: tuple,
+    runs: list[float],
+    construct: list[float],
+    export: list[float],
+    workdir: Path,
+    analytic: list[Analytic],
+    grid: int,
+    fused: Any = None,
+) -> None:
+    """Fill symgeom's half of a row: the exported BREP (and a STEP export) read back and measured, the timings."""
+    R = float(Fraction(conf.radius))
+    b, rep, _dt = first
+    sg.update(status="ok", route=b.route, configuration=b.configuration, patches=len(b.patches))
+    sg["bidegrees"] = sorted({f"({d[0]},{d[1]})" for d in b.patches})
+    m = measure_faces(read_faces(workdir / "blend.brep"), analytic, R, grid, solid=fused)
+    sg.update(error=m["max_error"], faces=m["faces"], types=m["types"], measure=m)
+    sg["export"] = {
+        k: rep.get(k)
+        for k in ("faces", "free_wires_closed", "max_rounding_error", "max_weight_ratio", "sewing_tolerance")
+    }
+    sg["export"]["free_wires"] = len(rep.get("free_wires", []))
+    try:
+        symgeom_export(b.obj, workdir / "blend.step", "step", prepare=conf.symgeom != "march")
+        sg["error_step"] = measure_faces(read_faces(workdir / "blend.step"), analytic, R, grid)["max_error"]
+    except Exception as err:
+        sg["error_step"] = None
+        sg["step_failure"] = f"{type(err).__name__}: {str(err)[:300]}"
+    sg["time"] = _timing(f"symgeom construction + BREP export: {conf.name}", runs).to_json()
+    sg["construct_time"] = _timing(f"symgeom construction: {conf.name}", construct).to_json()
+    sg["export_time"] = _timing(f"symgeom BREP export: {conf.name}", export).to_json()
+
+
+def _row_line(row: dict) -> str:
+    o, s = row["occt"], row["symgeom"]
+
+    def err(d: dict) -> str:
+        return f"{d['error']:.1e}" if d.get("error") is not None else "FAILED"
+
+    def ms(d: dict, key: str = "time") -> str:
+        t = d.get(key)
+        return f"{t['median_ms']:.1f} ms [{t['min_ms']:.1f}-{t['max_ms']:.1f}]" if t else "-"
+
+    if o.get("status") == "ok":
+        occt = f"OCCT {err(o)} in {ms(o)} ({_fmt_types(o['types'])})"
+    else:
+        occt = f"OCCT fillet FAILED ({o.get('reason')})"
+    if s.get("status") == "ok":
+        step = f"{s['error_step']:.1e}" if s.get("error_step") is not None else "FAILED"
+        sg = (
+            f"symgeom {err(s)} (STEP {step}) in {ms(s)}, construction {ms(s, 'construct_time')}; "
+            f"{s['patches']} patch(es) {', '.join(s['bidegrees'])} exported as {_fmt_types(s['types'])} "
+            f"[{s['route']}]"
+        )
+    else:
+        sg = f"symgeom FAILED ({s.get('reason')})"
+    parts = [f"{row['case']}: {occt}", sg]
+    return "; ".join(parts)
+
+
+class OcctCaseResult(CaseResult):
+    """A :class:`CaseResult` with the table rows (``rows`` in ``--json``)."""
+
+    def __init__(self, *args: Any, rows: list[dict] | None = None, **kwargs: Any) -> None:
+        super().__init__(*args, **kwargs)
+        self.rows = rows or []
+
+    def to_json(self) -> dict:
+        d = super().to_json()
+        d["rows"] = self.rows
+        return d
+
+
+def have_ocp() -> bool:
+    """Is OCCT's Python binding importable?"""
+    from symgeom.cad import MissingExtraError, require_ocp
+
+    try:
+        require_ocp("bench occt-fillet")
+        import OCP.BRepFilletAPI  # noqa: F401
+    except (MissingExtraError, ImportError):
+        return False
+    return True
+
+
+@case("occt-fillet")
+def bench_occt_fillet(repeat: int = 5, configurations: list[Configuration] | None = None) -> CaseResult:
+    """OCCT's fillets and symgeom's exported blends, measured by the same code in one run (see the module); at most
+    5 timed runs of each (``repeat`` 0: the warm-up run only, for tests)."""
+    desc = (
+        "OCCT 8 BRepFilletAPI_MakeFillet against symgeom's exported blend (BREP/STEP read back by OCCT): ball-centre "
+        f"error on a {GRID} x {GRID} grid per face, and time (OCCT: the fillet; symgeom: construction + export)"
+    )
+    confs = CONFIGURATIONS if configurations is None else configurations
+    if not have_ocp():
+        from symgeom.cad import INSTALL_HINT
+
+        why = f"skipped: needs the cad extra (OCCT's Python binding): {INSTALL_HINT}"
+        rows = [{"case": c.name, "skipped": why} for c in confs]
+        return OcctCaseResult("occt-fillet", desc, [], {}, {}, [why], rows=rows)
+    rep = max(0, min(repeat, 5))
+    rows, timings, ratios, notes = [], [], {}, []
+    with tempfile.TemporaryDirectory(prefix="symgeom-bench-occt-") as tmp:
+        for conf in confs:
+            d = Path(tmp) / conf.name.replace("/", "-").replace(" ", "_")
+            d.mkdir()
+            row = run_configuration(conf, rep, d)
+            rows.append(row)
+            o, s = row["occt"], row["symgeom"]
+            for part in (o, s):
+                for key in ("time", "construct_time", "export_time"):
+                    if part.get(key):
+                        t = part[key]
+                        timings.append(Timing(t["name"], t["median_ms"], t["min_ms"], t["max_ms"], t["runs"]))
+            if o.get("error") is not None and s.get("error"):
+                ratios[f"OCCT error / symgeom error: {conf.name}"] = o["error"] / s["error"]
+            if o.get("time") and s.get("time"):
+                ratios[f"symgeom time / OCCT time: {conf.name}"] = s["time"]["median_ms"] / o["time"]["median_ms"]
+            notes.append(_row_line(row))
+    notes.append(
+        "error = max over the grid of |dist(P + R n, S_i) - R| for both surfaces (analytic distances); OCCT's faces "
+        "measured in memory, symgeom's read back from the BREP (and STEP) file it exported"
+    )
+    return OcctCaseResult("occt-fillet", desc, timings, ratios, {}, notes, rows=rows)
+
+
+__all__ = [
+    "CONFIGURATIONS",
+    "Analytic",
+    "Configuration",
+    "FaceError",
+    "ball_centre_error",
+    "bench_occt_fillet",
+    "blend_edges",
+    "build_solid",
+    "centres_inside",
+    "have_ocp",
+    "measure_faces",
+    "occt_fillet",
+    "run_configuration",
+    "symgeom_build",
+]
