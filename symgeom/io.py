@@ -184,8 +184,12 @@ def from_dict(d: Any, where: str = "") -> Any:
 
 
 def _edge(e: Any, where: str) -> Edge:
-    if not (isinstance(e, list) and len(e) == 2 and _is_int(e[0]) and isinstance(e[1], str)):
+    if not (isinstance(e, list) and len(e) == 2):
         raise InputError(f'{where}: an edge is [patch index, side], e.g. [0, "u=1"]')
+    if not _is_int(e[0]):
+        raise InputError(f"{child(where, 0)}: a patch index is a whole number, got {e[0]!r:.40}")
+    if not isinstance(e[1], str):
+        raise InputError(f"{child(where, 1)}: a side is one of {', '.join(SIDES)}; got {e[1]!r:.40}")
     if e[1] not in SIDES:
         raise InputError(f"{child(where, 1)}: a side is one of {', '.join(SIDES)}; got {e[1]!r:.40}")
     return Edge(e[0], e[1])

@@ -296,23 +296,21 @@ def test_march_refuses_degenerate_parametric_surfaces(tmp_path, capsys):
 # ------------------------------------------------------------------------------------------------------------
 
 
-COAXIAL = "axis is perpendicular to the plane (coaxial case): the blend is a torus, not yet built by blend plane-cone"
-
-
 @pytest.mark.parametrize(
-    "cone",
+    "cone, name",
     [
-        UPRIGHT_CONE,
-        _cone(["0", "0", "3", "1"], ["0", "0", "5", "1"]),  # an upright cylinder
-        _cone(["0", "0", "1", "0"], ["0", "0", "2", "1/2"]),  # given by its vertex
+        (UPRIGHT_CONE, "plane/cone, coaxial: torus"),
+        (_cone(["0", "0", "3", "1"], ["0", "0", "5", "1"]), "plane/cylinder, coaxial: torus"),  # an upright cylinder
+        (_cone(["0", "0", "1", "0"], ["0", "0", "2", "1/2"]), "plane/cone, coaxial: torus"),  # given by its vertex
     ],
 )
-def test_coaxial_plane_cone_is_not_yet_built(tmp_path, capsys, cone):
-    err = _refused(capsys, _spec(tmp_path, {"surfaces": [PLANE, cone], "radius": "1/10"}), COAXIAL)
-    assert "ZeroDivisionError" not in err
-    # InputError: the input is outside what blend plane-cone builds; the torus blend exists and is rational
-    with pytest.raises(InputError, match="coaxial"):
-        blend_from_spec({"surfaces": [PLANE, cone], "radius": "1/10"})
+def test_coaxial_plane_cone_is_a_torus(tmp_path, capsys, cone, name):
+    # the coaxial case used to be refused (ZeroDivisionError, then "not yet built"): now the exact torus patch
+    assert main(_spec(tmp_path, {"surfaces": [PLANE, cone], "radius": "1/10"})) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["configuration"] == name and out["verification"]["passed"]
+    patch = blend_from_spec({"surfaces": [PLANE, cone], "radius": "1/10"})
+    assert patch.configuration == name and patch.bidegree == (2, 2) and patch.verify().passed
 
 
 def test_coaxial_canonical_parameters(capsys):
@@ -349,7 +347,8 @@ def test_every_refusal_is_a_symgeom_error():
     cases = [
         lambda: Cone([0, 0, 0, 0], [1, 0, 0, 0]),
         lambda: SphereCurve(["t", "t**2", "0"], "1/t").at(0),
-        lambda: blend_from_spec({"surfaces": [PLANE, UPRIGHT_CONE], "radius": "1/10"}),
+        # the coaxial pair has no canonical frame (blend --spec builds its torus through symgeom.blends.special)
+        lambda: plane_cone_blend_general(OrientedPlane([0, 0, 1], 0), Cone([0, 0, 3, 1], [0, 0, 5, 2]), "1/10"),
     ]
     for case in cases:
         with pytest.raises(SymgeomError):

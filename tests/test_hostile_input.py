@@ -164,8 +164,9 @@ def run_cli(argv: list[str], cwd: Path) -> tuple[int, str, str, float]:
 @pytest.fixture
 def work(tmp_path: Path) -> Path:
     """A folder with copies of the examples and a marker file."""
-    for f in EXAMPLES.glob("*.json"):
-        shutil.copy(f, tmp_path / f.name)
+    for f in EXAMPLES.iterdir():
+        if f.is_file():
+            shutil.copy(f, tmp_path / f.name)
     (tmp_path / "marker.txt").write_text("untouched\n")
     return tmp_path
 
@@ -212,6 +213,22 @@ OPTION_CASES = [
     (["blend", "plane-cone", "--spine=X", "--a", "5", "--b", "3", "--R", "1", "--v0", "7/20"], "--spine"),
     (["blend", "--spec=X"], None),
     (["blend", "--spec", "blend-plane-cone.json", "--format=X"], "--format"),
+    (["blend", "--spec", "blend-plane-cone.json", "--whole", "--format=X"], "--format"),
+    (["eval", "--input", "surface-set.json", "--at", "1/2,1/2", "--patch=X"], "--patch"),
+    (["oracle", "--input", "surface-set.json", "--points", "2", "--patch=X"], "--patch"),
+    (
+        ["codegen", "--target", "numpy", "--input", "surface-set.json", "--name", "kern", "-o", "out", "--patch=X"],
+        "--patch",
+    ),
+    (["export", "--input=X", "-o", "out.brep"], None),
+    (["export", "--input", "surface-set.json", "-o", "out.brep", "--format=X"], "--format"),
+    (["export", "--input", "surface-set.json", "-o", "out.step", "--units=X"], "--units"),
+    (["export", "--input", "surface-set.json", "-o", "out.step", "--schema=X"], "--schema"),
+    (["export", "--input", "surface-set.json", "-o", "out.stl", "--deflection=X"], "--deflection"),
+    (["import", "--input=X", "-o", "out.json"], None),
+    (["import", "--input", "blend-ring.step", "-o", "out.json", "--rational-tolerance=X"], "--rational-tolerance"),
+    (["import", "--input", "blend-ring.step", "-o", "out.json", "--format=X"], "--format"),
+    (["import", "--input", "blend-ring.step", "-o", "out.json", "--units=X"], "--units"),
     (["canal", "curvature", "--spine=X", "--radius", "1/5", "--t", "3/10", "--theta", "7/10"], "--spine"),
     (["canal", "curvature", "--spine", "[t, t**2, 0]", "--radius=X", "--t", "3/10", "--theta", "7/10"], "--radius"),
     (["canal", "curvature", "--spine", "[t, t**2, 0]", "--radius", "1/5", "--t=X", "--theta", "7/10"], "--t"),
@@ -317,6 +334,9 @@ JSON_CASES = [
     ("surface.json", ["eval", "--input", "F", "--at", "1/2,1/3"]),
     ("surface.json", ["analyze", "curvature", "--input", "F"]),
     ("blend-plane-cone.json", ["blend", "--spec", "F"]),
+    ("blend-coaxial.json", ["blend", "--spec", "F", "--whole"]),
+    ("surface-set.json", ["eval", "--input", "F", "--at", "1/2,1/3"]),
+    ("surface-set.json", ["export", "--input", "F", "-o", "out.brep"]),
     ("march-plane-cone.json", ["march", "--spec", "F", "--no-surface"]),
     ("expression.json", ["oracle", "--input", "F", "--points", "2"]),
     ("curve.json", ["offset", "--input", "F", "--distance", "1/10", "--tolerance", "1/100"]),
@@ -409,6 +429,9 @@ OUTPUT_CASES = [
     ["oracle", "--input", "expression.json", "--points", "2", "-o", "expression.json"],
     ["codegen", "--target", "numpy", "--input", "expression.json", "--name", "kern", "-o", "expression.json"],
     ["codegen", "--target", "numpy", "--input", "expression.json", "--name", "kern", "-o", "."],
+    ["blend", "--spec", "blend-coaxial.json", "--whole", "-o", "blend-coaxial.json"],
+    ["export", "--input", "surface-set.json", "--format", "brep", "-o", "surface-set.json"],
+    ["import", "--input", "blend-ring.step", "-o", "blend-ring.step"],
 ]
 
 

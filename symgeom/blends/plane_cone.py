@@ -106,7 +106,8 @@ def _validate(spine: str, a: Any, b: Any, R: Any, v0: Any):
                 if sign(shrink(a - b)) == 0:
                     raise InputError(
                         f"a = b = {a}: the spine is a circle, the cone's axis is perpendicular to the plane (coaxial "
-                        "case): the blend is a torus, not yet built by blend plane-cone; an elliptic spine needs "
+                        "case): the blend is a torus, which the canonical form of blend plane-cone does not cover "
+                        "(give the plane and the cone to blend --spec, which builds it); an elliptic spine needs "
                         "0 < b < a"
                     )
                 if sign(shrink(a - b)) < 0:
@@ -218,8 +219,9 @@ def coaxial_message(cone: Cone) -> str:
     """The refusal of the coaxial plane/cone (or plane/cylinder) configuration."""
     k = cone.kind_name
     return (
-        f"the {k}'s axis is perpendicular to the plane (coaxial case): the blend is a torus, not yet built by blend "
-        "plane-cone (the spine is a circle, its foci coincide: c = 0 in (2.8)-(2.9))"
+        f"the {k}'s axis is perpendicular to the plane (coaxial case): the blend is a torus, which the canonical "
+        "frame of Thms 2.6-2.9 does not cover (the spine is a circle, its foci coincide: c = 0 in (2.8)-(2.9)); "
+        "symgeom.blends.special builds it (blend --spec)"
     )
 
 

@@ -4,6 +4,8 @@
                   {"type": "cone", "spheres": [[x, y, z, r], [x, y, z, r]]}],
      "radius": "1", "parameter_interval": ["-1", "1"]}                 (the interval is optional)
 
+(optional: ``"bounds": [[xmin, ymin, zmin], [xmax, ymax, zmax]]``, the box that cuts an unbounded whole blend,
+:mod:`symgeom.blends.whole`; ``"component"``: which real component of a special position's spine, 0-based)
 with the surface types ``plane`` (n . x = h, n a unit vector), ``sphere`` ({"sphere": [x, y, z, r]}), ``cone`` and
 ``cylinder`` ({"spheres": two inscribed oriented spheres}); u = 0 on the first surface, u = 1 on the second.
 
@@ -28,6 +30,7 @@ from symgeom.bezier.zeros import isolate_roots
 from symgeom.blends.catalogue import build, quadratic_cone_cone
 from symgeom.blends.classify import classify
 from symgeom.blends.plane_cone import DEFAULT_T_RANGE, canonical_frame, plane_cone_blend_general
+from symgeom.blends.special import special_blend, special_position
 from symgeom.blends.spine import find_spine, normalize_parameter, spine_components, square_root
 from symgeom.canal.algorithm import ball_curve, blend_from_curve
 from symgeom.canal.patch import BlendPatch, check_spine_poles, parameter_interval
@@ -98,6 +101,30 @@ def _swap(patch: BlendPatch) -> BlendPatch:
     return dataclasses.replace(patch, surface=patch.surface.segment(1, 1, 0), surfaces=patch.surfaces[::-1])
 
 
+def parse_bounds(b: Any, where: str = "/bounds") -> tuple:
+    """The box [[xmin, ymin, zmin], [xmax, ymax, zmax]] of a spec, exact numbers with min < max and magnitudes at
+    most 10^6.
+
+    >>> parse_bounds([["-1", "-2", "-3"], ["1", "2", "3"]])
+    ((-1, -2, -3), (1, 2, 3))
+    """
+    if not (isinstance(b, list) and len(b) == 2 and all(isinstance(x, list) and len(x) == 3 for x in b)):
+        raise InputError(f"{where}: a box is [[xmin, ymin, zmin], [xmax, ymax, zmax]] (two lists of three numbers)")
+    box = tuple(tuple(number_from_json(x, f"{where}/{i}/{j}") for j, x in enumerate(c)) for i, c in enumerate(b))
+    for i in range(2):
+        for j in range(3):
+            v = box[i][j]
+            if isinstance(v, FieldElement) and v.field.params:
+                raise InputError(f"{where}/{i}/{j}: a box takes numbers, not the parameters {v.field.params}")
+            check_construction_size([v], 0, f"{where}/{i}/{j}")
+            if sign(shrink(v * v - 10**12)) > 0:
+                raise InputError(f"{where}/{i}/{j}: at most 10^6 in magnitude")
+    for j in range(3):
+        if sign(shrink(box[1][j] - box[0][j])) <= 0:
+            raise InputError(f"{where}/1/{j}: the maximum {box[1][j]} must be larger than the minimum {box[0][j]}")
+    return box
+
+
 def check_spec_size(spec: dict) -> None:
     """Refuse, before any work, a spec too large or too symbolic to blend: symbolic parameters in the surfaces or
     the radius (the classification needs exact signs), and the size checks of
@@ -122,6 +149,12 @@ def check_spec_size(spec: dict) -> None:
     if isinstance(spine, dict) and isinstance(spine.get("points"), list):
         n = len(spine["points"]) - 1
         check_construction_size([], n, "/spine")
+    if "bounds" in spec:
+        parse_bounds(spec["bounds"])
+    if "component" in spec:
+        c = spec["component"]
+        if not (isinstance(c, int) and not isinstance(c, bool) and 0 <= c <= 16):
+            raise InputError(f"/component: the index of a spine component, a whole number 0..16, got {c!r:.40}")
     iv = spec.get("parameter_interval")
     if isinstance(iv, list):
         for i, x in enumerate(iv):
@@ -160,6 +193,13 @@ def blend_from_spec(spec: Any) -> BlendPatch:
     if "radius" not in spec:
         raise InputError("the spec needs 'radius' (fixed radius) or 'spine' (a curve of spheres, variable radius)")
     R = number_from_json(spec["radius"], "/radius")
+    if sign(R) <= 0:
+        raise InputError(f"/radius: the radius must be positive, got {R}")
+    special = special_position(s0, s1, R)
+    if special is not None:
+        return special_blend(s0, s1, R, t0, t1, spec.get("component"), special)
+    if "component" in spec:
+        raise InputError("/component: only for special positions whose spine has several components")
     if isinstance(s0, OrientedPlane) and isinstance(s1, Cone):
         return plane_cone_blend_general(s0, s1, R, t0, t1)
     if isinstance(s0, Cone) and isinstance(s1, OrientedPlane):
@@ -300,4 +340,4 @@ def _family_minus_parameter(Qc: Cone, fr: dict):
     return v1 if v1 != 0 else None
 
 
-__all__ = ["blend_from_spec", "blend_two_surfaces"]
+__all__ = ["blend_from_spec", "blend_two_surfaces", "check_spec_size", "parse_bounds"]

@@ -1,7 +1,11 @@
 """``symgeom blend``: closed-form rolling-ball blends, as geometry JSON or text.
 
     symgeom blend plane-cone --spine elliptic --a 5 --b 3 --R 1 --v0 7/20 [--t0 -1 --t1 1] [--format json|text]
-    symgeom blend --spec SPEC.json [--format json|text]
+    symgeom blend --spec SPEC.json [--whole] [--format json|text] [-o FILE]
+
+``--whole`` gives the complete rolling-ball surface as a ``surface-set``: the ring of patches around a closed spine
+(sharing their boundary curves exactly), or the pieces inside the spec's ``bounds`` box for an unbounded spine
+(:mod:`symgeom.blends.whole`).
 
 Every patch is verified exactly before it is printed (``"verification"`` in the JSON); a patch that fails
 verification is an error, never output.
@@ -37,6 +41,9 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--v0", help="minus the radius of the offset focal sphere at the positive focus (exact, > 0)")
     p.add_argument("--t0", help="start of the spine parameter interval (default -1; 1/2 for hyperbolic)")
     p.add_argument("--t1", help="end of the spine parameter interval (default 1; 2 for hyperbolic)")
+    p.add_argument(
+        "--whole", action="store_true", help="with --spec: the whole blend (a surface-set of exactly joined patches)"
+    )
     p.add_argument("--format", choices=["json", "text"], default="json")
     p.add_argument("-o", "--output", help="write the JSON to this file instead of stdout")
 
@@ -57,7 +64,11 @@ def run(args: argparse.Namespace) -> int:
         if args.kind is not None:
             raise InputError(f"give either a configuration ({args.kind}) or --spec, not both")
         spec = read_json_option(args.spec, "--spec")
+        if args.whole:
+            return _run_whole(args, spec)
         patch = blend_from_spec(spec)
+    elif args.whole:
+        raise InputError("--whole needs --spec SPEC.json (the whole blend of two surfaces)")
     elif args.kind == "plane-cone":
         spine = _need(args, "spine")
         b = None if spine == "parabolic" else _need(args, "b")
@@ -91,6 +102,45 @@ def run(args: argparse.Namespace) -> int:
     print(f"verification: {cert.summary()}")
     for c in cert.checks:
         print(f"  [{'ok' if c.passed else 'FAIL'}] {c.name} ({c.method})")
+    return 0
+
+
+def _emit(args: argparse.Namespace, data: dict) -> None:
+    text = json.dumps(data, indent=2)
+    if args.output:
+        write_output(args.output, text + "\n", [args.spec])
+    else:
+        print(text)
+
+
+def _run_whole(args: argparse.Namespace, spec: Any) -> int:
+    from symgeom.blends.whole import whole_blend
+
+    w = whole_blend(spec)
+    for k, pc in enumerate(w.pieces):
+        if not pc.certificate.passed:  # pragma: no cover - whole_blend refuses failing pieces
+            raise VerificationError(f"patch {k} of the whole blend failed verification")
+    data = w.to_json()
+    if args.format == "json":
+        _emit(args, data)
+        return 0
+    first = w.patches[0]
+    print(f"{w.configuration}: whole blend, {len(w.patches)} patch(es), radius {first.radius}, closed ring: {w.closed}")
+    if w.special_case:
+        print(f"special case: {w.special_case}")
+    print(f"surfaces: v=0 {first.surfaces[0]}, v=1 {first.surfaces[1]}")
+    for k, (pc, sp) in enumerate(zip(w.pieces, data["spine_pieces"])):
+        a, b = sp["range"]
+        print(
+            f"  patch {k}: bidegree {pc.patch.bidegree}, {pc.chart} chart [{a}, {b}], "
+            f"spine from ({', '.join(sp['start'])}) to ({', '.join(sp['end'])}); {pc.certificate.summary()}"
+        )
+    for s in data["seams"]:
+        (i, si), (j, sj) = s["edges"]
+        print(f"  seam: patch {i} {si} = patch {j} {sj} (exact)")
+    print("free edges: " + ", ".join(f"patch {i} {side}" for i, side in data["free_edges"]))
+    for note in w.notes:
+        print(f"note: {note}")
     return 0
 
 

@@ -10,6 +10,9 @@ its bound exits 1 (written, with ``"status": "failed"`` in its report, only when
 DIR is replaced by successful runs only). Without the target's compiler the verification is skipped (the report
 says why) and the exit status is 0.
 
+A ``surface-set`` input (e.g. ``symgeom blend --whole`` output) gives one kernel per patch, named NAME_pK, all in
+DIR with one ``report.json`` holding every patch's report (``--patch K``: patch K alone, named NAME).
+
 Every input is data: the names must be plain identifiers that no target reserves
 (:func:`symgeom.codegen.expression.check_identifier`), the flags must pass the whitelist of
 :mod:`symgeom.codegen.flags`, the numbers must be in range (``--points`` 1..10^6, ``--time-points`` 0..10^7,
@@ -63,6 +66,9 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--time-points", default="200000", help="points for the timing, 0..10000000 (0: no timing)")
     p.add_argument("--no-verify", action="store_true", help="write the kernel without compiling and checking it")
     p.add_argument("--json", action="store_true", help="print report.json to stdout")
+    p.add_argument(
+        "--patch", metavar="K", help="for a surface-set: only patch K (0-based; default: every patch, one folder)"
+    )
 
 
 _INTEGER = re.compile(r"[+-]?[0-9]{1,20}")
@@ -101,12 +107,14 @@ def _check_output_and_input(output: str, input_path: str) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    from symgeom.cli.oracle import patch_selection
     from symgeom.codegen.backends import backend
     from symgeom.codegen.expression import check_identifier
     from symgeom.codegen.flags import check_flags
     from symgeom.codegen.harness import MAX_POINTS, MAX_SEED, MAX_TIME_POINTS
     from symgeom.codegen.inputs import load_input
     from symgeom.codegen.report import check_output_folder, generate, shown_path
+    from symgeom.patchset import SurfaceSet
 
     # every check before any work
     points = _integer(args.points, "--points", 1, MAX_POINTS)
@@ -131,6 +139,13 @@ def run(args: argparse.Namespace) -> int:
     out_folder = check_output_folder(args.output)
     existed = os.path.lexists(out_folder)
     obj = load_input(args.input)
+    if isinstance(obj, SurfaceSet):
+        ks = patch_selection(args.patch, len(obj.patches))
+        if args.patch is None:
+            return _run_set(args, obj, ks, tol, points, seed, flags, time_points, existed)
+        obj = obj.patches[ks[0]]
+    elif args.patch is not None:
+        raise InputError(f"--patch: {shown_path(args.input)} is not a surface-set")
     g = generate(
         obj,
         args.target,
@@ -170,6 +185,71 @@ def run(args: argparse.Namespace) -> int:
             print(f"  wrote {p}")
     if g.verification is not None and g.verification.status == "failed":
         print(f"symgeom: error: the kernel failed verification: {g.verification.reason}", file=sys.stderr)
+        return 1
+    return 0
+
+
+def _run_set(args, obj, ks, tol, points, seed, flags, time_points, existed) -> int:
+    """Every patch of a surface-set: kernels NAME_pK in one folder, one report.json with all their reports."""
+    from symgeom.codegen.expression import check_identifier
+    from symgeom.codegen.report import FORMAT, generate, shown_path, write_folder
+
+    gens = []
+    for k in ks:
+        name = f"{args.name}_p{k}"
+        check_identifier(name, "--name")
+        gens.append(
+            generate(
+                obj.patches[k],
+                args.target,
+                name,
+                args.quantity,
+                args.strategy,
+                tolerance=tol,
+                check=not args.no_verify,
+                points=points,
+                seed=seed,
+                flags=flags,
+                time_points=time_points,
+                raise_on_failure=False,
+            )
+        )
+    failed = [k for k, g in zip(ks, gens) if g.verification is not None and g.verification.status == "failed"]
+    files: dict[str, str] = {}
+    for g in gens:
+        for fname, text in g.files.items():
+            if fname in files or fname == "report.json":  # pragma: no cover - the names carry the patch number
+                raise InputError(f"internal: two patches write {fname}")
+            files[fname] = text
+    rep = {
+        "format": FORMAT,
+        "type": "surface-set",
+        "name": args.name,
+        "target": args.target,
+        "files": sorted(files),
+        "seams": [{"edges": [[s.a.patch, s.a.side], [s.b.patch, s.b.side]], "reversed": s.reversed} for s in obj.seams],
+        "patches": [{"patch": k, **g.report()} for k, g in zip(ks, gens)],
+        "verification": {"status": "failed" if failed else "passed", "failed_patches": failed},
+    }
+    if failed and existed:
+        print(
+            f"symgeom: error: the kernels of patches {failed} failed verification ({shown_path(args.output)} left "
+            "unchanged)",
+            file=sys.stderr,
+        )
+        return 1
+    write_folder(args.output, {**files, "report.json": json.dumps(rep, indent=2) + "\n"})
+    if args.json:
+        print(json.dumps(rep, indent=2))
+    else:
+        print(f"{args.name}: {args.quantity} of a surface-set of {len(obj.patches)} patches, kernels {args.name}_pK")
+        for k, g in zip(ks, gens):
+            status = g.verification.summary() if g.verification is not None else "not verified"
+            print(f"  patch {k}: strategy {g.kernel.strategy}; {status}")
+        for f in [*sorted(files), "report.json"]:
+            print(f"  wrote {Path(args.output) / f}")
+    if failed:
+        print(f"symgeom: error: the kernels of patches {failed} failed verification", file=sys.stderr)
         return 1
     return 0
 

@@ -120,6 +120,9 @@ def _parser() -> argparse.ArgumentParser:
         action="append",
         help="parameter value(s), exact: 't' for curves or 'u,v' for surfaces; repeatable",
     )
+    e.add_argument(
+        "--patch", help="for a surface-set: evaluate only patch K (0-based; default every patch)", metavar="K"
+    )
     e.add_argument("--json", action="store_true")
     return p
 
@@ -214,29 +217,43 @@ def _cmd_eval(args: argparse.Namespace) -> int:
     from symgeom.bezier import BezierSurface
     from symgeom.bspline import BSplineSurface
     from symgeom.cli._common import exact_option
+    from symgeom.cli.oracle import patch_selection
     from symgeom.exact.field import decimal
+    from symgeom.patchset import SurfaceSet
 
     if len(args.at) > 10_000:
         raise InputError("--at: at most 10000 parameter values")
     obj = io.load(args.input)
-    surface = isinstance(obj, (BezierSurface, BSplineSurface))
+    if isinstance(obj, SurfaceSet):
+        ks = patch_selection(args.patch, len(obj.patches))
+        objs = [(k, obj.patches[k]) for k in ks]
+    else:
+        if args.patch is not None:
+            raise InputError(f"--patch: {args.input} is a single {type(obj).__name__}, not a surface-set")
+        objs = [(None, obj)]
     out = []
     for at in args.at:
-        parts = [s.strip() for s in at.split(",")]
-        if len(parts) != (2 if surface else 1):
-            raise InputError(f"--at {at!r}: give {'u,v' if surface else 't'}")
-        vals = [exact_option(p, "--at") for p in parts]
-        val = obj(*vals)
-        coords = val if isinstance(val, tuple) else (val,)
-        out.append(
-            {"at": parts, "point": [io.number_to_string(c) for c in coords], "decimal": [decimal(c) for c in coords]}
-        )
+        for k, o in objs:
+            surface = isinstance(o, (BezierSurface, BSplineSurface))
+            parts = [s.strip() for s in at.split(",")]
+            if len(parts) != (2 if surface else 1):
+                raise InputError(f"--at {at!r}: give {'u,v' if surface else 't'}")
+            vals = [exact_option(p, "--at") for p in parts]
+            val = o(*vals)
+            coords = val if isinstance(val, tuple) else (val,)
+            row = {
+                "at": parts,
+                "point": [io.number_to_string(c) for c in coords],
+                "decimal": [decimal(c) for c in coords],
+            }
+            out.append(row if k is None else {"patch": k, **row})
     if args.json:
         print(json.dumps(out, indent=2))
     else:
         for o in out:
             approx = ", ".join(x if isinstance(x, str) else f"{x:.15g}" for x in o["decimal"])
-            print(f"{','.join(o['at'])}: ({', '.join(o['point'])})  ~ ({approx})")
+            head = "" if "patch" not in o else f"patch {o['patch']}: "
+            print(f"{head}{','.join(o['at'])}: ({', '.join(o['point'])})  ~ ({approx})")
     return 0
 
 

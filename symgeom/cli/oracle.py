@@ -1,7 +1,10 @@
 """``symgeom oracle``: exact reference values for other libraries' tests.
 
     symgeom oracle --input GEOMETRY.json --points N [--seed S] [--digits D] [--format json|csv]
-                   [--quantity point,d1,d2,normal,curvature] [-o FILE]
+                   [--quantity point,d1,d2,normal,curvature] [--patch K] [-o FILE]
+
+A ``surface-set`` (e.g. ``symgeom blend --whole`` output) gives the oracle of every patch in one output (JSON:
+``"patches"``, one oracle per patch; CSV: a first column ``patch``), or of patch K alone with ``--patch K``.
 
 Parameter values (exact doubles, given as the shortest round-trip decimal and as exact rationals) and the exact
 values there (rational strings, or algebraic expressions) with decimals correctly rounded to D significant
@@ -45,17 +48,50 @@ def add_parser(sub: Any) -> None:
         default="point",
         help="comma-separated: point, d1, d2, normal, curvature (default point)",
     )
+    p.add_argument("--patch", metavar="K", help="for a surface-set: only patch K (0-based; default every patch)")
     p.add_argument("-o", "--output", help="write to this file instead of stdout")
+
+
+def patch_selection(option: Any, n: int) -> list[int]:
+    """The patches of a surface-set of n patches that ``--patch`` selects (None: all), InputError otherwise.
+
+    >>> patch_selection(None, 3), patch_selection("1", 3)
+    ([0, 1, 2], [1])
+    """
+    if option is None:
+        return list(range(n))
+    s = str(option).strip()
+    if not (s.isascii() and s.isdigit() and len(s) <= 6) or int(s) >= n:
+        shown = ascii(s[:40])
+        raise InputError(f"--patch {shown}: a patch number from 0 to {n - 1} (the surface-set has {n} patches)")
+    return [int(s)]
 
 
 def run(args: argparse.Namespace) -> int:
     from symgeom.codegen.inputs import load_input
     from symgeom.codegen.oracle import oracle, to_csv
+    from symgeom.patchset import SurfaceSet
 
     quantities = list_option(args.quantity, "--quantity")
     obj = load_input(args.input)
-    data = oracle(obj, args.points, args.seed, args.digits, quantities)
-    text = json.dumps(data, indent=1) if args.format == "json" else to_csv(data)
+    if isinstance(obj, SurfaceSet):
+        ks = patch_selection(args.patch, len(obj.patches))
+        if len(ks) == 1 and args.patch is not None:
+            data = oracle(obj.patches[ks[0]], args.points, args.seed, args.digits, quantities)
+            text = json.dumps(data, indent=1) if args.format == "json" else to_csv(data)
+        else:
+            parts = [oracle(obj.patches[k], args.points, args.seed, args.digits, quantities) for k in ks]
+            if args.format == "json":
+                text = json.dumps(
+                    {"type": "surface-set", "patches": [{"patch": k, **d} for k, d in zip(ks, parts)]}, indent=1
+                )
+            else:
+                text = _csv_of_set(ks, parts)
+    else:
+        if args.patch is not None:
+            raise InputError(f"--patch: {args.input} is not a surface-set")
+        data = oracle(obj, args.points, args.seed, args.digits, quantities)
+        text = json.dumps(data, indent=1) if args.format == "json" else to_csv(data)
     if args.output:
         try:
             write_output(args.output, text if text.endswith("\n") else text + "\n", [args.input])
@@ -66,4 +102,17 @@ def run(args: argparse.Namespace) -> int:
     return 0
 
 
-__all__ = ["COMMAND", "add_parser", "run"]
+def _csv_of_set(ks: list[int], parts: list[dict]) -> str:
+    """The CSV of several patches: one header, a first column ``patch``."""
+    from symgeom.codegen.oracle import to_csv
+
+    lines = []
+    for k, d in zip(ks, parts):
+        rows = to_csv(d).splitlines()
+        if not lines:
+            lines.append("patch," + rows[0])
+        lines += [f"{k},{r}" for r in rows[1:]]
+    return "\n".join(lines) + "\n"
+
+
+__all__ = ["COMMAND", "add_parser", "patch_selection", "run"]

@@ -26,7 +26,8 @@ from typing import Any
 from flint import arb, fmpq
 from flint import ctx as flint_ctx
 
-from symgeom.errors import FieldError, InputError, ResourceLimitError
+from symgeom.errors import FieldError, InputError
+from symgeom.exact.doubles import nearest_double
 from symgeom.exact.field import FieldElement, Scalar, shrink
 from symgeom.exact.grammar import number_to_string
 
@@ -88,21 +89,9 @@ def enclosure(c: Scalar, prec: int = 200) -> arb:
 
 
 def to_double(c: Scalar) -> float:
-    """The correctly rounded double (to nearest, ties to even) of an exact real scalar."""
-    c = shrink(c)
-    if not isinstance(c, FieldElement):
-        q = fmpq(c)
-        try:
-            return int(q.p) / int(q.q)
-        except OverflowError:
-            digits = len(str(abs(int(q.p)))) - len(str(int(q.q)))
-            raise ResourceLimitError(f"a constant of about 10^{digits} is too large for a double") from None
-    for prec in (128, 512, 2048, 8192, 32768):
-        b = _arb_of(c, prec)
-        dlo, dhi = to_double(arb_lower(b)), to_double(arb_upper(b))
-        if dlo == dhi:
-            return dlo
-    raise FieldError(f"could not round {c} to a double")  # pragma: no cover - needs a tie of an irrational
+    """The correctly rounded double (to nearest, ties to even) of an exact real scalar
+    (:func:`symgeom.exact.doubles.nearest_double`)."""
+    return nearest_double(c, "a constant")
 
 
 def rounding_error(c: Scalar) -> fmpq:

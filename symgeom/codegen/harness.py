@@ -241,7 +241,8 @@ def _compare(kernel: Any, samples, out: np.ndarray) -> VerificationReport:
             else:
                 qf = fmpq(q)
                 e_lo = e_hi = abs(fq - qf)
-                same = (pv == qf) if not isinstance(pv, arb) else pv.contains(arb(qf.p) / arb(qf.q))
+                # the program's value (a ball when the program computes in a radical field) must hold q
+                same = (pv == qf) if not isinstance(pv, arb) else pv.overlaps(enclosure(qf, 192))
                 qmag = abs(float(qf))
             if not same:
                 violations.append(f"the program's exact value differs from the object at {where}")

@@ -23,7 +23,7 @@ from typing import Any
 
 from flint import fmpq
 
-from symgeom.errors import InputError
+from symgeom.errors import InputError, ResourceLimitError
 from symgeom.exact.field import FieldElement, exact
 
 
@@ -36,7 +36,8 @@ def _rational_to_double(q: fmpq, what: str) -> float:
     try:
         return int(q.p) / int(q.q)
     except OverflowError:
-        raise InputError(f"{what}: {q} is beyond the range of doubles") from None
+        digits = len(str(abs(int(q.p)))) - len(str(int(q.q)))
+        raise ResourceLimitError(f"{what}: a value of about 10^{digits} is beyond the range of doubles") from None
 
 
 def nearest_double(x: Any, what: str = "value") -> float:
@@ -56,7 +57,7 @@ def nearest_double(x: Any, what: str = "value") -> float:
         return _rational_to_double(fmpq(v), what)
     f = float(v)
     if not math.isfinite(f):
-        raise InputError(f"{what}: {v} is beyond the range of doubles")
+        raise ResourceLimitError(f"{what}: {v} is beyond the range of doubles")
     for _ in range(8):
         lo = (_q(f) + _q(math.nextafter(f, -math.inf))) / 2
         hi = (_q(f) + _q(math.nextafter(f, math.inf))) / 2

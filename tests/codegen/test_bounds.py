@@ -118,7 +118,7 @@ def test_overflow_is_refused():
     E = Expression(["u*v + 1"], ["u", "v"], [["0", "10**200"], ["0", "10**200"]])
     with pytest.raises(ResourceLimitError, match="overflow"):
         build_kernel(E, strategy="factored")
-    with pytest.raises(ResourceLimitError, match="too large"):
+    with pytest.raises(ResourceLimitError, match="beyond the range of doubles"):
         build_kernel(BezierCurve([[10**400], [1]]))
 
 
