@@ -11,6 +11,7 @@ Modules (each imports OCP only inside its functions; importing this package does
 * :mod:`~symgeom.cad.mesh`: STL/OBJ/glTF tessellation;
 * :mod:`~symgeom.cad.exporting`: the ``symgeom export`` pipeline;
 * :mod:`~symgeom.cad.rationals`: doubles to simplest rationals;
+* :mod:`~symgeom.cad.measure`: the rolling-ball condition measured on OCCT faces (ball-centre error);
 * :mod:`~symgeom.cad.reading`: OCCT faces and edges back to exact symgeom JSON (``symgeom import``).
 
 >>> from symgeom.cad import require_ocp

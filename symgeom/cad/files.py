@@ -98,6 +98,8 @@ def _step_statics(units: str, schema: str | None = None) -> None:
     unit = UNITS[unit_of(units)][0]
     Interface_Static.SetCVal_s("xstep.cascade.unit", unit)
     Interface_Static.SetCVal_s("write.step.unit", unit)
+    # the product's name (OCCT's default numbers the translator's runs in this process, so files would differ)
+    Interface_Static.SetCVal_s("write.step.product.name", "symgeom export")
     if schema is not None:
         if schema not in SCHEMAS:
             raise InputError(f"--schema: {schema!r:.40} is not one of {', '.join(SCHEMAS)}")

@@ -13,16 +13,8 @@ import numpy as np
 import pytest
 
 from symgeom.bench import cases
-from symgeom.bench.occt import (
-    CONFIGURATIONS,
-    Analytic,
-    ball_centre_error,
-    bench_occt_fillet,
-    blend_edges,
-    build_solid,
-    centres_inside,
-    have_ocp,
-)
+from symgeom.bench.occt import CONFIGURATIONS, bench_occt_fillet, blend_edges, build_solid, have_ocp
+from symgeom.cad.measure import Analytic, ball_centre_error, centres_inside
 
 needs_ocp = pytest.mark.skipif(not have_ocp(), reason="needs the cad extra (OCP)")
 

@@ -7,22 +7,10 @@ from fractions import Fraction
 import mpmath
 import numpy as np
 
+from symgeom.cad.measure import faces_of
 from symgeom.exact.field import to_mp
 
 GRID = [Fraction(k, 6) for k in range(7)]
-
-
-def faces_of(shape):
-    from OCP.TopAbs import TopAbs_FACE
-    from OCP.TopExp import TopExp_Explorer
-    from OCP.TopoDS import TopoDS
-
-    out = []
-    ex = TopExp_Explorer(shape, TopAbs_FACE)
-    while ex.More():
-        out.append(TopoDS.Face(ex.Current()))
-        ex.Next()
-    return out
 
 
 def face_surface(face):

@@ -10,6 +10,7 @@ radius 1/10), prepared exactly and written by ``symgeom export`` as STEP AP214 i
 
 from __future__ import annotations
 
+import re
 import sys
 import tempfile
 from pathlib import Path
@@ -33,10 +34,11 @@ def build(target: Path = TARGET) -> Path:
 
 
 def without_timestamp(text: str) -> str:
-    """The STEP text without its FILE_NAME header entry (it holds the time of writing)."""
+    """The STEP text without its FILE_NAME header entry (it holds the time of writing) and without the number
+    OCCT appends to the product's name (it counts the STEP writes of the process)."""
     start = text.index("FILE_NAME(")
     end = text.index(";", start)
-    return text[:start] + text[end + 1 :]
+    return re.sub(r"'symgeom export \d+'", "'symgeom export'", text[:start] + text[end + 1 :])
 
 
 if __name__ == "__main__":  # pragma: no cover
