@@ -45,7 +45,7 @@ from symgeom.errors import DegenerateConfigurationError, InputError
 from symgeom.exact.bernstein import power_to_bernstein
 from symgeom.exact.field import exact, shrink
 from symgeom.exact.jsondata import number_from_json
-from symgeom.exact.realroots import sign_variations, split_half
+from symgeom.exact.realroots import UndecidedRootError, bernstein_root_intervals
 from symgeom.exact.upoly import UPoly
 from symgeom.exact.vectors import dot3, sign
 from symgeom.exact.vectors import sub as vsub
@@ -163,39 +163,15 @@ def _segment(patch: BlendPatch, a: Any, b: Any) -> BlendPatch:
     )
 
 
-def _isolate(c: list, lo: fmpq, hi: fmpq, out: list, depth: int = 0) -> None:
-    """Isolating intervals (width <= CUT_WIDTH, or exact points) of the roots in (lo, hi) of the Bernstein
-    polynomial c on [lo, hi] (exact signs; sign variations: 0 = no root, 1 = one root)."""
-    v = sign_variations(c)
-    if v == 0:
-        return
-    if v == 1 and hi - lo <= CUT_WIDTH:
-        out.append((lo, hi))
-        return
-    if depth >= MAX_DEPTH:
-        raise DegenerateConfigurationError(
-            f"the spine touches a face of the bounds box (or crosses it twice) near parameter {lo} of a piece: "
-            "the cut is not decided; enlarge or shift the 'bounds' box a little"
-        )
-    left, right = split_half(c)
-    mid = (lo + hi) / 2
-    _isolate(left, lo, mid, out, depth + 1)
-    if sign(left[-1]) == 0:
-        out.append((mid, mid))
-    _isolate(right, mid, hi, out, depth + 1)
-
-
 def _roots(c: list) -> list:
-    """Isolated roots in [0, 1] of the Bernstein coefficients c (none for the zero polynomial)."""
-    if all(sign(x) == 0 for x in c):
-        return []
-    out = []
-    if sign(c[0]) == 0:
-        out.append((fmpq(0), fmpq(0)))
-    _isolate(c, fmpq(0), fmpq(1), out)
-    if sign(c[-1]) == 0:
-        out.append((fmpq(1), fmpq(1)))
-    return out
+    """Isolated roots in [0, 1] of the Bernstein coefficients c (exact points or intervals of width <= CUT_WIDTH)."""
+    try:
+        return bernstein_root_intervals(c, CUT_WIDTH, MAX_DEPTH)
+    except UndecidedRootError as err:
+        raise DegenerateConfigurationError(
+            f"the spine touches a face of the bounds box (or crosses it twice) near parameter {err.at} of a piece: "
+            "the cut is not decided; enlarge or shift the 'bounds' box a little"
+        ) from None
 
 
 def _weights(curve) -> list:

@@ -43,6 +43,55 @@ def split_half(c: list) -> tuple[list, list]:
     return left, right
 
 
+class UndecidedRootError(InputError):
+    """Bernstein subdivision reached its depth without separating the roots (a double root or two roots closer
+    than the requested width); ``at`` is the left end of the interval where it stopped."""
+
+    def __init__(self, at: Any) -> None:
+        super().__init__(f"roots not separated near {at}")
+        self.at = at
+
+
+def bernstein_root_intervals(c: list, width: Any, max_depth: int = 48) -> list[tuple[Any, Any]]:
+    """The real roots in [0, 1] of a polynomial given by Bernstein coefficients ``c`` over any exact ordered field
+    (rationals, Q(sqrt d)): exact roots as (x, x) at dyadic points, the others in intervals (lo, hi) of width at
+    most ``width`` holding exactly one root (one sign variation, Descartes' rule on the Bernstein form). The zero
+    polynomial has none; :class:`UndecidedRootError` when ``max_depth`` halvings do not separate them.
+
+    >>> bernstein_root_intervals([1, -2, 1], "1/4")  # 6 t^2 - 6 t + 1: roots (3 -+ sqrt 3)/6
+    [(0, 1/4), (3/4, 1)]
+    >>> bernstein_root_intervals([1, -1, 1], "1/4")  # (1 - 2 t)^2: the double root, exactly
+    [(1/2, 1/2)]
+    """
+    w = to_rational(width)
+    if all(sign(x) == 0 for x in c):
+        return []
+    out: list[tuple[Any, Any]] = []
+
+    def isolate(c: list, lo: fmpq, hi: fmpq, depth: int) -> None:
+        v = sign_variations(c)
+        if v == 0:
+            return
+        if v == 1 and hi - lo <= w:
+            out.append((lo, hi))
+            return
+        if depth >= max_depth:
+            raise UndecidedRootError(lo)
+        left, right = split_half(c)
+        mid = (lo + hi) / 2
+        isolate(left, lo, mid, depth + 1)
+        if sign(left[-1]) == 0:
+            out.append((mid, mid))
+        isolate(right, mid, hi, depth + 1)
+
+    if sign(c[0]) == 0:
+        out.append((fmpq(0), fmpq(0)))
+    isolate(c, fmpq(0), fmpq(1), 0)
+    if sign(c[-1]) == 0:
+        out.append((fmpq(1), fmpq(1)))
+    return out
+
+
 @dataclass
 class Root:
     """A real root in [0, 1] of a scalar curve: exact (``lo == hi``, a rational) or isolated in ``(lo, hi)``
@@ -269,4 +318,13 @@ def positive_on(p: fmpq_poly, lo: Any = None, hi: Any = None, open_ends: bool = 
     return p(x) > 0
 
 
-__all__ = ["Root", "isolate_roots", "positive_on", "real_root_count", "sign_variations", "split_half"]
+__all__ = [
+    "Root",
+    "UndecidedRootError",
+    "bernstein_root_intervals",
+    "isolate_roots",
+    "positive_on",
+    "real_root_count",
+    "sign_variations",
+    "split_half",
+]
