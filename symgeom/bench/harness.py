@@ -7,6 +7,11 @@ produced the same exact result, so a ratio never compares different answers.
 >>> t, value = time_call("sum", lambda: sum(range(1000)), repeat=3)
 >>> value, t.runs
 (499500, 3)
+>>> seen = []
+>>> with reporting(lambda name, done, runs: seen.append((name, done, runs))):
+...     _ = time_call("sum", lambda: sum(range(10)), repeat=2)
+>>> seen
+[('sum', 0, 2), ('sum', 1, 2), ('sum', 2, 2)]
 """
 
 from __future__ import annotations
@@ -14,7 +19,9 @@ from __future__ import annotations
 import gc
 import statistics
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
+from contextvars import ContextVar
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -57,11 +64,34 @@ class CaseResult:
         }
 
 
+ProgressCallback = Callable[[str, int, int], None]
+"""``callback(name, done, runs)``: the timing ``name`` has finished ``done`` of its ``runs`` timed runs."""
+
+_PROGRESS: ContextVar[ProgressCallback | None] = ContextVar("symgeom_bench_progress", default=None)
+
+
+@contextmanager
+def reporting(callback: ProgressCallback | None) -> Iterator[None]:
+    """Within the block, every :func:`time_call` (of any case) reports to ``callback``: with ``done`` 0 before its
+    warm-up call, then after each timed run, always outside the timed region (the caller draws the progress bar;
+    this layer prints nothing)."""
+    token = _PROGRESS.set(callback)
+    try:
+        yield
+    finally:
+        _PROGRESS.reset(token)
+
+
 def time_call(name: str, fn: Callable[[], Any], repeat: int, clear_sympy: bool = False) -> tuple[Timing, Any]:
-    """Median wall time of ``fn`` over ``repeat`` runs after one warm-up; returns the timing and the result."""
+    """Median wall time of ``fn`` over ``repeat`` runs after one warm-up; returns the timing and the result. Reports
+    its progress to the callback of :func:`reporting`, if any."""
+    report = _PROGRESS.get()
+    n = max(1, repeat)
+    if report is not None:
+        report(name, 0, n)
     result = fn()
     runs = []
-    for _ in range(max(1, repeat)):
+    for _ in range(n):
         if clear_sympy:
             from sympy.core.cache import clear_cache
 
@@ -70,6 +100,8 @@ def time_call(name: str, fn: Callable[[], Any], repeat: int, clear_sympy: bool =
         t0 = time.perf_counter()
         result = fn()
         runs.append((time.perf_counter() - t0) * 1e3)
+        if report is not None:
+            report(name, len(runs), n)
     return Timing(name, statistics.median(runs), min(runs), max(runs), len(runs)), result
 
 
@@ -101,4 +133,4 @@ def cases() -> dict[str, Callable[[int], CaseResult]]:
     return dict(_CASES)
 
 
-__all__ = ["CaseResult", "Timing", "case", "cases", "goal", "time_call"]
+__all__ = ["CaseResult", "ProgressCallback", "Timing", "case", "cases", "goal", "reporting", "time_call"]

@@ -81,6 +81,7 @@ def _apply_limits(items: Sequence[str] | None) -> None:
 
 
 def _parser() -> argparse.ArgumentParser:
+    from symgeom.cli import progress
     from symgeom.cli._common import bounded_int
 
     p = _ArgumentParser(
@@ -95,6 +96,7 @@ def _parser() -> argparse.ArgumentParser:
         metavar="NAME=N",
         help="raise or lower a size limit of the input (e.g. max_input_degree=5000); see README 'Input is data'",
     )
+    progress.add_options(p, top=True)
     sub = p.add_subparsers(dest="command", metavar="COMMAND")
 
     v = sub.add_parser("verify", help="re-derive the published results and print their verdicts")
@@ -102,12 +104,14 @@ def _parser() -> argparse.ArgumentParser:
     v.add_argument("--json", action="store_true", help="print a JSON list instead of the table")
     v.add_argument("--list", action="store_true", help="list the result ids without running them")
     v.add_argument("--verbose", "-v", action="store_true", help="print the evidence of every verdict")
+    progress.add_options(v)
 
     b = sub.add_parser("bench", help="benchmarks with their baselines measured in the same run")
     b.add_argument("cases", nargs="*", metavar="CASE", help="case names (default: all)")
     b.add_argument("--json", action="store_true", help="print JSON instead of the table")
     b.add_argument("--repeat", type=bounded_int(1, 1000), default=7, help="timed runs per method (default 7)")
     b.add_argument("--strict", action="store_true", help="exit 1 if a stated goal is not met")
+    progress.add_options(b)
 
     for mod in _command_modules():
         mod.add_parser(sub)
@@ -128,33 +132,34 @@ def _parser() -> argparse.ArgumentParser:
 
 
 def _cmd_verify(args: argparse.Namespace) -> int:
+    from symgeom.cli.progress import Progress
     from symgeom.verify import METHODS, run, select
 
     if args.list:
         for r in select(args.ids):
             print(f"{r.id:42s} {r.method:8s} {r.source}")
         return 0
-    results = []
+    records = select(args.ids)  # validate the ids (and the options, below) before printing anything
+    with Progress(args, total=len(records), desc="verify", unit="results") as bar:
+        if not args.json:
+            bar.write(f"{'id':42s} {'status':8s} {'method':8s} {'time':>9s}  title")
 
-    def show(o):
-        if args.json:
-            return
-        line = f"{o.record.id:42s} {o.status:8s} {o.method:8s} {o.seconds:8.3f}s  {o.record.title}"
-        print(line, flush=True)
-        if o.status == "failed":
-            print(f"    FAILED: {o.error}", flush=True)
-        elif o.status == "erratum":
-            print(f"    printed wrong: {o.verdict.wrong}", flush=True)
-            print(f"    corrected:     {o.verdict.corrected}", flush=True)
-            if args.verbose:
-                print(f"    evidence:      {o.verdict.evidence}", flush=True)
-        elif args.verbose:
-            print(f"    evidence: {o.verdict.evidence}", flush=True)
+        def show(o):
+            bar.update()
+            if args.json:
+                return
+            bar.write(f"{o.record.id:42s} {o.status:8s} {o.method:8s} {o.seconds:8.3f}s  {o.record.title}")
+            if o.status == "failed":
+                bar.write(f"    FAILED: {o.error}")
+            elif o.status == "erratum":
+                bar.write(f"    printed wrong: {o.verdict.wrong}")
+                bar.write(f"    corrected:     {o.verdict.corrected}")
+                if args.verbose:
+                    bar.write(f"    evidence:      {o.verdict.evidence}")
+            elif args.verbose:
+                bar.write(f"    evidence: {o.verdict.evidence}")
 
-    select(args.ids)  # validate the ids before printing anything
-    if not args.json:
-        print(f"{'id':42s} {'status':8s} {'method':8s} {'time':>9s}  title")
-    outs = run(args.ids, progress=show)
+        outs = run(args.ids, progress=show, starting=lambda rec: bar.note(rec.id))
     results = [o.to_json() for o in outs]
     counts = {s: sum(1 for o in outs if o.status == s) for s in ("proved", "erratum", "failed")}
     methods = {m: sum(1 for o in outs if o.method == m) for m in METHODS}
@@ -172,6 +177,8 @@ def _cmd_verify(args: argparse.Namespace) -> int:
 
 def _cmd_bench(args: argparse.Namespace) -> int:
     from symgeom.bench import cases
+    from symgeom.bench.harness import reporting
+    from symgeom.cli.progress import Progress
 
     avail = cases()
     names = args.cases or list(avail)
@@ -179,19 +186,25 @@ def _cmd_bench(args: argparse.Namespace) -> int:
         if n not in avail:
             raise InputError(f"unknown benchmark {n!r}; available: {', '.join(avail)}")
     results = []
-    for n in names:
-        r = avail[n](args.repeat)
-        results.append(r)
-        if not args.json:
-            print(f"\n== {r.case}: {r.description}")
-            for t in r.timings:
-                print(f"   {t.name:72s} {t.median_ms:10.3f} ms  (min {t.min_ms:.3f}, max {t.max_ms:.3f}, n={t.runs})")
-            for k, val in r.ratios.items():
-                print(f"   ratio {k:64s} {val:10.2f}")
-            for k, g in r.goals.items():
-                print(f"   goal  {k:64s} {'met' if g['met'] else 'NOT MET'} ({g['value']})")
-            for note in r.notes:
-                print(f"   note: {note}")
+    with Progress(args, total=len(names), desc="bench", unit="cases") as bar:
+        for n in names:
+            bar.note(n)
+            with reporting(lambda name, done, runs, case=n: bar.note(f"{case}: {name} ({done}/{runs})")):
+                r = avail[n](args.repeat)
+            bar.update()
+            results.append(r)
+            if not args.json:
+                bar.write(f"\n== {r.case}: {r.description}")
+                for t in r.timings:
+                    bar.write(
+                        f"   {t.name:72s} {t.median_ms:10.3f} ms  (min {t.min_ms:.3f}, max {t.max_ms:.3f}, n={t.runs})"
+                    )
+                for k, val in r.ratios.items():
+                    bar.write(f"   ratio {k:64s} {val:10.2f}")
+                for k, g in r.goals.items():
+                    bar.write(f"   goal  {k:64s} {'met' if g['met'] else 'NOT MET'} ({g['value']})")
+                for note in r.notes:
+                    bar.write(f"   note: {note}")
     import platform
 
     import flint

@@ -2,14 +2,15 @@
 
     symgeom march --spec SPEC.json [--radius R | --radius-law arc-length:C | range:C] [--tolerance TOL] [--json]
                   [--angle-tolerance RAD] [--precision DIGITS] [--components first|all] [--samples] [--no-surface]
-                  [--progress] [-o FILE]
+                  [--progress | --quiet] [-o FILE]
 
 SPEC names two surfaces as in ``symgeom blend --spec`` (plane, sphere, cone, cylinder) or in the geometry schema
 (bezier-surface, bspline-surface, with "orientation"); see :mod:`symgeom.numeric.spec`. The output has the spine,
 the trimlines and the blend patch (eq. (5)) as exact rational B-splines in the geometry schema, the residuals
 and, for pairs of natural quadrics with a closed-form blend, the distance of the marched spine from the exact
-one. A march that cannot succeed is a one-line error naming the reason (exit 2). The progress bar goes to
-stderr, only when stderr is a terminal (or with --progress).
+one. A march that cannot succeed is a one-line error naming the reason (exit 2). The progress bar (marched points,
+arc length) goes to stderr, only when stderr is a terminal and not --quiet, or with --progress
+(:mod:`symgeom.cli.progress`).
 
 >>> from symgeom.cli.main import main
 >>> main(["march", "--spec", "no-such-spec.json"])  # one line on stderr: cannot read no-such-spec.json
@@ -20,11 +21,10 @@ from __future__ import annotations
 
 import argparse
 import json
-import sys
-import time
 from typing import Any
 
 from symgeom.cli._common import check_output, read_json_option, write_output
+from symgeom.cli.progress import Progress, add_options
 from symgeom.errors import InputError
 
 COMMAND = "march"
@@ -45,34 +45,25 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--json", action="store_true", help="print the JSON (default: a summary)")
     p.add_argument("--samples", action="store_true", help="include every marched point in the JSON")
     p.add_argument("--no-surface", action="store_true", help="skip the exact blend surface of eq. (5)")
-    p.add_argument("--progress", action="store_true", help="show the progress bar even if stderr is not a terminal")
+    add_options(p)
     p.add_argument("-o", "--output", help="write the JSON to this file")
 
 
-class _Progress:
-    """A one-line progress indicator on stderr (number of points, arc length)."""
+class _MarchProgress:
+    """The march's progress callback ``(count, arc_length)`` on the shared bar: marched points over every branch (the
+    count of each branch starts again from 1), and the arc length of the current one."""
 
-    def __init__(self, enabled: bool):
-        self.enabled = enabled
-        self.last = 0.0
-        self.shown = False
+    def __init__(self, bar: Progress):
+        self.bar = bar
+        self.done = 0  # points of the branches already finished
+        self.last = 0
 
     def __call__(self, count: int, arc_length: float) -> None:
-        if not self.enabled:
-            return
-        now = time.perf_counter()
-        if now - self.last < 0.1:
-            return
-        self.last = now
-        bar = "#" * min(30, count // 20)
-        sys.stderr.write(f"\rmarching [{bar:<30s}] {count} points, arc length {arc_length:.4g}")
-        sys.stderr.flush()
-        self.shown = True
-
-    def close(self) -> None:
-        if self.shown:
-            sys.stderr.write("\n")
-            sys.stderr.flush()
+        if count < self.last:
+            self.done += self.last
+        self.last = count
+        self.bar.note(f"arc length {arc_length:.4g}")
+        self.bar.to(self.done + count)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -108,13 +99,17 @@ def run(args: argparse.Namespace) -> int:
         opts["components"] = args.components
     if args.angle_tolerance is not None:
         opts["angle_tolerance"] = real_value(args.angle_tolerance, "--angle-tolerance")
-    progress = _Progress(args.progress or sys.stderr.isatty())
-    try:
+    with Progress(args, desc="marching", unit="points") as bar:
         result = marched_blend(
-            f1, f2, law, tolerance=tol, exact_objects=objs, surface=not args.no_surface, progress=progress, **opts
+            f1,
+            f2,
+            law,
+            tolerance=tol,
+            exact_objects=objs,
+            surface=not args.no_surface,
+            progress=_MarchProgress(bar) if bar.enabled else None,
+            **opts,
         )
-    finally:
-        progress.close()
     if args.json or args.output:
         text = json.dumps(result.to_json(samples=args.samples), indent=2)
         if args.output:

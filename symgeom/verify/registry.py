@@ -7,6 +7,11 @@ records with the :func:`result` decorator, which requires the record's ``method`
 >>> ids = [r.id for r in select(["elber1992"])]
 >>> "elber1992.eq2.13" in ids and all(i.startswith("elber1992.") for i in ids)
 True
+>>> seen = []
+>>> [o.status for o in run(["elber1992.eq2.13"], progress=lambda o: seen.append(o.status), starting=seen.append)]
+['proved']
+>>> [getattr(x, "id", x) for x in seen]
+['elber1992.eq2.13', 'proved']
 """
 
 from __future__ import annotations
@@ -92,9 +97,17 @@ def run_record(rec: Record) -> Outcome:
         return Outcome(rec, "failed", dt, None, f"{type(err).__name__}: {err}{where}")
 
 
-def run(ids: Iterable[str] | None = None, progress: Callable[[Outcome], None] | None = None) -> list[Outcome]:
+def run(
+    ids: Iterable[str] | None = None,
+    progress: Callable[[Outcome], None] | None = None,
+    starting: Callable[[Record], None] | None = None,
+) -> list[Outcome]:
+    """Run the records :func:`select` picks, in id order; ``starting(record)`` is called before each derivation and
+    ``progress(outcome)`` after it (the caller's progress report: this layer prints nothing)."""
     outs = []
     for rec in select(ids):
+        if starting:
+            starting(rec)
         o = run_record(rec)
         outs.append(o)
         if progress:
