@@ -31,8 +31,9 @@ the de Casteljau bound gamma_3n sum |b_i| B_i(t).
   corners (so ``1 - t`` has M = 1 - t, which makes de Casteljau's bound sum |b_i| B_i(t)), else M_a + M_b.
   Products: M_a M_b. The bound is the largest Bernstein coefficient of E_out over the 4^k sub-boxes of a
   2^SPLITS subdivision of the box; a quotient uses, on each sub-box, the largest coefficients of E_X, M_X,
-  E_W and a certified lower bound W_min of |W| (:func:`symgeom.codegen.ranges.net_lower_bound`) in the
-  quotient rule, and the bound is the largest over the sub-boxes.
+  E_W and a certified lower bound W_min of |W| (:func:`symgeom.codegen.ranges.net_lower_bound`; w_min^n for
+  a denominator W = w^n, as the rational normal and curvature numerators have) in the quotient rule, and the
+  bound is the largest over the sub-boxes.
 * :class:`PointwiseAnalyzer` (at one parameter point): the same rules with the exact values |z| for M_z, in
   exact rational arithmetic (arb balls of 192 bits when constants are algebraic). It is smaller, and the
   harness checks the measured error against it as well.
@@ -62,7 +63,7 @@ from symgeom.codegen.constants import (
     magnitude_interval,
     rounding_error,
 )
-from symgeom.codegen.ir import Piece, Program
+from symgeom.codegen.ir import Piece, PowerNet, Program
 from symgeom.codegen.ranges import (
     bernstein_coefficients,
     context,
@@ -227,9 +228,10 @@ def uniform_bound(piece: Piece, splits: int = SPLITS) -> PieceBound:
         X, W = n.args
         if W not in wnets:
             wnets[W] = _denominator_subnets(piece, W, V[W], box, splits)
+        subnets, power = wnets[W]
         worst_c = fmpq(0)
         for key, sb in subs.items():
-            wmin = net_lower_bound(wnets[W][key], len(box), "denominator (weight)")[1]
+            wmin = net_lower_bound(subnets[key], len(box), "denominator (weight)")[1] ** power
             lows[W] = min(lows.get(W, wmin), wmin)
             ex, mx, ew = upper_bound(E[X], sb), upper_bound(M[X], sb), upper_bound(E[W], sb)
             if ew >= wmin:
@@ -252,9 +254,13 @@ def _sub_boxes(box, levels: int) -> dict[tuple[int, ...], tuple[tuple[fmpq, fmpq
     return out
 
 
-def _denominator_subnets(piece: Piece, W: int, v: fmpq_mpoly | None, box, levels: int) -> dict:
-    """The Bernstein nets of the denominator on the sub-boxes (local coordinates of each)."""
+def _denominator_subnets(piece: Piece, W: int, v: fmpq_mpoly | None, box, levels: int) -> tuple[dict, int]:
+    """(the Bernstein nets on the sub-boxes (local coordinates of each), n) of the polynomial whose n-th power
+    is the denominator (n = 1 unless the piece gives a :class:`~symgeom.codegen.ir.PowerNet`)."""
     net = piece.denominators.get(W)
+    power = 1
+    if isinstance(net, PowerNet):
+        net, power = net.net, net.power
     if net is not None:
         degs, raw = net_from_nested(net, len(box))
         # rational enclosures of algebraic coefficients keep sub-box lower bounds rigorous (see ranges)
@@ -268,7 +274,7 @@ def _denominator_subnets(piece: Piece, W: int, v: fmpq_mpoly | None, box, levels
         raise DegenerateConfigurationError("internal: no Bernstein net for an algebraic denominator")
     else:
         degs, coeffs = bernstein_coefficients(v, box)
-    return {key: (degs, sub) for key, sub in subdivide_net(coeffs, degs, levels).items()}
+    return {key: (degs, sub) for key, sub in subdivide_net(coeffs, degs, levels).items()}, power
 
 
 # -- pointwise -----------------------------------------------------------------------------------------------

@@ -303,10 +303,21 @@ class Program:
 Box = tuple[tuple[fmpq, fmpq], ...]
 
 
+@dataclass(frozen=True)
+class PowerNet:
+    """A denominator that is the ``power``-th power of the polynomial with the Bernstein net ``net``: it is
+    bounded below by the power of that polynomial's lower bound (sharper than the net of the power, whose
+    coefficients can vanish where the base net has a zero coefficient)."""
+
+    net: Any
+    power: int
+
+
 @dataclass
 class Piece:
     """The program of one box of the domain; ``denominators`` maps a denominator node to the exact
-    Bernstein net (over the box, local parameters in [0, 1]) of its value, used to bound it away from zero."""
+    Bernstein net (over the box, local parameters in [0, 1]) of its value, or to a :class:`PowerNet`, used to
+    bound it away from zero."""
 
     box: Box
     program: Program
@@ -347,4 +358,4 @@ def selection_threshold(b: Scalar) -> float:
     return round_up(b)
 
 
-__all__ = ["Box", "Node", "Piece", "Piecewise", "Program", "selection_threshold"]
+__all__ = ["Box", "Node", "Piece", "Piecewise", "PowerNet", "Program", "selection_threshold"]

@@ -15,8 +15,9 @@ and returns a :class:`Kernel`:
 4. **strategy**: ``auto`` builds every applicable strategy and takes the one with the fewest floating-point
    operations (a division counted as 4) among those whose bound, relative to the size of the output (the
    largest exact |value| on a 5 x 5 grid of every piece), is at most ``tolerance`` (default 1e-11: eleven
-   digits relative to the output's scale); when none qualifies, the most accurate one. The candidates, their
-   costs and bounds are recorded in ``kernel.choice``.
+   digits relative to the output's scale); when none qualifies, the most accurate one. A strategy whose error
+   cannot be bounded (a denominator's rounding error reaching its smallest value) is left out with the reason.
+   The candidates, their costs and bounds are recorded in ``kernel.choice``.
 
 >>> k = build_kernel(BezierCurve([[0, 0], [1, 3]]))
 >>> k.strategy, k.outputs, k.proof["program_equals_object"], [float(b) for b in k.absolute_bound]
@@ -39,7 +40,13 @@ from symgeom.codegen.bounds import PieceBound, uniform_bound
 from symgeom.codegen.constants import magnitude
 from symgeom.codegen.expression import Expression
 from symgeom.codegen.ir import Box, Piece, Piecewise, Program
-from symgeom.codegen.quantities import Quantity, factored_strategies, factored_sub_strategy, quantity
+from symgeom.codegen.quantities import (
+    CartesianJets,
+    Quantity,
+    factored_strategies,
+    factored_sub_strategy,
+    quantity,
+)
 from symgeom.codegen.strategies import BASIC_STRATEGIES, net_program, weight_grid
 from symgeom.errors import DegenerateConfigurationError, InputError, ResourceLimitError, VerificationError
 from symgeom.exact.field import FieldElement, Scalar, exact
@@ -47,6 +54,7 @@ from symgeom.exact.field import FieldElement, Scalar, exact
 STRATEGIES = ("auto", *BASIC_STRATEGIES, "factored", "factored-horner")
 MAX_PIECES = 1024
 DIVISION_COST = 4
+DERIVED = ("normal", "gaussian-curvature-numerator", "curvature-numerator")
 
 
 @dataclass
@@ -150,6 +158,7 @@ class Kernel:
     bounds: dict[tuple[int, ...], PieceBound]
     forms: dict[tuple[int, ...], Any]
     proof: dict = field(default_factory=dict)
+    _jets: dict = field(default_factory=dict, repr=False)
 
     @property
     def inputs(self) -> tuple[str, ...]:
@@ -189,7 +198,14 @@ class Kernel:
             v = obj(*point)
             return list(v) if isinstance(v, tuple) else [v]
         idx = self.piecewise.piece_index(point)
-        return self.forms[idx].point(_local(point, self.piecewise.pieces[idx].box))
+        local = _local(point, self.piecewise.pieces[idx].box)
+        if self.source.rational and q in DERIVED:
+            # from the Cartesian derivatives, independent of the homogeneous forms the program was built from
+            if idx not in self._jets:
+                sp = next(p for p in self.source.pieces if p.index == idx)
+                self._jets[idx] = CartesianJets(sp.bezier, [b - a for a, b in sp.box])
+            return self._jets[idx].value(q, local)
+        return self.forms[idx].point(local)
 
     def describe(self) -> dict:
         return {
@@ -232,7 +248,7 @@ def _build_pieces(source: Source, q: Quantity | None, strategy: str) -> tuple[Pi
             forms[sp.index] = form = q.form(sp.bezier, widths)
             dens = {}
             if strategy in ("factored", "factored-horner"):
-                outs = q.factored(prog, sp.bezier, widths, params, comps, factored_sub_strategy(strategy))
+                outs, dens = q.factored(prog, sp.bezier, widths, params, comps, factored_sub_strategy(strategy))
             else:
                 net = form.control_net()
                 outs, W = net_program(prog, net, source.k, form.rational, strategy, params, comps)
@@ -248,7 +264,8 @@ def _build_pieces(source: Source, q: Quantity | None, strategy: str) -> tuple[Pi
 def available_strategies(source: Source, q: Quantity | None) -> list[str]:
     if source.kind == "expression":
         return [*BASIC_STRATEGIES, "factored"]
-    return [*BASIC_STRATEGIES, *(factored_strategies(q) if q is not None and not source.rational else ())]
+    basic = BASIC_STRATEGIES if q is None or not source.rational or q.basic_for_rational else ()
+    return [*basic, *(factored_strategies(q) if q is not None else ())]
 
 
 def _cost(pw: Piecewise) -> int:
@@ -297,13 +314,22 @@ def build_kernel(
     if strategy != "auto" and strategy not in avail:
         raise InputError(f"the strategy {strategy!r} does not apply here; available: {', '.join(avail)}")
     names = avail if strategy == "auto" else [strategy]
-    built, exact_relative, scale = {}, {}, None
+    built, exact_relative, scale, unbounded = {}, {}, None, {}
     for s in names:
         pw, forms = _build_pieces(source, q, s)
         scale = _output_scale(source, forms, pw) if scale is None else scale
-        bounds = {idx: uniform_bound(p) for idx, p in pw.pieces.items()}
+        try:
+            bounds = {idx: uniform_bound(p) for idx, p in pw.pieces.items()}
+        except DegenerateConfigurationError as err:
+            if len(names) == 1:
+                raise
+            unbounded[s] = str(err)  # e.g. a denominator's rounding error reaching its size: not a candidate
+            continue
         built[s] = (pw, forms, bounds)
         exact_relative[s] = max(max(b.absolute) for b in bounds.values()) / scale
+    if not built:
+        raise DegenerateConfigurationError(f"no strategy has an error bound: {next(iter(unbounded.values()))}")
+    names = [s for s in names if s in built]
     cost = {s: _cost(built[s][0]) for s in names}
     ok = [s for s in names if exact_relative[s] <= tol]
     if strategy != "auto":
@@ -331,7 +357,8 @@ def build_kernel(
                 "relative_to_scale": float(exact_relative[c]),
             }
             for c in names
-        ],
+        ]
+        + [{"strategy": c, "skipped": why} for c, why in unbounded.items()],
     }
     pw, forms, bounds = built[s]
     kernel = Kernel(source, quantity_name, s, choice, pw, bounds, forms)
@@ -379,28 +406,59 @@ def _homogeneous_reference(kernel: Kernel, idx):
 
 def prove_kernel(kernel: Kernel) -> dict:
     """Prove that every piece's program equals the exact quantity (see the module docstring); raises
-    VerificationError otherwise."""
+    VerificationError otherwise.
+
+    When the program's numerators and denominators are those of the reference (the same homogeneous
+    coordinates), the identities X_prog = X_ref and W_prog = W_ref are checked on a grid of the larger of their
+    degrees + 1 points per direction; otherwise (or if that fails) the cross-multiplied identity
+    X_prog W_ref = X_ref W_prog on the grid of its degree."""
     checked = 0
     for idx, piece in kernel.piecewise.pieces.items():
         prog = piece.program
         ref, num_degs, den_degs = _homogeneous_reference(kernel, idx)
         pdeg = prog.degrees()
         k = len(num_degs)
-        bound = [0] * k
+        zero = (0,) * k
         parts = []
         for o in prog.outputs:
             n = prog.nodes[o]
-            X, W = n.args if n.op == "div" else (o, None)
-            dw = pdeg[W] if W is not None else (0,) * k
-            parts.append((X, W))
-            bound = [max(b, x + rd, w + rn) for b, x, w, rd, rn in zip(bound, pdeg[X], dw, den_degs, num_degs)]
+            parts.append(n.args if n.op == "div" else (o, None))
         known = kernel.bounds[idx].values if idx in kernel.bounds else {}
         needed = {X for X, _W in parts} | {W for _X, W in parts if W is not None}
         symbolic = needed <= set(known)
+
+        embed = _common_field_embedding(prog)
+
+        def values(p, symbolic=symbolic, known=known, needed=needed, prog=prog, embed=embed):
+            # the program's exact value: computed symbolically over Q[x] by the analysis, or evaluated here (with
+            # every constant in one field, so that no operation has to join fields)
+            return {j: known[j](*p) for j in needed} if symbolic else prog.evaluate(list(p), embed)
+
+        def wdeg(W, pdeg=pdeg, zero=zero):
+            return pdeg[W] if W is not None else zero
+
+        separate = [
+            max([num_degs[i], den_degs[i], *(pdeg[X][i] for X, _W in parts), *(wdeg(W)[i] for _X, W in parts)])
+            for i in range(k)
+        ]
+        grid = _grid(piece.box, separate)
+        ok = True
+        for p in grid:
+            vals, (nums, dens) = values(p), ref(p)
+            for c, (X, W) in enumerate(parts):
+                if not (_equal(vals[X], nums[c]) and _equal(vals[W] if W is not None else 1, dens[c])):
+                    ok = False
+                    break
+            if not ok:
+                break
+        if ok:
+            checked += len(grid)
+            continue
+        bound = [0] * k
+        for X, W in parts:
+            bound = [max(b, x + rd, w + rn) for b, x, w, rd, rn in zip(bound, pdeg[X], wdeg(W), den_degs, num_degs)]
         for p in _grid(piece.box, bound):
-            # the program's exact value: computed symbolically over Q[x] by the analysis, or evaluated here
-            vals = {j: known[j](*p) for j in needed} if symbolic else prog.evaluate(list(p))
-            nums, dens = ref(p)
+            vals, (nums, dens) = values(p), ref(p)
             for c, (X, W) in enumerate(parts):
                 if not _equal(vals[X] * dens[c], nums[c] * (vals[W] if W is not None else 1)):
                     raise VerificationError(
@@ -412,10 +470,21 @@ def prove_kernel(kernel: Kernel) -> dict:
         "program_equals_object": True,
         "method": "every piece's program with its exact constants (evaluated symbolically over Q[u, v], or in "
         "exact field arithmetic for algebraic constants) equals the exact quantity on a tensor grid of degree + 1 "
-        "distinct rational points per direction (cross-multiplied numerators and denominators): a polynomial "
-        "identity",
+        "distinct rational points per direction (its numerators and denominators those of the exact quantity, or "
+        "cross-multiplied numerators and denominators): a polynomial identity",
         "points": checked,
     }
+
+
+def _common_field_embedding(prog: Program):
+    """A map of the program's exact constants into the field they generate together (the identity when they
+    are rational)."""
+    fields = {c.field for c in prog.constants() if isinstance(c, FieldElement)}
+    if not fields:
+        return lambda c: c
+    first, *rest = fields
+    F = first.join(*rest)
+    return lambda c: F(c) if isinstance(c, FieldElement) else c
 
 
 def _equal(a: Any, b: Any) -> bool:

@@ -18,6 +18,7 @@ subdivisions are exact.
 
 from __future__ import annotations
 
+import functools
 import heapq
 import math
 import operator
@@ -27,7 +28,7 @@ from itertools import product
 from math import comb
 from typing import Any
 
-from flint import fmpq, fmpq_mpoly, fmpq_mpoly_ctx
+from flint import fmpq, fmpq_mat, fmpq_mpoly, fmpq_mpoly_ctx
 
 from symgeom.codegen.constants import magnitude_interval
 from symgeom.errors import DegenerateConfigurationError, InputError
@@ -48,7 +49,10 @@ def to_box_coordinates(P: fmpq_mpoly, box: Sequence[tuple[fmpq, fmpq]]) -> fmpq_
 
 
 def bernstein_coefficients(P: fmpq_mpoly, box: Sequence[tuple[fmpq, fmpq]]) -> tuple[tuple[int, ...], Net]:
-    """The tensor Bernstein coefficients of P on ``box`` at P's own degrees: (degrees, {index: coefficient})."""
+    """The tensor Bernstein coefficients of P on ``box`` at P's own degrees: (degrees, {index: coefficient}).
+
+    Along each direction of degree n the power coefficients a_e become b_k = sum_{e <= k} C(k, e)/C(n, e) a_e,
+    one exact matrix product (flint's ``fmpq_mat``) per direction."""
     k = len(box)
     if P.is_zero():
         return (0,) * k, {(0,) * k: fmpq(0)}
@@ -58,14 +62,31 @@ def bernstein_coefficients(P: fmpq_mpoly, box: Sequence[tuple[fmpq, fmpq]]) -> t
     cur: Net = dict(terms)
     for d in range(k):
         n = degs[d]
-        nxt: Net = {}
+        if n == 0:
+            continue
+        others = sorted({(*idx[:d], *idx[d + 1 :]) for idx in cur})
+        col = {o: j for j, o in enumerate(others)}
+        A = fmpq_mat(n + 1, len(others))
         for idx, c in cur.items():
-            e = idx[d]
-            for kk in range(e, n + 1):
-                key = (*idx[:d], kk, *idx[d + 1 :])
-                nxt[key] = nxt.get(key, fmpq(0)) + c * fmpq(comb(kk, e), comb(n, e))
-        cur = nxt
+            A[idx[d], col[(*idx[:d], *idx[d + 1 :])]] = c
+        B = _to_bernstein_matrix(n) * A
+        cur = {}
+        for j, o in enumerate(others):
+            for kk in range(n + 1):
+                v = B[kk, j]
+                if v != 0:
+                    cur[(*o[:d], kk, *o[d:])] = v
     return degs, {idx: cur.get(idx, fmpq(0)) for idx in _indices(degs)}
+
+
+@functools.lru_cache(maxsize=128)
+def _to_bernstein_matrix(n: int) -> fmpq_mat:
+    """M[k, e] = C(k, e) / C(n, e) for e <= k: power to Bernstein coefficients of degree n on [0, 1]."""
+    M = fmpq_mat(n + 1, n + 1)
+    for kk in range(n + 1):
+        for e in range(kk + 1):
+            M[kk, e] = fmpq(comb(kk, e), comb(n, e))
+    return M
 
 
 def _indices(degs: Sequence[int]) -> list[tuple[int, ...]]:

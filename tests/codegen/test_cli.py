@@ -72,7 +72,7 @@ def test_codegen_expression_input(tmp_path):
     "extra, word",
     [
         (["--name", "1abc"], "not an identifier"),
-        (["--name", "ok", "--quantity", "normal"], "polynomial objects"),
+        (["--name", "ok", "--quantity", "curvature-numerator"], "curves only"),
         (["--name", "ok", "--points", "0"], "--points"),
         (["--name", "ok", "--tolerance", "0.1.2"], "tolerance"),
     ],
@@ -81,6 +81,19 @@ def test_codegen_bad_input_is_one_line(tmp_path, blend_json, extra, word):
     r = _cli("codegen", "--target", "c", "-i", str(blend_json), "-o", str(tmp_path), *extra)
     assert r.returncode == 2 and r.stderr.startswith("symgeom: error:") and r.stderr.count("\n") == 1, r.stderr
     assert word in r.stderr
+
+
+def test_codegen_curvature_numerator_of_a_rational_blend(tmp_path, blend_json):
+    """The README's ``--quantity gaussian-curvature-numerator`` on the rational Fig. 2.6 blend: L N - M^2 of the
+    Cartesian surface (K = it / |S_u x S_v|^4), a quotient by w^8 (it used to be refused as 'polynomial only')."""
+    out = tmp_path / "out"
+    args = ["--quantity", "gaussian-curvature-numerator", "--points", "12", "--time-points", "0", "--json"]
+    r = _cli("codegen", "--target", "numpy", "-i", str(blend_json), "--name", "knum", "-o", str(out), *args)
+    assert r.returncode == 0, r.stderr
+    rep = json.loads(r.stdout)
+    assert rep["verification"]["status"] == "passed" and rep["strategy"]["name"] == "factored"
+    assert rep["outputs"] == ["K_numerator"] and rep["proof"]["program_equals_object"]
+    assert "np.divide" in (out / "knum.py").read_text()  # the quotient by w^8
 
 
 def test_codegen_refuses_floats_and_missing_files(tmp_path):
