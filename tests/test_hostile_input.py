@@ -314,7 +314,7 @@ def _argv(template: list[str], text: str) -> list[str]:
 
 
 @pytest.mark.parametrize("template, name", OPTION_CASES, ids=lambda c: " ".join(c) if isinstance(c, list) else "")
-@pytest.mark.parametrize("payload", [CODE[0], BOMBS[0], "1e999999999", "(" * 600 + "1" + ")" * 600, "1\n2"])
+@pytest.mark.parametrize("payload", [CODE[0], BOMBS[0], "1e999999999", "(" * 600 + "1" + ")" * 600, "1\n2", "a\x00b"])
 def test_every_option_refuses_hostile_text(work, template, name, payload):
     assert_refused(_argv(template, payload), work, name if not payload.startswith("(((") else None)
 
@@ -388,6 +388,10 @@ def test_every_json_field_refuses_code(work, name, argv, path):
 @given(case=st.sampled_from(FIELD_CASES), value=st.one_of(st.sampled_from(JSON_HOSTILE), hostile_text()))
 def test_hostile_values_in_any_json_field(work, case, value):
     name, argv, path = case
+    leaf = json.loads((EXAMPLES / name).read_text())
+    for p in path:
+        leaf = leaf[p]
+    assume(not (isinstance(leaf, bool) and isinstance(value, bool)))  # a flag set the other way is valid data
     _run_field(work, name, argv, path, value)
 
 

@@ -112,7 +112,7 @@ def read_json_option(path: Any, option: str) -> Any:
 def _same_file(a: Path, b: Path) -> bool:
     try:
         return a.resolve() == b.resolve() or (a.exists() and b.exists() and os.path.samefile(a, b))
-    except OSError:
+    except (OSError, ValueError):  # ValueError: a NUL in a name
         return False
 
 
@@ -124,6 +124,8 @@ def check_output(output: Any, inputs: Iterable[Any], option: str = "-o") -> Path
     for i in inputs:
         if i is None:
             continue
+        if "\x00" in str(i):
+            raise InputError(f"cannot read {ascii(str(i))[1:-1]}: a file name has no NUL character")
         ip = Path(i)
         if _same_file(out, ip):
             raise InputError(f"{option} {output}: is the input file {i}; symgeom never writes over its input")

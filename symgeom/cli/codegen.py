@@ -87,6 +87,9 @@ def _check_output_and_input(output: str, input_path: str) -> None:
     """Refuse an output folder that is, or holds, the input file (a run must never destroy its input)."""
     from symgeom.codegen.report import shown_path
 
+    for name, p in (("-o", output), ("--input", input_path)):
+        if "\x00" in p:
+            raise InputError(f"{name} {shown_path(p)}: a file name has no NUL character")
     try:
         out, inp = Path(output).resolve(), Path(input_path).resolve()
     except (OSError, RuntimeError) as err:  # RuntimeError: a loop of symbolic links
