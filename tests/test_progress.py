@@ -255,3 +255,50 @@ def test_the_error_line_is_last_when_a_march_fails_with_the_bar_on(tmp_path):
     lines = render(term)
     assert rc == 2 and out == "", term
     assert len(lines) == 1 and lines[0].startswith("symgeom: error: ")
+
+
+def test_oracle_and_codegen_show_progress_when_asked(tmp_path):
+    """``--progress`` draws the bar on stderr for oracle (points) and codegen (stages); the outputs are unchanged."""
+    import subprocess
+    import sys
+
+    ex = Path(__file__).resolve().parent.parent / "examples"
+    run = [sys.executable, "-m", "symgeom"]
+    r = subprocess.run(
+        [*run, "oracle", "--input", str(ex / "surface-set.json"), "--points", "3", "--progress"],
+        capture_output=True,
+        text=True,
+        cwd=tmp_path,
+    )
+    assert r.returncode == 0 and "oracle" in r.stderr and "point" in r.stderr
+    assert json.loads(r.stdout)["type"] == "surface-set"
+    r = subprocess.run(
+        [
+            *run,
+            "codegen",
+            "--target",
+            "numpy",
+            "--input",
+            str(ex / "surface.json"),
+            "--name",
+            "kk",
+            "-o",
+            "out",
+            "--points",
+            "8",
+            "--time-points",
+            "0",
+            "--progress",
+        ],
+        capture_output=True,
+        text=True,
+        cwd=tmp_path,
+    )
+    assert r.returncode == 0 and "codegen" in r.stderr and "proving" in r.stderr  # notes redraw at most every 0.1 s
+    quiet = subprocess.run(
+        [*run, "oracle", "--input", str(ex / "surface.json"), "--points", "2"],
+        capture_output=True,
+        text=True,
+        cwd=tmp_path,
+    )
+    assert quiet.returncode == 0 and quiet.stderr == ""

@@ -36,6 +36,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from symgeom.cli.progress import Progress, add_options
 from symgeom.errors import InputError
 
 COMMAND = "codegen"
@@ -69,9 +70,24 @@ def add_parser(sub: Any) -> None:
     p.add_argument(
         "--patch", metavar="K", help="for a surface-set: only patch K (0-based; default: every patch, one folder)"
     )
+    add_options(p)
 
 
 _INTEGER = re.compile(r"[+-]?[0-9]{1,20}")
+
+
+def _stages(bar: Progress):
+    """The ``on_stage`` callback of :func:`symgeom.codegen.report.generate` on the bar: a stage that starts ends
+    the one before."""
+    started = []
+
+    def stage(what: str) -> None:
+        if started:
+            bar.update()
+        started.append(what)
+        bar.note(what)
+
+    return stage
 
 
 def _integer(text: Any, option: str, lo: int, hi: int) -> int:
@@ -149,20 +165,22 @@ def run(args: argparse.Namespace) -> int:
         obj = obj.patches[ks[0]]
     elif args.patch is not None:
         raise InputError(f"--patch: {shown_path(args.input)} is not a surface-set")
-    g = generate(
-        obj,
-        args.target,
-        args.name,
-        args.quantity,
-        args.strategy,
-        tolerance=tol,
-        check=not args.no_verify,
-        points=points,
-        seed=seed,
-        flags=flags,
-        time_points=time_points,
-        raise_on_failure=False,
-    )
+    with Progress(args, total=1 if args.no_verify else 2, desc="codegen", unit="step") as bar:
+        g = generate(
+            obj,
+            args.target,
+            args.name,
+            args.quantity,
+            args.strategy,
+            tolerance=tol,
+            check=not args.no_verify,
+            points=points,
+            seed=seed,
+            flags=flags,
+            time_points=time_points,
+            raise_on_failure=False,
+            on_stage=_stages(bar),
+        )
     failed = g.verification is not None and g.verification.status == "failed"
     if failed and existed:  # an existing folder is replaced by a successful run only
         if args.json:
@@ -198,25 +216,29 @@ def _run_set(args, obj, ks, tol, points, seed, flags, time_points, existed) -> i
     from symgeom.codegen.report import FORMAT, generate, shown_path, write_folder
 
     gens = []
-    for k in ks:
-        name = f"{args.name}_p{k}"
-        check_identifier(name, "--name")
-        gens.append(
-            generate(
-                obj.patches[k],
-                args.target,
-                name,
-                args.quantity,
-                args.strategy,
-                tolerance=tol,
-                check=not args.no_verify,
-                points=points,
-                seed=seed,
-                flags=flags,
-                time_points=time_points,
-                raise_on_failure=False,
+    with Progress(args, total=len(ks) * (1 if args.no_verify else 2), desc="codegen", unit="step") as bar:
+        stage = _stages(bar)
+        for k in ks:
+            name = f"{args.name}_p{k}"
+            check_identifier(name, "--name")
+            gens.append(
+                generate(
+                    obj.patches[k],
+                    args.target,
+                    name,
+                    args.quantity,
+                    args.strategy,
+                    tolerance=tol,
+                    check=not args.no_verify,
+                    points=points,
+                    seed=seed,
+                    flags=flags,
+                    time_points=time_points,
+                    raise_on_failure=False,
+                    on_stage=stage,
+                )
             )
-        )
+            bar.to(len(gens) * (1 if args.no_verify else 2))
     failed = [k for k, g in zip(ks, gens) if g.verification is not None and g.verification.status == "failed"]
     files: dict[str, str] = {}
     for g in gens:

@@ -27,6 +27,7 @@ import json
 from typing import Any
 
 from symgeom.cli._common import bounded_int, list_option, write_output
+from symgeom.cli.progress import Progress, add_options
 from symgeom.errors import InputError
 
 COMMAND = "oracle"
@@ -50,6 +51,7 @@ def add_parser(sub: Any) -> None:
     )
     p.add_argument("--patch", metavar="K", help="for a surface-set: only patch K (0-based; default every patch)")
     p.add_argument("-o", "--output", help="write to this file instead of stdout")
+    add_options(p)
 
 
 def patch_selection(option: Any, n: int) -> list[int]:
@@ -74,24 +76,34 @@ def run(args: argparse.Namespace) -> int:
 
     quantities = list_option(args.quantity, "--quantity")
     obj = load_input(args.input)
-    if isinstance(obj, SurfaceSet):
-        ks = patch_selection(args.patch, len(obj.patches))
-        if len(ks) == 1 and args.patch is not None:
-            data = oracle(obj.patches[ks[0]], args.points, args.seed, args.digits, quantities)
-            text = json.dumps(data, indent=1) if args.format == "json" else to_csv(data)
-        else:
-            parts = [oracle(obj.patches[k], args.points, args.seed, args.digits, quantities) for k in ks]
-            if args.format == "json":
-                text = json.dumps(
-                    {"type": "surface-set", "patches": [{"patch": k, **d} for k, d in zip(ks, parts)]}, indent=1
+    is_set = isinstance(obj, SurfaceSet)
+    if not is_set and args.patch is not None:
+        raise InputError(f"--patch: {args.input} is not a surface-set")
+    ks = patch_selection(args.patch, len(obj.patches)) if is_set else [None]
+    with Progress(args, total=len(ks) * args.points, desc="oracle", unit="point") as bar:
+        parts = []
+        for k in ks:
+            if k is not None:
+                bar.note(f"patch {k}")
+            parts.append(
+                oracle(
+                    obj if k is None else obj.patches[k],
+                    args.points,
+                    args.seed,
+                    args.digits,
+                    quantities,
+                    on_point=bar.update,
                 )
-            else:
-                text = _csv_of_set(ks, parts)
+            )
+    if is_set and not (len(ks) == 1 and args.patch is not None):
+        if args.format == "json":
+            text = json.dumps(
+                {"type": "surface-set", "patches": [{"patch": k, **d} for k, d in zip(ks, parts)]}, indent=1
+            )
+        else:
+            text = _csv_of_set(ks, parts)
     else:
-        if args.patch is not None:
-            raise InputError(f"--patch: {args.input} is not a surface-set")
-        data = oracle(obj, args.points, args.seed, args.digits, quantities)
-        text = json.dumps(data, indent=1) if args.format == "json" else to_csv(data)
+        text = json.dumps(parts[0], indent=1) if args.format == "json" else to_csv(parts[0])
     if args.output:
         try:
             write_output(args.output, text if text.endswith("\n") else text + "\n", [args.input])

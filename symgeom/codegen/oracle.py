@@ -30,7 +30,7 @@ from __future__ import annotations
 import csv
 import io as _io
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from typing import Any
 
 from flint import fmpq
@@ -168,8 +168,16 @@ def _check(source: Source, quantities: Sequence[str]) -> None:
                 raise InputError("curve curvature needs a 2-D or 3-D curve")
 
 
-def oracle(obj: Any, points: int = 64, seed: int = 0, digits: int = 17, quantities: Sequence[str] = ("point",)) -> dict:
-    """The oracle data (JSON-ready dict, format ``symgeom-oracle/1``; see the module docstring)."""
+def oracle(
+    obj: Any,
+    points: int = 64,
+    seed: int = 0,
+    digits: int = 17,
+    quantities: Sequence[str] = ("point",),
+    on_point: Callable[[], None] | None = None,
+) -> dict:
+    """The oracle data (JSON-ready dict, format ``symgeom-oracle/1``; see the module docstring); ``on_point`` is
+    called after each point (progress)."""
     source = source_of(obj)
     quantities = list(dict.fromkeys(quantities))
     if not quantities:
@@ -201,6 +209,8 @@ def oracle(obj: Any, points: int = 64, seed: int = 0, digits: int = 17, quantiti
         if undefined:
             row["undefined"] = undefined
         rows.append(row)
+        if on_point is not None:
+            on_point()
     return {
         "format": FORMAT,
         "object": source.description,

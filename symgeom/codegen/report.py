@@ -20,7 +20,7 @@ import shutil
 import signal
 import stat
 import threading
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -255,17 +255,23 @@ def generate(
     flags: list[str] | None = None,
     time_points: int = 200_000,
     raise_on_failure: bool = True,
+    on_stage: Callable[[str], None] | None = None,
 ) -> GeneratedKernel:
     """Build the kernel, print it for ``target`` and (``check``) verify it: compile, run at ``points`` test
     points against the exact values and time it. A kernel whose error exceeds its bound raises
-    VerificationError (or, with ``raise_on_failure=False``, carries ``status: "failed"``)."""
+    VerificationError (or, with ``raise_on_failure=False``, carries ``status: "failed"``). ``on_stage`` is told
+    what starts (progress)."""
     check_identifier(name, "kernel name")
     be = backend(target)
+    if on_stage is not None:
+        on_stage(f"{name}: building, proving and bounding the kernel")
     kernel = build_kernel(obj, quantity, strategy, tolerance=tolerance)
     check_kernel_name(name, kernel, target)
     files = be.render(kernel, name)
     rep = None
     if check:
+        if on_stage is not None:
+            on_stage(f"{name}: compiling and measuring on {points} points")
         rep = verify(kernel, target, name, files, points, seed, flags, time_points, raise_on_failure=raise_on_failure)
     return GeneratedKernel(kernel, target, name, files, rep)
 
