@@ -11,7 +11,11 @@ e.g. ``"7/20"``, ``"0.35"`` or ``"(5 + 2*sqrt(2))/3"``; names are parameters)::
       "points": [[x, y, z], ...]            # curves: a list of points; surfaces: rows along u, points[i][j]
     }
 
-Extra keys (``"spine"``, ``"surfaces"``, ...) are allowed and ignored by :func:`loads`. Reading is strict and
+Unknown keys are errors naming the key and its JSON Pointer (a typo such as ``"ponts"`` must not pass), except
+inside a free ``"meta"`` object. Besides its own keys a document may carry those that symgeom's commands write
+next to the geometry (:data:`OUTPUT_KEYS`: the spine and certificate of ``symgeom blend``, the residuals of
+``symgeom march``, the error bound of ``symgeom offset``, ...), so that every output is again an input; readers
+do not look into them. ``symgeom schema TYPE`` prints the JSON Schema of each type. Reading is strict and
 bounded (:mod:`symgeom.exact.jsondata`): wrong types, counts or non-exact numbers raise
 :class:`~symgeom.errors.InputError` (floats: :class:`~symgeom.errors.ExactnessError`) naming the place as a
 JSON Pointer (``/points/1/0``). The round trip ``loads(dumps(obj))`` is exact.
@@ -19,6 +23,10 @@ JSON Pointer (``/points/1/0``). The round trip ``loads(dumps(obj))`` is exact.
 >>> c = loads('{"type": "bezier-curve", "points": [["0", "0"], ["1/2", "1"], ["1", "0"]]}')
 >>> c.degree, number_to_string(c("1/2")[1])
 (2, '1/2')
+>>> loads('{"type": "bezier-curve", "ponts": [["0", "0"], ["1/2", "1"]]}')  # doctest: +ELLIPSIS
+Traceback (most recent call last):
+...
+symgeom.errors.InputError: /ponts: unknown key 'ponts' of a bezier-curve (did you mean 'points'? known: type, ...
 >>> loads('{"type": "bezier-curve", "points": [["0", "0"], ["1/2", 0.5]]}')
 Traceback (most recent call last):
 ...
@@ -39,11 +47,65 @@ from symgeom.bezier import BezierCurve, BezierSurface
 from symgeom.bspline import BSplineCurve, BSplineSurface
 from symgeom.errors import ExactnessError, InputError
 from symgeom.exact.grammar import number_to_string
-from symgeom.exact.jsondata import child, loads_json, number_from_json, read_json
+from symgeom.exact.jsondata import check_keys, child, loads_json, number_from_json, read_json
 from symgeom.patchset import SIDES, Edge, Seam, SurfaceSet
 
 TYPES = ("bezier-curve", "bezier-surface", "bspline-curve", "bspline-surface", "surface-set")
 SURFACE_TYPES = ("bezier-surface", "bspline-surface")
+
+KEYS = {
+    "bezier-curve": ("type", "rational", "degree", "points"),
+    "bezier-surface": ("type", "rational", "degree", "points"),
+    "bspline-curve": ("type", "rational", "degree", "knots", "points"),
+    "bspline-surface": ("type", "rational", "degree", "knots", "points"),
+    "surface-set": ("type", "patches", "seams"),
+}
+"""The keys each geometry type is read from (besides ``"meta"``, the free object)."""
+
+BLEND_KEYS = ("spine", "surfaces", "configuration", "bidegree_minimal", "radius", "radius_curve", "parameters")
+BLEND_KEYS += ("verification",)
+"""What ``symgeom blend`` writes next to a blend patch (:meth:`symgeom.canal.patch.BlendPatch.to_json`)."""
+WHOLE_BLEND_KEYS = ("configuration", "special_case", "closed", "surfaces", "radius", "parameters", "spine_pieces")
+WHOLE_BLEND_KEYS += ("free_edges", "bounds", "notes", "verification")
+"""What ``symgeom blend --whole`` writes next to the patches of a whole blend (:mod:`symgeom.blends.whole`)."""
+MARCH_KEYS = ("spine", "trimlines", "surfaces", "radius_law", "radius_curve", "tolerance", "precision", "branches")
+MARCH_KEYS += ("residuals", "exact_comparison", "failures", "seconds", "reference")
+"""What ``symgeom march`` writes next to the marched blend surface (:mod:`symgeom.numeric.result`)."""
+OFFSET_KEYS = ("offset_of", "distance", "tolerance", "tolerance_kind", "epsilon_tolerance", "error_bound")
+OFFSET_KEYS += ("error_bound_decimal", "error_bound_rounded_up", "error_bound_meaning", "tolerance_met", "method")
+OFFSET_KEYS += ("rounding_bits", "exact_normals", "rounded_normals", "history", "euclidean_error_bound")
+"""What ``symgeom offset`` writes next to the offset curve or surface."""
+ISOTROPIC_KEYS = ("parameters", "source_bidegree", "bidegree", "bidegree_before_cancellation", "bidegree_bound")
+ISOTROPIC_KEYS += ("dual", "unit_normal", "pn_certificate", "dual_of_dual_is_input", "isotropic_surface")
+ISOTROPIC_KEYS += ("orientation", "dual_of_result_is_input", "unit_normal_of_input")
+ISOTROPIC_KEYS += ("bidegree_minimal", "construction", "isotropic_patch", "verification")
+"""What ``symgeom isotropic dual`` (and :meth:`symgeom.isotropic.blend.IsotropicBlend.to_json`) write next to a
+surface."""
+IMPORT_KEYS = ("faces", "edges", "report")
+"""What ``symgeom import`` writes next to the geometry it read (the faces, free edges and the report)."""
+
+
+def _merge(*groups: tuple) -> tuple:
+    return tuple(dict.fromkeys(k for g in groups for k in g))
+
+
+OUTPUT_KEYS = {
+    "bezier-curve": _merge(OFFSET_KEYS, ("range", "report")),
+    "bspline-curve": _merge(OFFSET_KEYS, ("range", "report")),
+    "bezier-surface": _merge(BLEND_KEYS, OFFSET_KEYS, ISOTROPIC_KEYS),
+    "bspline-surface": _merge(MARCH_KEYS, OFFSET_KEYS),
+    "surface-set": _merge(WHOLE_BLEND_KEYS, IMPORT_KEYS),
+}
+"""The keys symgeom's commands write next to each geometry type, accepted (and not read) by :func:`from_dict`."""
+
+
+def known_keys(t: str) -> tuple:
+    """Every key a document of geometry type ``t`` may have: its own, the outputs' (:data:`OUTPUT_KEYS`), ``meta``.
+
+    >>> known_keys("bezier-curve")[:5]
+    ('type', 'rational', 'degree', 'points', 'meta')
+    """
+    return _merge(KEYS[t], ("meta",), OUTPUT_KEYS[t])
 
 
 def _points_to_json(net: Any) -> Any:
@@ -131,14 +193,16 @@ def _is_int(x: Any) -> bool:
     return isinstance(x, int) and not isinstance(x, bool)
 
 
-def from_dict(d: Any, where: str = "") -> Any:
+def from_dict(d: Any, where: str = "", extra: tuple = ()) -> Any:
     """Build a curve or surface from the schema dict (strict validation; ``where``: the JSON Pointer of ``d``
-    in its document, for messages)."""
+    in its document, for messages; ``extra``: further keys the caller reads itself, e.g. ``"orientation"`` of a
+    march spec's surface)."""
     if not isinstance(d, dict):
         raise InputError(f"{where or '/'}: geometry JSON must be an object")
     t = d.get("type")
     if t not in TYPES:
         raise InputError(f"{child(where, 'type')}: must be one of {', '.join(TYPES)}; got {t!r:.60}")
+    check_keys(d, (*KEYS[t], *extra), where, f"a {t}", also=OUTPUT_KEYS[t], schema=t)
     if t == "surface-set":
         return _surface_set(d, where)
     rational = d.get("rational", False)
@@ -197,7 +261,7 @@ def _edge(e: Any, where: str) -> Edge:
 
 def _surface_set(d: dict, where: str) -> SurfaceSet:
     """A surface set: {"type": "surface-set", "patches": [surfaces], "seams": [{"edges": [[i, side], [j, side]],
-    "reversed": false}]}; extra keys are kept in ``meta``."""
+    "reversed": false}]}; the keys of whole blends and imports and "meta" are kept in ``meta``."""
     patches = d.get("patches")
     if not isinstance(patches, list) or not patches:
         raise InputError(f"{child(where, 'patches')}: a surface-set needs a non-empty list of patches")
@@ -212,6 +276,8 @@ def _surface_set(d: dict, where: str) -> SurfaceSet:
     out = []
     for i, s in enumerate(seams):
         at = child(where, "seams", i)
+        if isinstance(s, dict):
+            check_keys(s, ("edges", "reversed"), at, "a seam")
         edges = s.get("edges") if isinstance(s, dict) else None
         if not (isinstance(edges, list) and len(edges) == 2):
             raise InputError(f"{child(at, 'edges')}: a seam needs 'edges': two [patch, side] pairs")
@@ -287,11 +353,14 @@ def dump(obj: Any, path: str | Path, **extra: Any) -> None:
 
 
 __all__ = [
+    "KEYS",
+    "OUTPUT_KEYS",
     "TYPES",
     "atomic_path",
     "dump",
     "dumps",
     "from_dict",
+    "known_keys",
     "load",
     "loads",
     "number_from_json",

@@ -54,7 +54,9 @@ def test_the_readme_has_commands():
 def test_every_verb_is_shown():
     """Every verb that ``symgeom --help`` lists appears in a README command (as ``symgeom VERB``)."""
     out = subprocess.run([sys.executable, "-m", "symgeom", "--help"], capture_output=True, text=True, check=True)
-    verbs = set(re.search(r"\{([a-z,-]+)\}", out.stdout).group(1).split(","))
+    listed = out.stdout.split("positional arguments:", 1)[1].split("options:", 1)[0]
+    verbs = set(re.findall(r"^    ([a-z][a-z-]*)(?:\s|$)", listed, flags=re.M))
+    assert {"verify", "blend", "export"} <= verbs, listed
     shown = {m.group(1) for b in BLOCKS for line in b for m in re.finditer(r"symgeom (?:--limit \S+ )?([a-z-]+)", line)}
     assert verbs <= shown, f"no README command for {sorted(verbs - shown)}"
 

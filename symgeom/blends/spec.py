@@ -8,6 +8,14 @@
 :mod:`symgeom.blends.whole`; ``"component"``: which real component of a special position's spine, 0-based)
 with the surface types ``plane`` (n . x = h, n a unit vector), ``sphere`` ({"sphere": [x, y, z, r]}), ``cone`` and
 ``cylinder`` ({"spheres": two inscribed oriented spheres}); u = 0 on the first surface, u = 1 on the second.
+Unknown keys are errors naming their JSON Pointer (:data:`SPEC_KEYS`), except inside a free ``"meta"`` object
+(``symgeom schema blend-spec`` prints the JSON Schema).
+
+>>> blend_from_spec({"surfaces": [], "raduis": "1"})
+Traceback (most recent call last):
+...
+symgeom.errors.InputError: /raduis: unknown key 'raduis' of a blend spec (did you mean 'radius'? known: surfaces, \
+radius, spine, parameter_interval, bounds, component, meta)
 
 >>> plane = {"type": "plane", "normal": ["0", "0", "1"], "offset": "0"}
 >>> patch = blend_from_spec({"surfaces": [plane, {**plane, "normal": ["0", "1", "0"]}], "radius": "1"})
@@ -37,11 +45,14 @@ from symgeom.canal.patch import BlendPatch, check_spine_poles, parameter_interva
 from symgeom.errors import DegenerateConfigurationError, FieldError, InputError, NotRationalError, SymgeomError
 from symgeom.exact.field import FieldElement, exact, shrink
 from symgeom.exact.guards import check_construction_size
-from symgeom.exact.jsondata import number_from_json
+from symgeom.exact.jsondata import check_keys, number_from_json
 from symgeom.exact.vectors import cross, dot3, sign, sub
 from symgeom.laguerre.curves import value_at
 from symgeom.laguerre.regularity import describe_root, pipe_radius_is_regular
-from symgeom.laguerre.surfaces import Cone, OrientedPlane, quadric_from_json
+from symgeom.laguerre.surfaces import Cone, OrientedPlane, check_quadric_keys, quadric_from_json
+
+SPEC_KEYS = ("surfaces", "radius", "spine", "parameter_interval", "bounds", "component")
+"""The keys of a blend spec (besides ``"meta"``, the free object)."""
 
 
 def _check_curve_poles(f: Any, t0: Any, t1: Any) -> None:
@@ -134,7 +145,7 @@ def check_spec_size(spec: dict) -> None:
     def numbers(v: Any, where: str):
         if isinstance(v, dict):
             for k, x in v.items():
-                if k != "type":
+                if k not in ("type", "meta"):  # "meta" holds free notes, not numbers
                     yield from numbers(x, f"{where}/{k}")
         elif isinstance(v, list):
             for i, x in enumerate(v):
@@ -168,6 +179,10 @@ def blend_from_spec(spec: Any) -> BlendPatch:
     """Build the blend described by a spec dict (see the module docstring)."""
     if not isinstance(spec, dict):
         raise InputError("a blend spec is a JSON object")
+    check_keys(spec, SPEC_KEYS, "", "a blend spec")
+    if isinstance(spec.get("surfaces"), list):  # unknown keys first: a typo is named before its value is read
+        for k, s in enumerate(spec["surfaces"]):
+            check_quadric_keys(s, f"/surfaces/{k}")
     check_spec_size(spec)
     surfs = spec.get("surfaces")
     if not isinstance(surfs, list) or len(surfs) != 2:
@@ -183,7 +198,7 @@ def blend_from_spec(spec: Any) -> BlendPatch:
     if "radius" in spec and "spine" in spec:
         raise InputError("give either 'radius' (fixed radius) or 'spine' (variable radius), not both")
     if "spine" in spec:
-        f = io.from_dict(spec["spine"])
+        f = io.from_dict(spec["spine"], "/spine")
         if not isinstance(f, BezierCurve) or f.dimension != 4:
             raise InputError("'spine' must be a bezier-curve of dimension 4: spheres (x, y, z; r) in R^{3,1}")
         _check_curve_poles(f, exact(0) if t0 is None else t0, exact(1) if t1 is None else t1)
@@ -340,4 +355,4 @@ def _family_minus_parameter(Qc: Cone, fr: dict):
     return v1 if v1 != 0 else None
 
 
-__all__ = ["blend_from_spec", "blend_two_surfaces", "check_spec_size", "parse_bounds"]
+__all__ = ["SPEC_KEYS", "blend_from_spec", "blend_two_surfaces", "check_spec_size", "parse_bounds"]

@@ -13,6 +13,9 @@ JSON form (accepted by ``symgeom codegen`` and ``symgeom oracle`` besides the ge
 
     {"type": "expression", "variables": ["u", "v"], "domain": [["0", "1"], ["0", "1"]],
      "expressions": ["u**2 - v", "u*v/(1 + u**2)"], "names": ["f", "g"]}
+
+Unknown keys are errors naming their JSON Pointer (:data:`EXPRESSION_KEYS`), except inside a free ``"meta"``
+object (``symgeom schema expression`` prints the JSON Schema).
 """
 
 from __future__ import annotations
@@ -30,7 +33,10 @@ from symgeom.codegen.strategies import scalar_program
 from symgeom.errors import DegenerateConfigurationError, InputError, ResourceLimitError
 from symgeom.exact.field import FieldElement, exact, from_sympy, parse_expression
 from symgeom.exact.grammar import as_sympy
-from symgeom.exact.jsondata import number_from_json
+from symgeom.exact.jsondata import check_keys, number_from_json
+
+EXPRESSION_KEYS = ("type", "variables", "domain", "expressions", "names")
+"""The keys of an expression input (besides ``"meta"``, the free object)."""
 
 _IDENT = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")  # used with fullmatch: no "$" that would let "kern\n" through
 _IDENT_MAX = 63  # C99's significant length of an internal identifier
@@ -291,7 +297,17 @@ def _lift(prog: Program, e: Any, env: dict) -> Frac:
 
 def expression_from_json(d: dict) -> Expression:
     """The :class:`Expression` of its JSON form (see the module docstring); messages name the place as a JSON
-    Pointer (``/expressions/1``, ``/domain/0/1``)."""
+    Pointer (``/expressions/1``, ``/domain/0/1``).
+
+    >>> expression_from_json({"type": "expression", "variables": ["u"], "domain": [["0", "1"]], "expresions": []})
+    Traceback (most recent call last):
+    ...
+    symgeom.errors.InputError: /expresions: unknown key 'expresions' of an expression (did you mean 'expressions'? \
+known: type, variables, domain, expressions, names, meta)
+    """
+    if not isinstance(d, dict):
+        raise InputError("/: an expression input is a JSON object")
+    check_keys(d, EXPRESSION_KEYS, "", "an expression")
     for key in ("variables", "domain", "expressions"):
         if key not in d:
             raise InputError(f"/{key}: an expression input needs {key!r}")
@@ -337,4 +353,4 @@ def _at(where: str, fn, *args):
         raise InputError(f"{where}: {err}") from None
 
 
-__all__ = ["Expression", "check_identifier", "expression_from_json", "nest"]
+__all__ = ["EXPRESSION_KEYS", "Expression", "check_identifier", "expression_from_json", "nest"]

@@ -1,5 +1,6 @@
-"""Reading kernel and oracle inputs: the geometry JSON schema of :mod:`symgeom.io` (extra keys such as those
-of ``symgeom blend`` output are ignored) or an expression object (:mod:`symgeom.codegen.expression`).
+"""Reading kernel and oracle inputs: the geometry JSON schema of :mod:`symgeom.io` (the keys that symgeom's
+commands write, such as those of ``symgeom blend`` output, are accepted and not read; unknown keys are errors
+naming their JSON Pointer) or an expression object (:mod:`symgeom.codegen.expression`).
 
 >>> from_json_data({"type": "expression", "variables": ["u"], "domain": [["0", "1"]], "expressions": ["u**2"]}).names
 ('f',)

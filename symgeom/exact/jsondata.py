@@ -8,12 +8,17 @@ keys are refused. Numbers that are not integers stay JSON floats, which the exac
 decimals as strings: ``"0.1"`` is 1/10).
 
 Error messages name the place with a JSON Pointer, the form JSON Schema validators use: ``/points/1/0`` is
-the first coordinate of the second point.
+the first coordinate of the second point. Unknown keys are errors (:func:`check_keys`: a typo must not pass
+silently), except inside a free ``"meta"`` object, which every input object may carry.
 
 >>> loads_json('{"points": [["0", "1"], ["1/2", "1"]]}')
 {'points': [['0', '1'], ['1/2', '1']]}
 >>> pointer("points", 1, 0)
 '/points/1/0'
+>>> check_keys({"type": "bezier-curve", "ponts": []}, ("type", "points"))
+Traceback (most recent call last):
+...
+symgeom.errors.InputError: /ponts: unknown key 'ponts' (did you mean 'points'? known: type, points, meta)
 >>> loads_json('{"a": 1, "a": 2}')
 Traceback (most recent call last):
 ...
@@ -22,7 +27,9 @@ symgeom.errors.InputError: JSON input: the key 'a' appears twice in one object
 
 from __future__ import annotations
 
+import difflib
 import json
+from collections.abc import Iterable
 from pathlib import Path
 from typing import Any
 
@@ -46,6 +53,55 @@ def child(where: str, *parts: Any) -> str:
     '/points/2/1'
     """
     return where + pointer(*parts)
+
+
+META = "meta"
+"""The one key every input object may carry whatever its type: a free object (notes, provenance) that no reader
+looks into."""
+
+
+def shown(text: str, limit: int = 80) -> str:
+    """``text`` for a one-line message: cut to ``limit`` characters, control characters escaped.
+
+    >>> shown("a\\nb")
+    'a\\\\nb'
+    """
+    cut = text[:limit] + ("..." if len(text) > limit else "")
+    return cut if cut.isprintable() else ascii(cut)[1:-1]
+
+
+def check_keys(
+    d: dict, known: Iterable[str], where: str = "", what: str | None = None, also: Iterable[str] = (), schema: str = ""
+) -> None:
+    """Refuse a key of the object ``d`` that is neither in ``known`` nor in ``also`` nor ``"meta"`` (the free
+    object): the InputError names the key's JSON Pointer (``where`` is the pointer of ``d``), the closest known key
+    and the keys of ``known`` (``also``: further accepted keys, e.g. those that symgeom's commands write next to a
+    geometry, counted in the message and listed by ``symgeom schema SCHEMA``). ``"meta"``, when present, must be
+    an object. ``what`` (e.g. ``"a bezier-curve"``) is added to the message.
+
+    >>> check_keys({"radius": "1", "meta": {"anything": [1, 2]}}, ("surfaces", "radius"), "")
+    >>> check_keys({"meta": 3}, ("radius",), "/surfaces/0")
+    Traceback (most recent call last):
+    ...
+    symgeom.errors.InputError: /surfaces/0/meta: 'meta' must be an object (free notes: any keys), got int
+    """
+    names = [*dict.fromkeys([*known, META])]
+    more = [k for k in dict.fromkeys(also) if k not in names]
+    for k in d:
+        if k in names or k in more:
+            continue
+        key = str(k)
+        near = difflib.get_close_matches(key, names + more, n=1) if len(key) <= 64 else []
+        hint = f"did you mean {near[0]!r}? " if near else ""
+        of = f" of {what}" if what else ""
+        tail = f"; and {len(more)} keys that symgeom's commands write: symgeom schema {schema}" if more else ""
+        raise InputError(
+            f"{shown(child(where, key))}: unknown key {shown(repr(key))}{of} ({hint}known: {', '.join(names)}{tail})"
+        )
+    if META in d and not isinstance(d[META], dict):
+        raise InputError(
+            f"{child(where, META)}: 'meta' must be an object (free notes: any keys), got {type(d[META]).__name__}"
+        )
 
 
 def number_from_json(v: Any, where: str = "number") -> Any:
@@ -169,4 +225,4 @@ def read_json(path: str | Path, what: str | None = None) -> Any:
     return loads_json(data, what)
 
 
-__all__ = ["child", "loads_json", "number_from_json", "pointer", "read_json"]
+__all__ = ["META", "check_keys", "child", "loads_json", "number_from_json", "pointer", "read_json", "shown"]

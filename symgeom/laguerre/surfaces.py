@@ -17,7 +17,7 @@ from typing import Any
 from symgeom.errors import DegenerateConfigurationError, FieldError, InputError
 from symgeom.exact.field import exact, shrink
 from symgeom.exact.grammar import number_to_string
-from symgeom.exact.jsondata import child, number_from_json
+from symgeom.exact.jsondata import check_keys, child, number_from_json
 from symgeom.exact.vectors import cross, dot3, sign
 from symgeom.laguerre.minkowski import (
     OrientedSphere,
@@ -315,10 +315,52 @@ class Cone(NaturalQuadric):
         return f"Cone({self.p0}, {self.p1})"
 
 
-def quadric_from_json(d: Any, where: str = "") -> NaturalQuadric:
+QUADRIC_KEYS = {
+    "plane": ("type", "normal", "offset"),
+    "sphere": ("type", "sphere"),
+    "cone": ("type", "spheres"),
+    "cylinder": ("type", "spheres"),
+}
+"""The keys each Laguerre surface type is read from (besides ``"meta"``, the free object)."""
+
+CAD_IMPORT_KEYS = {
+    "plane": ("unit_exact",),
+    "sphere": (),
+    "cone": ("frame", "ref_radius", "semi_angle"),
+    "cylinder": ("frame",),
+}
+"""The keys ``symgeom import`` writes next to an analytic face (:func:`symgeom.cad.reading.analytic_json`),
+accepted and not read."""
+
+
+def check_quadric_keys(d: Any, where: str = "", extra: tuple = ()) -> None:
+    """Refuse an unknown key of a Laguerre surface ``d`` (an object whose ``"type"`` is plane, sphere, cone or
+    cylinder; anything else is left to :func:`quadric_from_json`), naming its JSON Pointer.
+
+    >>> check_quadric_keys({"type": "sphere", "sphere": ["0", "0", "0", "1"], "unit_exact": True}, "/surfaces/1")
+    Traceback (most recent call last):
+    ...
+    symgeom.errors.InputError: /surfaces/1/unit_exact: unknown key 'unit_exact' of a sphere (known: type, sphere, meta)
+    """
+    t = d.get("type") if isinstance(d, dict) else None
+    if isinstance(t, str) and t in QUADRIC_KEYS:
+        check_keys(d, (*QUADRIC_KEYS[t], *extra), where, f"a {t}", also=CAD_IMPORT_KEYS[t], schema=t)
+
+
+def quadric_from_json(d: Any, where: str = "", extra: tuple = ()) -> NaturalQuadric:
     """Parse ``{"type": "plane", "normal": [...], "offset": h}``, ``{"type": "sphere", "sphere": [x, y, z, r]}``
     or ``{"type": "cone" | "cylinder", "spheres": [[x, y, z, r], [x, y, z, r]]}`` (exact numbers; ``where`` is
-    the JSON Pointer of ``d``, for messages)."""
+    the JSON Pointer of ``d``, for messages; ``extra``: further keys the caller reads, e.g. ``"bounds"`` in a
+    march spec). Unknown keys are errors naming their pointer, except inside ``"meta"``.
+
+    >>> quadric_from_json({"type": "sphere", "sphere": ["0", "0", "0", "1"], "meta": {"note": "unit"}})
+    SphereSurface(OrientedSphere((0, 0, 0); 1))
+    >>> quadric_from_json({"type": "plane", "normal": ["0", "0", "1"], "ofset": "0"}, "/surfaces/0")
+    Traceback (most recent call last):
+    ...
+    symgeom.errors.InputError: /surfaces/0/ofset: unknown key 'ofset' of a plane (did you mean 'offset'? known: \
+type, normal, offset, meta; and 1 keys that symgeom's commands write: symgeom schema plane)
+    """
 
     def numbers(v: Any, n: int, at: str) -> list:
         if not isinstance(v, list) or len(v) != n:
@@ -331,6 +373,7 @@ def quadric_from_json(d: Any, where: str = "") -> NaturalQuadric:
     if not isinstance(d, dict) or "type" not in d:
         raise InputError(f"{where or '/'}: a surface is an object with a 'type'")
     t = d["type"]
+    check_quadric_keys(d, where, extra)
     try:
         if t == "plane":
             return OrientedPlane(vector("normal", 3), number_from_json(d["offset"], child(where, "offset")))
@@ -350,4 +393,13 @@ def quadric_from_json(d: Any, where: str = "") -> NaturalQuadric:
     raise InputError(f"{child(where, 'type')}: unknown surface type {t!r:.40} (plane, sphere, cone, cylinder)")
 
 
-__all__ = ["Cone", "NaturalQuadric", "OrientedPlane", "SphereSurface", "quadric_from_json"]
+__all__ = [
+    "CAD_IMPORT_KEYS",
+    "QUADRIC_KEYS",
+    "Cone",
+    "NaturalQuadric",
+    "OrientedPlane",
+    "SphereSurface",
+    "check_quadric_keys",
+    "quadric_from_json",
+]

@@ -16,6 +16,15 @@ orientations included: the ball lies on the side the normals point to) or geomet
 A surface may carry its own ``"bounds"``. Unbounded quadrics without bounds get a box around the data: the
 bounding box of the parametric surfaces enlarged by half, else a box of 3 times the data's extent around its
 centre (the spheres' centres and radii, the planes' points nearest the origin).
+
+Unknown keys are errors naming their JSON Pointer (:data:`SPEC_KEYS`), except inside a free ``"meta"`` object
+(``symgeom schema march-spec`` prints the JSON Schema):
+
+>>> faces_from_spec({"surfaces": [], "tolerence": "1e-6"})
+Traceback (most recent call last):
+...
+symgeom.errors.InputError: /tolerence: unknown key 'tolerence' of a march spec (did you mean 'tolerance'? known: \
+surfaces, radius, radius_law, tolerance, angle_tolerance, bounds, start, components, precision, meta)
 """
 
 from __future__ import annotations
@@ -24,7 +33,7 @@ from typing import Any
 
 from symgeom import io
 from symgeom.errors import InputError
-from symgeom.exact.jsondata import number_from_json
+from symgeom.exact.jsondata import check_keys, number_from_json
 from symgeom.laguerre.surfaces import Cone, NaturalQuadric, OrientedPlane, SphereSurface, quadric_from_json
 from symgeom.numeric.context import FLOAT, MAX_DIGITS, real_value
 from symgeom.numeric.faces import Face, parse_bounds
@@ -34,6 +43,9 @@ from symgeom.numeric.radius import ConstantRadius, RadiusLaw, parse_radius_law
 
 LAGUERRE_TYPES = ("plane", "sphere", "cone", "cylinder")
 GEOMETRY_TYPES = ("bezier-surface", "bspline-surface")
+SPEC_KEYS = ("surfaces", "radius", "radius_law", "tolerance", "angle_tolerance", "bounds", "start", "components")
+SPEC_KEYS += ("precision",)
+"""The keys of a march spec (besides ``"meta"``, the free object)."""
 
 
 def _surface(d: Any, k: int) -> tuple[Any, dict]:
@@ -41,9 +53,9 @@ def _surface(d: Any, k: int) -> tuple[Any, dict]:
         raise InputError(f"/surfaces/{k}: a surface is an object with a 'type'")
     t = d["type"]
     if t in LAGUERRE_TYPES:
-        return quadric_from_json(d, f"/surfaces/{k}"), d
+        return quadric_from_json(d, f"/surfaces/{k}", ("bounds",)), d
     if t in GEOMETRY_TYPES:
-        obj = io.from_dict(d, f"/surfaces/{k}")
+        obj = io.from_dict(d, f"/surfaces/{k}", ("orientation",))
         return obj, d
     raise InputError(
         f"/surfaces/{k}/type: unknown type {t!r:.60} (Laguerre: {', '.join(LAGUERRE_TYPES)}; geometry: "
@@ -92,7 +104,10 @@ def default_bounds(objs: list[Any]) -> tuple:
 
 
 def faces_from_spec(spec: dict) -> tuple[Face, Face, list[Any]]:
-    """The two faces of a spec and the underlying exact objects."""
+    """The two faces of a spec and the underlying exact objects (unknown keys of the spec are refused first)."""
+    if not isinstance(spec, dict):
+        raise InputError("a march spec is a JSON object")
+    check_keys(spec, SPEC_KEYS, "", "a march spec")
     surfs = spec.get("surfaces")
     if not isinstance(surfs, list) or len(surfs) != 2:
         raise InputError("the spec needs 'surfaces': a list of two surfaces")
@@ -159,6 +174,7 @@ def options_from_spec(spec: dict) -> dict:
 
 
 __all__ = [
+    "SPEC_KEYS",
     "default_bounds",
     "faces_from_spec",
     "law_from_spec",
