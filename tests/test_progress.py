@@ -223,13 +223,14 @@ def test_progress_forces_the_bar_into_a_pipe():
 BOOM = textwrap.dedent(
     """
     import sys
+    import time
     from symgeom.bench.harness import case, time_call
     from symgeom.errors import InputError
     from symgeom.cli.main import main
 
     @case("boom")
     def boom(repeat):
-        time_call("a first timing", lambda: sum(range(10)), 3)
+        time_call("a first timing", lambda: time.sleep(0.15), 3)  # longer than the bar's 0.1 s redraw interval
         raise InputError("the case failed on purpose")
 
     sys.exit(main(sys.argv[1:]))
