@@ -42,6 +42,7 @@ import numpy as np
 
 from symgeom.bench.harness import CaseResult, Timing, case
 from symgeom.cad.measure import Analytic, faces_of, measure_faces
+from symgeom.exact.doubles import nearest_double
 
 GRID = 21
 
@@ -335,7 +336,7 @@ def run_configuration(conf: Configuration, repeat: int, workdir: Path, grid: int
     """One row: OCCT's fillet and symgeom's exported surface for ``conf``, measured by the same code, timed in
     interleaved runs (one warm-up of each, then ``repeat`` timed runs of each, alternating)."""
     analytic = [Analytic.from_json(s) for s in conf.surfaces]
-    R = float(Fraction(conf.radius))
+    R = nearest_double(conf.radius, "radius")
     row: dict[str, Any] = {"case": conf.name, "radius": conf.radius, "note": conf.note}
     occ: dict[str, Any] = {}
     sg: dict[str, Any] = {}
@@ -426,7 +427,7 @@ def _symgeom_row(
     fused: Any = None,
 ) -> None:
     """Fill symgeom's half of a row: the exported BREP (and a STEP export) read back and measured, the timings."""
-    R = float(Fraction(conf.radius))
+    R = nearest_double(conf.radius, "radius")
     b, rep, _dt = first
     sg.update(status="ok", route=b.route, configuration=b.configuration, patches=len(b.patches))
     sg["bidegrees"] = sorted({f"({d[0]},{d[1]})" for d in b.patches})

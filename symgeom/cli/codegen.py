@@ -76,6 +76,28 @@ def add_parser(sub: Any) -> None:
 _INTEGER = re.compile(r"[+-]?[0-9]{1,20}")
 
 
+def _generate(args, obj, name, tol, points, seed, flags, time_points, stage):
+    """:func:`symgeom.codegen.report.generate` with the command's options (a failed verification is reported, not
+    raised)."""
+    from symgeom.codegen.report import generate
+
+    return generate(
+        obj,
+        args.target,
+        name,
+        args.quantity,
+        args.strategy,
+        tolerance=tol,
+        check=not args.no_verify,
+        points=points,
+        seed=seed,
+        flags=flags,
+        time_points=time_points,
+        raise_on_failure=False,
+        on_stage=stage,
+    )
+
+
 def _stages(bar: Progress):
     """The ``on_stage`` callback of :func:`symgeom.codegen.report.generate` on the bar: a stage that starts ends
     the one before."""
@@ -132,7 +154,7 @@ def run(args: argparse.Namespace) -> int:
     from symgeom.codegen.flags import check_flags
     from symgeom.codegen.harness import MAX_POINTS, MAX_SEED, MAX_TIME_POINTS
     from symgeom.codegen.inputs import load_input
-    from symgeom.codegen.report import check_output_folder, generate, shown_path
+    from symgeom.codegen.report import check_output_folder, shown_path
     from symgeom.patchset import SurfaceSet
 
     # every check before any work
@@ -166,21 +188,7 @@ def run(args: argparse.Namespace) -> int:
     elif args.patch is not None:
         raise InputError(f"--patch: {shown_path(args.input)} is not a surface-set")
     with Progress(args, total=1 if args.no_verify else 2, desc="codegen", unit="step") as bar:
-        g = generate(
-            obj,
-            args.target,
-            args.name,
-            args.quantity,
-            args.strategy,
-            tolerance=tol,
-            check=not args.no_verify,
-            points=points,
-            seed=seed,
-            flags=flags,
-            time_points=time_points,
-            raise_on_failure=False,
-            on_stage=_stages(bar),
-        )
+        g = _generate(args, obj, args.name, tol, points, seed, flags, time_points, _stages(bar))
     failed = g.verification is not None and g.verification.status == "failed"
     if failed and existed:  # an existing folder is replaced by a successful run only
         if args.json:
@@ -213,7 +221,7 @@ def run(args: argparse.Namespace) -> int:
 def _run_set(args, obj, ks, tol, points, seed, flags, time_points, existed) -> int:
     """Every patch of a surface-set: kernels NAME_pK in one folder, one report.json with all their reports."""
     from symgeom.codegen.expression import check_identifier
-    from symgeom.codegen.report import FORMAT, generate, shown_path, write_folder
+    from symgeom.codegen.report import FORMAT, shown_path, write_folder
 
     gens = []
     with Progress(args, total=len(ks) * (1 if args.no_verify else 2), desc="codegen", unit="step") as bar:
@@ -221,23 +229,7 @@ def _run_set(args, obj, ks, tol, points, seed, flags, time_points, existed) -> i
         for k in ks:
             name = f"{args.name}_p{k}"
             check_identifier(name, "--name")
-            gens.append(
-                generate(
-                    obj.patches[k],
-                    args.target,
-                    name,
-                    args.quantity,
-                    args.strategy,
-                    tolerance=tol,
-                    check=not args.no_verify,
-                    points=points,
-                    seed=seed,
-                    flags=flags,
-                    time_points=time_points,
-                    raise_on_failure=False,
-                    on_stage=stage,
-                )
-            )
+            gens.append(_generate(args, obj.patches[k], name, tol, points, seed, flags, time_points, stage))
             bar.to(len(gens) * (1 if args.no_verify else 2))
     failed = [k for k, g in zip(ks, gens) if g.verification is not None and g.verification.status == "failed"]
     files: dict[str, str] = {}

@@ -11,6 +11,7 @@ its binary representation.
 from __future__ import annotations
 
 import decimal
+import math
 import numbers
 import re
 from fractions import Fraction
@@ -187,6 +188,38 @@ def rationalize(x: float, max_denominator: int = 10**6) -> fmpq:
     return fmpq(f.numerator, f.denominator)
 
 
+def _simplest_between(a: Fraction, b: Fraction) -> Fraction:
+    """The simplest rational in [a, b] for 0 < a <= b."""
+    n = math.floor(a)
+    if n == a:
+        return Fraction(n)
+    if n + 1 <= b:
+        return Fraction(n + 1)
+    return n + 1 / _simplest_between(1 / (b - n), 1 / (a - n))
+
+
+def simplest_rational(x: float, tol: float) -> fmpq:
+    """The rational with the smallest denominator (then numerator) in [x - tol, x + tol] around the exact value
+    of the double ``x`` (Stern-Brocot descent by continued fractions); ``tol = 0`` gives :func:`from_float`.
+
+    >>> simplest_rational(0.1, 1e-12), simplest_rational(-2.5000000000001, 1e-12), simplest_rational(0.5, 0)
+    (1/10, -5/2, 1/2)
+    """
+    q0 = from_float(x)
+    if tol <= 0:
+        return q0
+    fx = Fraction(int(q0.p), int(q0.q))
+    t = Fraction(tol)
+    a, b = fx - t, fx + t
+    if a <= 0 <= b:
+        q = Fraction(0)
+    elif b < 0:
+        q = -_simplest_between(-b, -a)
+    else:
+        q = _simplest_between(a, b)
+    return fmpq(q.numerator, q.denominator)
+
+
 __all__ = [
     "decimal_literal",
     "from_float",
@@ -194,5 +227,6 @@ __all__ = [
     "plain_rational",
     "rationalize",
     "refuse_float",
+    "simplest_rational",
     "to_rational",
 ]

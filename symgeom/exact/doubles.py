@@ -1,10 +1,10 @@
 """Exact values to doubles, each rounded once to the nearest double: what every float output of an exact object
 (CAD files, meshes, reports) goes through.
 
-Rationals are divided with Python's correctly rounded integer division; elements of Q(sqrt d) (real, without
-parameters) get a candidate from an 80-bit ball and are then checked exactly against the two rounding midpoints
-around it, so the result is the nearest double, never a double rounding. :class:`RoundingLog` keeps the
-largest error made, for the export report.
+Rationals are divided with Python's correctly rounded integer division; elements of Q(sqrt d) go through
+``float(FieldElement)``, which is the nearest double too (checked exactly against the rounding midpoints); this
+module adds what an export needs on top: refusals of parameters, non-real values and overflow, named.
+:class:`RoundingLog` keeps the largest error made, for the export report.
 
 >>> from flint import fmpq
 >>> from symgeom.exact import exact
@@ -18,18 +18,13 @@ True
 from __future__ import annotations
 
 import math
-from fractions import Fraction
 from typing import Any
 
 from flint import fmpq
 
 from symgeom.errors import InputError, ResourceLimitError
+from symgeom.exact.coerce import from_float
 from symgeom.exact.field import FieldElement, exact
-
-
-def _q(f: float) -> fmpq:
-    fr = Fraction(f)
-    return fmpq(fr.numerator, fr.denominator)
 
 
 def _rational_to_double(q: fmpq, what: str) -> float:
@@ -55,19 +50,10 @@ def nearest_double(x: Any, what: str = "value") -> float:
             v = v.to_rational()
     if not isinstance(v, FieldElement):
         return _rational_to_double(fmpq(v), what)
-    f = float(v)
+    f = float(v)  # FieldElement.__float__ is the nearest double, checked exactly
     if not math.isfinite(f):
         raise ResourceLimitError(f"{what}: {v} is beyond the range of doubles")
-    for _ in range(8):
-        lo = (_q(f) + _q(math.nextafter(f, -math.inf))) / 2
-        hi = (_q(f) + _q(math.nextafter(f, math.inf))) / 2
-        if v < lo:
-            f = math.nextafter(f, -math.inf)
-        elif v > hi:
-            f = math.nextafter(f, math.inf)
-        else:
-            return f
-    raise InputError(f"{what}: cannot round {v} to a double")  # pragma: no cover - the ball is 80 bits wide
+    return f
 
 
 class RoundingLog:
@@ -80,7 +66,7 @@ class RoundingLog:
     def round(self, x: Any, what: str = "value") -> float:
         f = nearest_double(x, what)
         v = exact(x, what=what)
-        err = abs(float(v - _q(f))) if not (isinstance(v, fmpq) and v == _q(f)) else 0.0
+        err = abs(float(v - from_float(f))) if not (isinstance(v, fmpq) and v == from_float(f)) else 0.0
         self.max_error = max(self.max_error, err)
         self.count += 1
         return f

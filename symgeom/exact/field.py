@@ -26,6 +26,7 @@ All heavy arithmetic is python-flint ``fmpq_mpoly`` in one lex context per field
 
 from __future__ import annotations
 
+import math
 import re
 from collections.abc import Iterable, Mapping
 from fractions import Fraction
@@ -725,9 +726,33 @@ class FieldElement:
             return _arb_to_mpmath(self, bits, dps)
 
     def __float__(self) -> float:
-        """The nearest double, from an 80-bit ball: a numeric output of an exact value, never an input to exact
-        arithmetic (operands that are floats are refused, see ``_other``)."""
-        return float(self._arb(80).mid())
+        """The nearest double: a numeric output of an exact value, never an input to exact arithmetic (operands
+        that are floats are refused, see ``_other``). Balls of growing precision around the value until both of their
+        ends round to the same double: the nearest double, never a double rounding, even under cancellation.
+
+        >>> float(exact("sqrt(2)")) == 2 ** 0.5, float(exact("(1 + sqrt(5))/2")) == (1 + 5 ** 0.5) / 2
+        (True, True)
+        """
+        v: Scalar = self
+        if self.field.has_imaginary_unit:
+            if self.imag != 0:
+                raise FieldError(f"{self} is not a real number")
+            v = self.real
+        if isinstance(v, FieldElement) and v.is_rational():
+            v = v.to_rational()
+        if not isinstance(v, FieldElement):
+            return _nearest_double(fmpq(v))
+        for prec in (80, 256, 1024, 4096, 16384):  # more bits where the value cancels
+            ball = v._arb(prec)
+            with flint_ctx.workprec(2 * prec + 64):  # the ends exactly (arb rounds them to the working precision)
+                lower, upper = ball.lower(), ball.upper()
+            ends = []
+            for end in (lower, upper):
+                m, e = end.man_exp()
+                ends.append(_nearest_double(fmpq(int(m) * 2 ** int(e)) if e >= 0 else fmpq(int(m), 2 ** -int(e))))
+            if ends[0] == ends[1]:  # both ends of a ball around v round to one double: so does v
+                return ends[0]
+        raise FieldError(f"cannot round {v} to a double")  # pragma: no cover - 16384 bits separate any tie
 
     def to_complex(self) -> complex:
         """The value as a Python complex (numeric output, like ``float``)."""
@@ -969,6 +994,14 @@ def exact(x: Any, field: Field | None = None, what: str = "value") -> Scalar:
     if mod.startswith("sympy"):
         return from_sympy(x)
     return to_rational(x, what)
+
+
+def _nearest_double(q: fmpq) -> float:
+    """The nearest double of a rational (correctly rounded integer division; +-inf beyond the range)."""
+    try:
+        return int(q.p) / int(q.q)
+    except OverflowError:
+        return math.inf if q > 0 else -math.inf
 
 
 def to_mp(v: Any, dps: int = 30):

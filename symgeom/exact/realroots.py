@@ -52,43 +52,49 @@ class UndecidedRootError(InputError):
         self.at = at
 
 
-def bernstein_root_intervals(c: list, width: Any, max_depth: int = 48) -> list[tuple[Any, Any]]:
-    """The real roots in [0, 1] of a polynomial given by Bernstein coefficients ``c`` over any exact ordered field
-    (rationals, Q(sqrt d)): exact roots as (x, x) at dyadic points, the others in intervals (lo, hi) of width at
-    most ``width`` holding exactly one root (one sign variation, Descartes' rule on the Bernstein form). The zero
-    polynomial has none; :class:`UndecidedRootError` when ``max_depth`` halvings do not separate them.
+def bernstein_root_intervals(
+    c: list, width: Any = None, max_depth: int = 48, lo: Any = 0, hi: Any = 1
+) -> list[tuple[Any, Any]]:
+    """The real roots in [lo, hi] of a polynomial given by its Bernstein coefficients ``c`` on [lo, hi], over any
+    exact ordered field (rationals, Q(sqrt d)), in increasing order: exact roots as (x, x) at the ends and at
+    dyadic points, the others in intervals (a, b) holding exactly one root (one sign variation, Descartes' rule on
+    the Bernstein form) of width at most ``width`` (None: as isolated as the rule first says). The zero polynomial
+    has none; :class:`UndecidedRootError` when ``max_depth`` halvings do not separate them (a multiple root, or
+    roots closer than ``width``).
 
     >>> bernstein_root_intervals([1, -2, 1], "1/4")  # 6 t^2 - 6 t + 1: roots (3 -+ sqrt 3)/6
     [(0, 1/4), (3/4, 1)]
     >>> bernstein_root_intervals([1, -1, 1], "1/4")  # (1 - 2 t)^2: the double root, exactly
     [(1/2, 1/2)]
     """
-    w = to_rational(width)
+    w = None if width is None else to_rational(width)
+    lo, hi = to_rational(lo), to_rational(hi)
     if all(sign(x) == 0 for x in c):
         return []
-    out: list[tuple[Any, Any]] = []
-
-    def isolate(c: list, lo: fmpq, hi: fmpq, depth: int) -> None:
-        v = sign_variations(c)
+    out: list[tuple[Any, Any]] = [(lo, lo)] if sign(c[0]) == 0 else []
+    stack: list = [(lo, hi, c, 0)]  # pieces to look at, and exact roots (a, a) in their place in the order
+    while stack:
+        item = stack.pop()
+        if len(item) == 2:
+            out.append(item)
+            continue
+        a, b, cc, depth = item
+        v = sign_variations(cc)
         if v == 0:
-            return
-        if v == 1 and hi - lo <= w:
-            out.append((lo, hi))
-            return
+            continue
+        if v == 1 and (w is None or b - a <= w):
+            out.append((a, b))
+            continue
         if depth >= max_depth:
-            raise UndecidedRootError(lo)
-        left, right = split_half(c)
-        mid = (lo + hi) / 2
-        isolate(left, lo, mid, depth + 1)
+            raise UndecidedRootError(a)
+        left, right = split_half(cc)
+        mid = (a + b) / 2
+        stack.append((mid, b, right, depth + 1))
         if sign(left[-1]) == 0:
-            out.append((mid, mid))
-        isolate(right, mid, hi, depth + 1)
-
-    if sign(c[0]) == 0:
-        out.append((fmpq(0), fmpq(0)))
-    isolate(c, fmpq(0), fmpq(1), 0)
+            stack.append((mid, mid))
+        stack.append((a, mid, left, depth + 1))
     if sign(c[-1]) == 0:
-        out.append((fmpq(1), fmpq(1)))
+        out.append((hi, hi))
     return out
 
 
@@ -211,25 +217,8 @@ def _bernstein_on(p: fmpq_poly, lo: fmpq, hi: fmpq) -> list[fmpq]:
 
 def _isolate_squarefree(f: fmpq_poly, lo: fmpq, hi: fmpq) -> list[tuple[fmpq, fmpq]]:
     """Isolating intervals in (lo, hi) for the roots of a square-free f without rational roots."""
-    out = []
-    stack = [(lo, hi, _bernstein_on(f, lo, hi))]
-    guard = 0
-    while stack:
-        a, b, c = stack.pop()
-        guard += 1
-        if guard > 100_000:  # pragma: no cover - Descartes bisection terminates for square-free input
-            raise InputError("root isolation did not terminate")
-        v = sign_variations(c)
-        if v == 0:
-            continue
-        if v == 1:
-            out.append((a, b))
-            continue
-        m = (a + b) / 2
-        left, right = split_half(c)
-        stack.append((m, b, right))
-        stack.append((a, m, left))
-    return out
+    # square-free: Descartes bisection terminates; the depth bound is only a guard
+    return bernstein_root_intervals(_bernstein_on(f, lo, hi), None, 100_000, lo, hi)
 
 
 def _reverse(p: fmpq_poly) -> fmpq_poly:

@@ -18,9 +18,9 @@ from symgeom.bezier import BezierSurface
 from symgeom.bspline import BSplineSurface
 from symgeom.cad.exporting import export_geometry
 from symgeom.cad.files import read_shape, write_shape
-from symgeom.cad.rationals import simplest_rational
 from symgeom.cad.reading import import_shape
 from symgeom.cli.main import main
+from symgeom.exact.coerce import simplest_rational
 from symgeom.exact.field import exact
 from symgeom.laguerre.minkowski import OrientedSphere
 from symgeom.laguerre.surfaces import Cone, quadric_from_json

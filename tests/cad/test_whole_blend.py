@@ -7,13 +7,13 @@ non-degenerate, consistently oriented triangles."""
 from __future__ import annotations
 
 import json
-import math
 from fractions import Fraction
 
 import numpy as np
 import pytest
 
 from symgeom.cad.files import read_shape
+from symgeom.cad.measure import Analytic
 from symgeom.cad.shape import free_boundary
 from symgeom.cli.main import main
 
@@ -33,28 +33,10 @@ SPECS = {
 TOLERANCE = {"brep": 1e-11, "step": 1e-9}
 
 
-class ConeDistance:
-    """Unsigned distance to the nappe of the cone through two inscribed spheres (c0, r0), (c1, r1)."""
-
-    def __init__(self, s0, s1):
-        c0, c1 = np.array([float(x) for x in s0[:3]]), np.array([float(x) for x in s1[:3]])
-        r0, r1 = float(s0[3]), float(s1[3])
-        d = c1 - c0
-        L = np.linalg.norm(d)
-        self.axis = d / L * (1 if r1 > r0 else -1)  # towards growing |radius|
-        self.apex = c0 - r0 / (r1 - r0) * d
-        self.sin = abs(r1 - r0) / L
-        self.cos = math.sqrt(1 - self.sin**2)
-
-    def __call__(self, x):
-        w = x - self.apex
-        h = float(np.dot(w, self.axis))
-        rho = float(np.linalg.norm(w - h * self.axis))
-        return abs(rho * self.cos - h * self.sin)
-
-
-def plane_distance(x):
-    return abs(float(x[2]))
+def distance_to(surface: dict):
+    """Unsigned distance to a surface of the spec (:class:`symgeom.cad.measure.Analytic`), for one point."""
+    S = Analytic.from_json(surface)
+    return lambda x: float(S.distance(np.asarray(x, dtype=float)[None, :])[0])
 
 
 @pytest.fixture(scope="module", params=list(SPECS))
@@ -93,7 +75,7 @@ def test_rolling_ball_condition_on_every_face(exported, fmt):
     name, _, files = exported
     spec = SPECS[name]
     R = float(Fraction(spec["radius"]))
-    cone = ConeDistance(*spec["surfaces"][1]["spheres"])
+    plane_distance, cone = (distance_to(S) for S in spec["surfaces"])
     shape = read_shape(files[fmt])
     faces = faces_of(shape)
     assert len(faces) >= 2
@@ -118,7 +100,7 @@ def test_free_boundary_is_two_closed_contact_curves(exported, fmt):
 
     name, _, files = exported
     spec = SPECS[name]
-    cone = ConeDistance(*spec["surfaces"][1]["spheres"])
+    plane_distance, cone = (distance_to(S) for S in spec["surfaces"])
     wires, info = free_boundary(read_shape(files[fmt]))
     assert len(wires) == 2 and all(w["closed"] for w in info), info
     on = []
