@@ -1,67 +1,79 @@
-"""The Bernstein basis in homogeneous, binomial-scaled form, and the polynomial contexts that carry it.
+"""The Bernstein basis in binomial-scaled form, and the polynomial contexts that carry it.
 
-symgeom stores a Bezier object of degree n in direction t by the homogeneous polynomial
+symgeom stores a Bezier object of degree n in direction t by the polynomial
 
-    H(a, b) = sum_i binom(n, i) P_i a**(n - i) b**i,        P(t) = H(1 - t, t),
+    h(x) = sum_i binom(n, i) P_i x**i,        P(t) = (1 - t)**n h(t / (1 - t)),
 
-one such polynomial per coordinate (tensor products use one pair (a_d, b_d) per direction). In this form the
-operators of Elber 1992, ch. 2 are single FLINT operations:
+one such polynomial per coordinate (tensor products use one variable x_d per direction). ``h`` is the
+homogeneous binomial-scaled form H(a, b) = sum_i binom(n, i) P_i a**(n - i) b**i at a = 1, b = x: the same
+coefficients, one variable fewer per direction, so FLINT multiplies it on its dense fast path (a product of two
+(32, 32) surfaces is one product of two polynomials in two variables, not of two sparse homogeneous polynomials
+in four). The degree n is kept beside the polynomial. In this form the operators of Elber 1992, ch. 2 are single
+FLINT operations:
 
-* product (2.12)-(2.14):  H1 * H2 (the binomial factors of (2.12) are absorbed by the scaling);
-* degree elevation (2.8)-(2.9):  H * (a + b)**k;
-* derivative (2.1)-(2.3):  dH/db - dH/da;
-* subdivision / affine reparametrization:  H((1 - t0) a + (1 - t1) b, t0 a + t1 b);
-* composition (6.1)-(6.3):  H(W - U, U) for an inner curve U/W;
-* evaluation:  H(1 - t, t).
+* product (2.12)-(2.14):  h1 * h2 (the binomial factors of (2.12) are absorbed by the scaling);
+* degree elevation (2.8)-(2.9):  h * (1 + x)**k;
+* derivative (2.1)-(2.3):  dH/db - dH/da at (1, x), which is (1 + x) h' - n h by Euler's identity
+  a H_a + b H_b = n H;
+* subdivision, affine and Moebius reparametrization, composition (6.1)-(6.3), evaluation: the homogeneous
+  substitution H(A, B) = sum_i c_i A**(n - i) B**i (:func:`substitute`), by Horner's rule in B with the powers
+  of A.
 
 The control points are recovered by dividing coefficients by the binomials. This module holds the contexts and
 the small helpers shared by curves and surfaces.
+
+>>> from symgeom.exact.field import QQ
+>>> bc = bernstein_context(QQ, 1)
+>>> x = bc.gens[bc.x(0)]
+>>> h = 2 * x  # the line P0 = 0, P1 = 2 (degree 1: binom(1, 1) * 2 * x)
+>>> substitute(h, bc, {0: (bc.ctx.constant(1), bc.ctx.constant(1))}, (1,), bc) == bc.ctx.constant(2)
+True
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from dataclasses import field as dataclass_field
 from functools import cache, lru_cache
 from math import comb
+from typing import Any
 
-import numpy as np
-from flint import fmpq, fmpq_mpoly, fmpq_mpoly_ctx
+from flint import fmpq, fmpq_mpoly, fmpq_mpoly_ctx, fmpz, fmpz_poly
 
-from symgeom.exact.field import Field
+from symgeom.exact.field import Field, reduce_radicals
 
 
 @dataclass(frozen=True)
 class BernsteinContext:
     """The FLINT context for Bezier objects with ``k`` parameter directions over ``field``.
 
-    Variables, in lex order: the field's radicals, then ``_a0, _b0, _a1, _b1, ...`` (the homogeneous
-    Bernstein variables of each direction), then the field's parameters.
+    Variables, in lex order: the field's radicals, then ``_x0, _x1, ...`` (the scaled Bernstein variable of each
+    direction), then the field's parameters.
     """
 
     field: Field
     k: int
     ctx: fmpq_mpoly_ctx
     nrad: int
+    gens: tuple[fmpq_mpoly, ...] = dataclass_field(init=False, repr=False, compare=False)
 
-    def a(self, d: int) -> int:
-        """Index of the variable a_d (weight of 1 - t_d)."""
-        return self.nrad + 2 * d
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "gens", tuple(self.ctx.gens()))
 
-    def b(self, d: int) -> int:
-        """Index of the variable b_d (weight of t_d)."""
-        return self.nrad + 2 * d + 1
+    def x(self, d: int) -> int:
+        """Index of the variable x_d (the scaled Bernstein variable of direction d)."""
+        return self.nrad + d
 
-    @property
-    def gens(self) -> tuple[fmpq_mpoly, ...]:
-        return self.ctx.gens()
+    def lift(self, d: int) -> fmpq_mpoly:
+        """1 + x_d: the homogeneous a_d + b_d, the factor of one degree elevation in direction d."""
+        return 1 + self.gens[self.nrad + d]
 
     def one_power(self, degrees: tuple[int, ...]) -> fmpq_mpoly:
-        """prod_d (a_d + b_d)**n_d: the constant function 1 at the given degrees."""
-        g = self.gens
+        """prod_d (1 + x_d)**n_d: the constant function 1 at the given degrees."""
         out = self.ctx.constant(1)
         for d, n in enumerate(degrees):
             if n:
-                out = out * (g[self.a(d)] + g[self.b(d)]) ** n
+                out = out * self.lift(d) ** n
         return out
 
     def to_field(self, p: fmpq_mpoly) -> fmpq_mpoly:
@@ -72,22 +84,219 @@ class BernsteinContext:
         """A polynomial of the field's context, moved into this context."""
         return p.project_to_context(self.ctx)
 
+    def free_of_bernstein(self, p: fmpq_mpoly) -> bool:
+        """Does ``p`` depend on no Bernstein variable (only on the field's radicals and parameters)?"""
+        if p.is_zero():
+            return True
+        degs = p.degrees()
+        return all(degs[self.x(d)] == 0 for d in range(self.k))
+
 
 @cache
 def bernstein_context(field: Field, k: int) -> BernsteinContext:
     names = list(field.radical_names)
-    for d in range(k):
-        names += [f"_a{d}", f"_b{d}"]
+    names += [f"_x{d}" for d in range(k)]
     names += list(field.params)
     ctx = fmpq_mpoly_ctx.get(tuple(names), "lex")
     return BernsteinContext(field, k, ctx, field.nrad)
+
+
+def substitute(
+    p: fmpq_mpoly,
+    bc: BernsteinContext,
+    images: dict[int, tuple[fmpq_mpoly, fmpq_mpoly]],
+    degrees: tuple[int, ...],
+    target: BernsteinContext,
+    keep: dict[int, int] | None = None,
+    what: str = "substitution",
+) -> fmpq_mpoly:
+    """The homogeneous substitution (a_d, b_d) -> (A_d, B_d) for the directions d of ``images``.
+
+    ``p`` is a scaled Bernstein polynomial of ``bc`` of the given degrees; the result, in ``target``'s context, is
+    H(A, B) = sum_i c_i prod_d A_d**(n_d - i_d) B_d**i_d, with A_d, B_d polynomials of ``target``. The directions
+    not substituted go to the directions ``keep[d]`` of ``target`` (default: the same index). The field's radicals
+    and parameters keep their place (``target`` has the same field). The degree of the result is bounded and
+    checked (:func:`~symgeom.exact.guards.check_degrees`) before any work; the sum is evaluated by Horner's rule in
+    B_d, direction after direction (Elber 1992, eq. (6.1)-(6.3) for compositions).
+    """
+    from symgeom.exact.guards import check_degrees
+
+    F = bc.field
+    keep = dict(keep) if keep is not None else {d: d for d in range(bc.k) if d not in images}
+    tnv = target.ctx.nvars()
+    bound = [0] * tnv
+    pd = p.degrees() if not p.is_zero() else (0,) * bc.ctx.nvars()
+    for d, (A, B) in images.items():
+        da = A.degrees() if not A.is_zero() else (0,) * tnv
+        db = B.degrees() if not B.is_zero() else (0,) * tnv
+        for j in range(tnv):
+            bound[j] += degrees[d] * max(da[j], db[j])
+    for d, td in keep.items():
+        bound[target.x(td)] += pd[bc.x(d)]
+    check_degrees(bound, what)
+    if p.is_zero():
+        return target.ctx.constant(0)
+    if F.is_rational and target.ctx.nvars() == 1:
+        return _substitute_univariate(p, bc, images, degrees, target, keep)
+    order = sorted(images)
+    nrad, k = F.nrad, bc.k
+    tk = target.k
+    # group the terms by their exponents in the substituted directions
+    groups: dict[tuple[int, ...], dict[tuple[int, ...], object]] = {}
+    for mono, coef in zip(p.monoms(), p.coeffs()):
+        key = tuple(mono[nrad + d] for d in order)
+        e = [0] * tnv
+        e[:nrad] = mono[:nrad]
+        for d, td in keep.items():
+            e[nrad + td] = mono[nrad + d]
+        e[nrad + tk :] = mono[nrad + k :]
+        groups.setdefault(key, {})[tuple(e)] = coef
+    polys = {key: target.ctx.from_dict(terms) for key, terms in groups.items()}
+    prefixes = {key[:j] for key in polys for j in range(1, len(order))}
+
+    def horner(level: int, prefix: tuple[int, ...]) -> fmpq_mpoly:
+        d = order[level]
+        n = degrees[d]
+        A, B = images[d]
+        coeffs = []
+        for i in range(n + 1):
+            key = (*prefix, i)
+            if level + 1 == len(order):
+                coeffs.append(polys.get(key))
+            elif key in prefixes:
+                coeffs.append(horner(level + 1, key))
+            else:
+                coeffs.append(None)
+        return homogeneous_sum(coeffs, A, B, target.ctx.constant(0))
+
+    out = horner(0, ())
+    return reduce_radicals(F, out) if F.nrad else out
+
+
+def homogeneous_sum(coeffs: list[Any], A: Any, B: Any, zero: Any) -> Any:
+    """sum_i c_i A**(n - i) B**i (n = len(coeffs) - 1; ``None`` coefficients are zero), for polynomials of any
+    FLINT type, by divide and conquer: blocks of 2**k consecutive terms are combined as
+    Q = Q_left A**len(right) + Q_right B**len(left), so every product is balanced (the homogeneous analogue of
+    FLINT's divide-and-conquer composition; Horner's rule would multiply a growing polynomial by A and B at every
+    step).
+
+    >>> from flint import fmpz_poly
+    >>> x = fmpz_poly([0, 1])
+    >>> homogeneous_sum([1, 2, 3], 1 + x, x, fmpz_poly([])) == (1 + x) ** 2 + 2 * (1 + x) * x + 3 * x**2
+    True
+    """
+    blocks = list(coeffs)
+    lens = [1] * len(blocks)
+    apow: dict[int, Any] = {1: A}
+    bpow: dict[int, Any] = {1: B}
+
+    def power(cache: dict[int, Any], e: int) -> Any:
+        if e not in cache:
+            h = e // 2
+            cache[e] = power(cache, h) * power(cache, e - h)
+        return cache[e]
+
+    while len(blocks) > 1:
+        new, new_lens = [], []
+        for j in range(0, len(blocks) - 1, 2):
+            left, right = blocks[j], blocks[j + 1]
+            ll, lr = lens[j], lens[j + 1]
+            q = None
+            if left is not None:
+                q = left * power(apow, lr)
+            if right is not None:
+                t = right * power(bpow, ll)
+                q = t if q is None else q + t
+            new.append(q)
+            new_lens.append(ll + lr)
+        if len(blocks) % 2:
+            new.append(blocks[-1])
+            new_lens.append(lens[-1])
+        blocks, lens = new, new_lens
+    return blocks[0] if blocks and blocks[0] is not None else zero
+
+
+def _integer_poly(p: fmpq_mpoly, var: int = 0) -> tuple[fmpz_poly, fmpz]:
+    """(z, D) with p = z / D, z an integer polynomial in the variable ``var`` of p (p free of the others)."""
+    coeffs = p.coeffs()
+    D = fmpz(1)
+    for c in coeffs:
+        q = c.q
+        if q != 1:
+            D = D * (q // D.gcd(q))
+    dense = [0] * (p.degrees()[var] + 1) if coeffs else []
+    for mono, c in zip(p.monoms(), coeffs):
+        dense[mono[var]] = c.p * (D // c.q)
+    return fmpz_poly(dense), D
+
+
+def _substitute_univariate(
+    p: fmpq_mpoly,
+    bc: BernsteinContext,
+    images: dict[int, tuple[fmpq_mpoly, fmpq_mpoly]],
+    degrees: tuple[int, ...],
+    target: BernsteinContext,
+    keep: dict[int, int],
+) -> fmpq_mpoly:
+    """:func:`substitute` over Q into one variable, by Horner's rule on dense integer polynomials (``fmpz_poly``,
+    FLINT's fastest product): the images are scaled to integers per direction, which scales the result by
+    prod_d D_d**n_d, divided out at the end."""
+    order = sorted(images)
+    zimg = {}
+    scale = fmpz(1)
+    for d in order:
+        A, B = images[d]
+        za, da = _integer_poly(A) if not A.is_zero() else (fmpz_poly([]), fmpz(1))
+        zb, db = _integer_poly(B) if not B.is_zero() else (fmpz_poly([]), fmpz(1))
+        D = da * (db // da.gcd(db))
+        zimg[d] = (za * (D // da), zb * (D // db))
+        scale = scale * D ** degrees[d]
+    kept = next(iter(keep), None)
+    # group by the exponents of the substituted directions: integer polynomials in the kept direction
+    L = fmpz(1)
+    coeffs = p.coeffs()
+    for c in coeffs:
+        q = c.q
+        if q != 1:
+            L = L * (q // L.gcd(q))
+    groups: dict[tuple[int, ...], dict[int, fmpz]] = {}
+    for mono, c in zip(p.monoms(), coeffs):
+        key = tuple(mono[d] for d in order)
+        e = mono[kept] if kept is not None else 0
+        groups.setdefault(key, {})[e] = c.p * (L // c.q)
+    polys = {}
+    for key, terms in groups.items():
+        dense = [0] * (max(terms) + 1)
+        for e, v in terms.items():
+            dense[e] = v
+        polys[key] = fmpz_poly(dense)
+    prefixes = {key[:j] for key in polys for j in range(1, len(order))}
+
+    def horner(level: int, prefix: tuple[int, ...]) -> fmpz_poly:
+        d = order[level]
+        n = degrees[d]
+        A, B = zimg[d]
+        coeffs_i = []
+        for i in range(n + 1):
+            key = (*prefix, i)
+            if level + 1 == len(order):
+                coeffs_i.append(polys.get(key))
+            elif key in prefixes:
+                coeffs_i.append(horner(level + 1, key))
+            else:
+                coeffs_i.append(None)
+        return homogeneous_sum(coeffs_i, A, B, fmpz_poly([]))
+
+    z = horner(0, ())
+    out = target.ctx.from_dict({(i,): c for i, c in enumerate(z.coeffs()) if c != 0})
+    return out / (L * scale)
 
 
 @lru_cache(maxsize=4096)
 def binomials(n: int) -> tuple[int, ...]:
     """binom(n, i) for i = 0..n, the factors between control points and coefficients of H.
 
-    >>> binomials(4), bernstein_matrix(2, np.array([0.5])).tolist()
+    >>> binomials(4), bernstein_matrix(2, [0.5]).tolist()
     ((1, 4, 6, 4, 1), [[0.25, 0.5, 0.25]])
     """
     return tuple(comb(n, i) for i in range(n + 1))
@@ -98,9 +307,11 @@ def inverse_binomials(n: int) -> tuple[fmpq, ...]:
     return tuple(fmpq(1, comb(n, i)) for i in range(n + 1))
 
 
-def bernstein_matrix(n: int, t: np.ndarray) -> np.ndarray:
+def bernstein_matrix(n: int, t: Any) -> Any:
     """Float Bernstein basis values B_i^n(t_k), shape (len(t), n + 1), by the stable recurrence
     B_i^n = (1 - t) B_i^{n-1} + t B_{i-1}^{n-1} (all terms non-negative on [0, 1])."""
+    import numpy as np
+
     t = np.asarray(t, dtype=float)
     B = np.zeros((t.shape[0], n + 1))
     B[:, 0] = 1.0
@@ -113,4 +324,12 @@ def bernstein_matrix(n: int, t: np.ndarray) -> np.ndarray:
     return B
 
 
-__all__ = ["BernsteinContext", "bernstein_context", "bernstein_matrix", "binomials", "inverse_binomials"]
+__all__ = [
+    "BernsteinContext",
+    "bernstein_context",
+    "bernstein_matrix",
+    "binomials",
+    "homogeneous_sum",
+    "inverse_binomials",
+    "substitute",
+]

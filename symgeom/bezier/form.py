@@ -1,8 +1,9 @@
 """The shared core of Bezier curves and tensor-product surfaces: :class:`BernsteinForm`.
 
 A form has ``k`` parameter directions (1 for curves, 2 for surfaces), degrees ``(n_0, ..., n_{k-1})``, a
-coefficient :class:`~symgeom.exact.field.Field`, and one homogeneous binomial-scaled polynomial per coordinate
-(see :mod:`symgeom.bezier.basis`). Polynomial forms carry a common denominator ``den`` in the field's parameters
+coefficient :class:`~symgeom.exact.field.Field`, and one binomial-scaled Bernstein polynomial per coordinate
+(see :mod:`symgeom.bezier.basis`: the binomial-scaled Bernstein coefficients as one polynomial in one variable per
+direction, on FLINT's dense fast path). Polynomial forms carry a common denominator ``den`` in the field's parameters
 (1 when there are none); rational forms are homogeneous, with the weight coordinate first, ``(w, w x, w y, ...)``
 as in Dahl 2014, eq. (2.14); their denominator only keeps the weight points exactly as given (homogeneous
 coordinates may be scaled freely, and every rational operation ignores it).
@@ -19,10 +20,10 @@ direction-specific conveniences.
 
 from __future__ import annotations
 
+import sys
 from collections.abc import Sequence
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-import numpy as np
 from flint import fmpq, fmpq_mpoly
 
 from symgeom.bezier.basis import (
@@ -31,12 +32,26 @@ from symgeom.bezier.basis import (
     bernstein_matrix,
     binomials,
     inverse_binomials,
+    substitute,
 )
 from symgeom.errors import FieldError, InputError
 from symgeom.exact.coerce import is_float_like, refuse_float
 from symgeom.exact.field import QQ, Field, FieldElement, Scalar, exact, reduce_radicals
 from symgeom.exact.guards import check_bezier_degrees as check_degrees
-from symgeom.exact.guards import checked_compose, checked_pow
+from symgeom.exact.guards import checked_pow
+
+if TYPE_CHECKING:
+    import numpy as np
+
+
+def _is_array(node: Any) -> bool:
+    """Is ``node`` a numpy array? (numpy is imported only if the caller already has: no array exists otherwise.)"""
+    np_mod = sys.modules.get("numpy")
+    return np_mod is not None and isinstance(node, np_mod.ndarray)
+
+
+def _is_node(node: Any) -> bool:
+    return isinstance(node, (list, tuple)) or _is_array(node)
 
 
 def _as_scalar(x: Any, what: str = "coordinate") -> Scalar:
@@ -157,13 +172,13 @@ class BernsteinForm(Coordinates):
 
         def walk(node: Any, depth: int, idx: tuple[int, ...]):
             if depth == k:
-                if isinstance(node, (list, tuple, np.ndarray)):
+                if _is_node(node):
                     coords = [_as_scalar(c) for c in node]
                 else:
                     coords = [_as_scalar(node)]
                 flat.append((idx, coords))
                 return
-            if not isinstance(node, (list, tuple, np.ndarray)) or len(node) == 0:
+            if not _is_node(node) or len(node) == 0:
                 raise InputError(
                     f"control points must be a nested list of depth {k} of points (got {type(node).__name__} at "
                     f"depth {depth})"
@@ -191,7 +206,6 @@ class BernsteinForm(Coordinates):
         if field is not None:
             flat = [(i, [field(c) for c in cs]) for i, cs in flat]
         bc = bernstein_context(F, k)
-        nv = bc.ctx.nvars()
         bins = [binomials(n) for n in degrees]
         coords = []
         den = None
@@ -202,13 +216,10 @@ class BernsteinForm(Coordinates):
                     v = cs[c]
                     if v == 0:
                         continue
-                    e = [0] * nv
                     scale = 1
                     for dd, i in enumerate(idx):
-                        e[bc.a(dd)] = degrees[dd] - i
-                        e[bc.b(dd)] = i
                         scale *= bins[dd][i]
-                    d[tuple(e)] = v * scale
+                    d[idx] = v * scale
                 coords.append(bc.ctx.from_dict(d))
         else:
             # common denominator of all coordinates (polynomial forms); rational forms may scale freely
@@ -224,13 +235,10 @@ class BernsteinForm(Coordinates):
                     if not D.is_constant():
                         num = num * (D / dn)
                     scale = 1
-                    bexp = [0] * (2 * k)
                     for dd, i in enumerate(idx):
-                        bexp[2 * dd] = degrees[dd] - i
-                        bexp[2 * dd + 1] = i
                         scale *= bins[dd][i]
                     for mono, coef in num.to_dict().items():
-                        e = tuple(mono[: F.nrad]) + tuple(bexp) + tuple(mono[F.nrad : fnv])
+                        e = tuple(mono[: F.nrad]) + idx + tuple(mono[F.nrad : fnv])
                         d[e] = d.get(e, 0) + coef * scale
                 coords.append(bc.ctx.from_dict({e: v for e, v in d.items() if v != 0}))
             den = bc.from_field(D) if not D.is_constant() else None
@@ -266,7 +274,7 @@ class BernsteinForm(Coordinates):
             for c in self.coords:
                 d = {}
                 for mono, coef in zip(c.monoms(), c.coeffs()):
-                    idx = tuple(mono[bc.b(dd)] for dd in range(k))
+                    idx = tuple(mono[:k])
                     s = coef
                     for dd, i in enumerate(idx):
                         s = s * invb[dd][i]
@@ -278,8 +286,8 @@ class BernsteinForm(Coordinates):
             for c in self.coords:
                 groups: dict = {}
                 for mono, coef in zip(c.monoms(), c.coeffs()):
-                    idx = tuple(mono[bc.b(dd)] for dd in range(k))
-                    rest = tuple(mono[:nrad]) + tuple(mono[nrad + 2 * k :])
+                    idx = tuple(mono[nrad : nrad + k])
+                    rest = tuple(mono[:nrad]) + tuple(mono[nrad + k :])
                     s = coef
                     for dd, i in enumerate(idx):
                         s = s * invb[dd][i]
@@ -353,12 +361,12 @@ class BernsteinForm(Coordinates):
         return BernsteinForm.elevate(self, by)
 
     def reduce_degree(self):
-        """Exact degree reduction: divide by (a_d + b_d) while every coordinate is divisible (the true degree)."""
+        """Exact degree reduction: divide by (1 + x_d) (the homogeneous a_d + b_d) while every coordinate is
+        divisible (the true degree)."""
         coords = list(self.coords)
         degs = list(self.degrees)
-        g = self.bctx.gens
         for d in range(self.k):
-            f = g[self.bctx.a(d)] + g[self.bctx.b(d)]
+            f = self.bctx.lift(d)
             while degs[d] > 0:
                 divs = [divmod(c, f) for c in coords]
                 if any(not r.is_zero() for _q, r in divs):
@@ -383,7 +391,7 @@ class BernsteinForm(Coordinates):
         W = self.coords[0]
         one = self.bctx.one_power(self.degrees)
         q, r = divmod(W, one)
-        if not r.is_zero() or not _free_of_bernstein(q, self.bctx):
+        if not r.is_zero() or not self.bctx.free_of_bernstein(q):
             raise NotRationalError("the weight function is not constant: the object is genuinely rational")
         return self._like(self.degrees, False, list(self.coords[1:]), q)
 
@@ -655,13 +663,15 @@ class BernsteinForm(Coordinates):
         if not 0 <= direction < self.k:
             raise InputError(f"direction must be in 0..{self.k - 1}")
         bc = self.bctx
-        ia, ib = bc.a(direction), bc.b(direction)
+        ix = bc.x(direction)
         n = self.degrees[direction]
+        lift = bc.lift(direction)
 
         def d(p: fmpq_mpoly) -> fmpq_mpoly:
+            # dH/db - dH/da at (a, b) = (1, x): (1 + x) h' - n h (Euler: a H_a + b H_b = n H)
             if p.is_zero():
                 return p
-            return p.derivative(ib) - p.derivative(ia)
+            return lift * p.derivative(ix) - n * p
 
         if not self.rational:
             if n == 0:
@@ -670,8 +680,6 @@ class BernsteinForm(Coordinates):
             return self._like(degs, False, [d(c) for c in self.coords], self.den)
         W = self.coords[0]
         dW = d(W)
-        g = bc.gens
-        lift = g[ia] + g[ib]
         num = [(d(X) * W - X * dW) * lift for X in self.coords[1:]]
         degs = tuple(2 * m for m in self.degrees)
         return self._like(degs, True, [W * W, *num])
@@ -698,13 +706,9 @@ class BernsteinForm(Coordinates):
         A1 = bc.from_field(q - n1 * s1)
         B0 = bc.from_field(n0 * s0)
         B1 = bc.from_field(n1 * s1)
-        g = list(bc.gens)
-        ia, ib = bc.a(direction), bc.b(direction)
-        a, b = g[ia], g[ib]
-        imgs = list(g)
-        imgs[ia] = A0 * a + A1 * b
-        imgs[ib] = B0 * a + B1 * b
-        coords = [checked_compose(c, imgs, bc.ctx, "reparametrization") for c in obj.coords]
+        x = bc.gens[bc.x(direction)]
+        img = {direction: (A0 + A1 * x, B0 + B1 * x)}
+        coords = [substitute(c, bc, img, obj.degrees, bc, what="reparametrization") for c in obj.coords]
         n = obj.degrees[direction]
         den = None
         if not obj.rational:
@@ -732,13 +736,9 @@ class BernsteinForm(Coordinates):
         sp = [_split(x if F.is_rational else F(x), F) for r in m for x in r]
         D = denominator_lcm(F.ctx.constant(1), [dn for _n, dn in sp])
         ints = [bc.from_field(n * (D / dn)) for n, dn in sp]
-        g = list(bc.gens)
-        ia, ib = bc.a(direction), bc.b(direction)
-        a, b = g[ia], g[ib]
-        imgs = list(g)
-        imgs[ia] = ints[0] * a + ints[1] * b
-        imgs[ib] = ints[2] * a + ints[3] * b
-        coords = [checked_compose(c, imgs, bc.ctx, "Moebius reparametrization") for c in obj.coords]
+        x = bc.gens[bc.x(direction)]
+        img = {direction: (ints[0] + ints[1] * x, ints[2] + ints[3] * x)}
+        coords = [substitute(c, bc, img, obj.degrees, bc, what="Moebius reparametrization") for c in obj.coords]
         return obj._like(obj.degrees, True, coords)
 
     def restrict(self, direction: int, value: Any):
@@ -751,26 +751,14 @@ class BernsteinForm(Coordinates):
         F, bc = obj.field, obj.bctx
         tgt = bernstein_context(F, self.k - 1)
         nv, dv = _split(v if F.is_rational else F(v), F)
-        tg = tgt.gens
-        imgs = []
-        for i in range(bc.ctx.nvars()):
-            if i < F.nrad:
-                imgs.append(tg[i])
-            elif i < F.nrad + 2 * self.k:
-                dd, which = divmod(i - F.nrad, 2)
-                if dd == direction:
-                    imgs.append(tgt.from_field(dv - nv) if which == 0 else tgt.from_field(nv))
-                else:
-                    nd = dd if dd < direction else dd - 1
-                    imgs.append(tg[tgt.a(nd)] if which == 0 else tg[tgt.b(nd)])
-            else:
-                imgs.append(tg[i - 2])
-        coords = [checked_compose(c, imgs, tgt.ctx, "restriction") for c in obj.coords]
+        img = {direction: (tgt.from_field(dv - nv), tgt.from_field(nv))}
+        keep = {dd: (dd if dd < direction else dd - 1) for dd in range(self.k) if dd != direction}
+        coords = [substitute(c, bc, img, obj.degrees, tgt, keep, "restriction") for c in obj.coords]
         degs = tuple(n for j, n in enumerate(obj.degrees) if j != direction)
         den = None
         if not obj.rational:
             n = obj.degrees[direction]
-            den = checked_compose(obj._den_or_one(), imgs, tgt.ctx) * tgt.from_field(dv) ** n
+            den = tgt.from_field(bc.to_field(obj._den_or_one())) * tgt.from_field(dv) ** n
         return _form_class_for(len(degs))._new(F, degs, obj.rational, coords, den)
 
     def evaluate_exact(self, params: Sequence[Any]) -> list[Scalar]:
@@ -779,34 +767,26 @@ class BernsteinForm(Coordinates):
             raise InputError(f"expected {self.k} parameter value(s), got {len(params)}")
         vals = [_as_scalar(p, "parameter") for p in params]
         F0 = _field_of_scalars(vals)
-        if self.field.is_rational and F0.is_rational:
-            args = []
-            for v in vals:
-                args += [1 - v, v]
-            return [c(*args) if not c.is_zero() else fmpq(0) for c in self.coords]
+        if self.field.is_rational and F0.is_rational and all(v != 1 for v in vals):
+            # H(1 - t, t) = (1 - t)**n h(t / (1 - t)) in each direction
+            args = [v / (1 - v) for v in vals]
+            scale = fmpq(1)
+            for v, n in zip(vals, self.degrees):
+                scale *= (1 - v) ** n
+            return [c(*args) * scale if not c.is_zero() else fmpq(0) for c in self.coords]
         obj = self.with_field(F0)
         F, bc = obj.field, obj.bctx
-        imgs = []
-        dens = []
-        fg = F.ctx.gens()
-        for i in range(bc.ctx.nvars()):
-            if i < F.nrad:
-                imgs.append(fg[i])
-            elif i < F.nrad + 2 * self.k:
-                dd, which = divmod(i - F.nrad, 2)
-                nv, dv = _split(vals[dd] if F.is_rational else F(vals[dd]), F)
-                if which == 0:
-                    dens.append((dv, obj.degrees[dd]))
-                imgs.append(dv - nv if which == 0 else nv)
-            else:
-                imgs.append(fg[i - 2 * self.k])
+        pts = bernstein_context(F, 0)
+        img = {}
         scale = F.ctx.constant(1)
-        for dv, n in dens:
-            scale = scale * dv**n
+        for dd, v in enumerate(vals):
+            nv, dv = _split(v if F.is_rational else F(v), F)
+            img[dd] = (pts.from_field(dv - nv), pts.from_field(nv))
+            scale = scale * dv ** obj.degrees[dd]
         den_f = bc.to_field(obj._den_or_one()) * scale
         out = []
         for c in obj.coords:
-            num = checked_compose(c, imgs, F.ctx, "evaluation")
+            num = substitute(c, bc, img, obj.degrees, pts, {}, "evaluation").project_to_context(F.ctx)
             e = F.from_polynomials(num, den_f)
             out.append(e.shrink())
         return out
@@ -855,29 +835,19 @@ class BernsteinForm(Coordinates):
                 pairs.append((u.coords[0], u.coords[1], u.degrees, True))
             else:
                 pairs.append((u._den_or_one() * tgt.one_power(u.degrees), u.coords[0], u.degrees, False))
-        tg = tgt.gens
         bc = outer.bctx
-        imgs = []
-        for i in range(bc.ctx.nvars()):
-            if i < F.nrad:
-                imgs.append(tg[i])
-            elif i < F.nrad + 2 * outer.k:
-                dd, which = divmod(i - F.nrad, 2)
-                W, U = pairs[dd][0], pairs[dd][1]
-                imgs.append(W - U if which == 0 else U)
-            else:
-                imgs.append(tg[i - 2 * outer.k + 2 * kin])
+        imgs = {dd: (W - U, U) for dd, (W, U, _dg, _r) in enumerate(pairs)}
         degs = [0] * kin
         for dd in range(outer.k):
             for j in range(kin):
                 degs[j] += outer.degrees[dd] * pairs[dd][2][j]
         degs_t = tuple(degs)
         check_degrees(degs_t, "composition")
-        coords = [checked_compose(c, imgs, tgt.ctx, "composition") for c in outer.coords]
+        coords = [substitute(c, bc, imgs, outer.degrees, tgt, {}, "composition") for c in outer.coords]
         cls = _form_class_for(kin)
         all_poly = not outer.rational and not any(p[3] for p in pairs)
         if all_poly:
-            den = checked_compose(outer._den_or_one(), imgs, tgt.ctx) if outer.den is not None else None
+            den = tgt.from_field(bc.to_field(outer.den)) if outer.den is not None else None
             for dd in range(outer.k):
                 if inn[dd].den is not None:
                     f = checked_pow(inn[dd].den, outer.degrees[dd])
@@ -946,6 +916,8 @@ class BernsteinForm(Coordinates):
                 f"this object depends on the parameters {self.field.params}; substitute values with .subs(...) "
                 "before evaluating in floating point"
             )
+        import numpy as np
+
         arr = np.zeros((*tuple(n + 1 for n in self.degrees), self.ncoords))
         for c, d in enumerate(self._coefficient_arrays()):
             for idx, v in d.items():
@@ -962,6 +934,8 @@ class BernsteinForm(Coordinates):
         """Evaluate at float parameter arrays (one array per direction, broadcast to a common shape N).
 
         Returns an array of shape (N, dimension) of Cartesian coordinates."""
+        import numpy as np
+
         P = self.float_control_net()
         arrays = [np.asarray(p, dtype=float).ravel() for p in params]
         N = max(a.shape[0] for a in arrays)
@@ -1049,13 +1023,6 @@ def _mul_den(a: fmpq_mpoly | None, b: fmpq_mpoly | None) -> fmpq_mpoly | None:
     if b is None:
         return a
     return a * b
-
-
-def _free_of_bernstein(p: fmpq_mpoly, bc: BernsteinContext) -> bool:
-    if p.is_zero():
-        return True
-    degs = p.degrees()
-    return all(degs[i] == 0 for i in range(bc.nrad, bc.nrad + 2 * bc.k))
 
 
 _FORM_CLASSES: dict[int, type] = {}
