@@ -36,6 +36,7 @@ from dataclasses import dataclass
 from dataclasses import field as dataclass_field
 from functools import cache, lru_cache
 from math import comb
+from operator import itemgetter
 from typing import Any
 
 from flint import fmpq, fmpq_mpoly, fmpq_mpoly_ctx, fmpz, fmpz_poly
@@ -138,19 +139,26 @@ def substitute(
         return target.ctx.constant(0)
     if F.is_rational and target.ctx.nvars() == 1:
         return _substitute_univariate(p, bc, images, degrees, target, keep)
+    if all(A.is_constant() and not A.is_zero() for A, _B in images.values()):
+        return _substitute_affine(p, bc, images, degrees, target, keep)
     order = sorted(images)
     nrad, k = F.nrad, bc.k
     tk = target.k
-    # group the terms by their exponents in the substituted directions
+    # group the terms by their exponents in the substituted directions; every target exponent is read from the
+    # source monomial (padded by one 0 for the target directions that receive no source variable)
+    src = bc.ctx.nvars()
+    source_of = list(range(nrad)) + [src] * tk + [nrad + k + j for j in range(tnv - nrad - tk)]
+    for d, td in keep.items():
+        source_of[nrad + td] = nrad + d
+    target_exponents = itemgetter(*source_of) if tnv > 1 else (lambda m: (m[source_of[0]],))
+    key_of = itemgetter(*[nrad + d for d in order]) if len(order) > 1 else (lambda m: (m[nrad + order[0]],))
     groups: dict[tuple[int, ...], dict[tuple[int, ...], object]] = {}
-    for mono, coef in zip(p.monoms(), p.coeffs()):
-        key = tuple(mono[nrad + d] for d in order)
-        e = [0] * tnv
-        e[:nrad] = mono[:nrad]
-        for d, td in keep.items():
-            e[nrad + td] = mono[nrad + d]
-        e[nrad + tk :] = mono[nrad + k :]
-        groups.setdefault(key, {})[tuple(e)] = coef
+    if tnv == 0:
+        for mono, coef in zip(p.monoms(), p.coeffs()):
+            groups.setdefault(key_of(mono), {})[()] = coef
+    else:
+        for mono, coef in zip(p.monoms(), p.coeffs()):
+            groups.setdefault(key_of(mono), {})[target_exponents((*mono, 0))] = coef
     polys = {key: target.ctx.from_dict(terms) for key, terms in groups.items()}
     prefixes = {key[:j] for key in polys for j in range(1, len(order))}
 
@@ -214,6 +222,33 @@ def homogeneous_sum(coeffs: list[Any], A: Any, B: Any, zero: Any) -> Any:
             new_lens.append(lens[-1])
         blocks, lens = new, new_lens
     return blocks[0] if blocks and blocks[0] is not None else zero
+
+
+def _substitute_affine(
+    p: fmpq_mpoly,
+    bc: BernsteinContext,
+    images: dict[int, tuple[fmpq_mpoly, fmpq_mpoly]],
+    degrees: tuple[int, ...],
+    target: BernsteinContext,
+    keep: dict[int, int],
+) -> fmpq_mpoly:
+    """:func:`substitute` when every A_d is a nonzero constant: H(A, B) = A**n h(B / A) with B / A a polynomial, so
+    one native FLINT composition (evaluation at a point, restriction to an isocurve, a segment ending at t = 1)."""
+    F = bc.field
+    g = target.gens
+    imgs: list[fmpq_mpoly] = list(g[: F.nrad])
+    scale = target.ctx.constant(1)
+    for d in range(bc.k):
+        if d in images:
+            A, B = images[d]
+            c = A.leading_coefficient()
+            imgs.append(B / c)
+            scale = scale * c ** degrees[d]
+        else:
+            imgs.append(g[target.x(keep[d])])
+    imgs += list(g[F.nrad + target.k :])
+    out = p.compose(*imgs, ctx=target.ctx) * scale
+    return reduce_radicals(F, out) if F.nrad else out
 
 
 def _integer_poly(p: fmpq_mpoly, var: int = 0) -> tuple[fmpz_poly, fmpz]:

@@ -29,7 +29,6 @@ from flint import fmpq, fmpq_mpoly
 from symgeom.bezier.basis import (
     BernsteinContext,
     bernstein_context,
-    bernstein_matrix,
     binomials,
     inverse_binomials,
     substitute,
@@ -934,28 +933,9 @@ class BernsteinForm(Coordinates):
         """Evaluate at float parameter arrays (one array per direction, broadcast to a common shape N).
 
         Returns an array of shape (N, dimension) of Cartesian coordinates."""
-        import numpy as np
+        from symgeom.bezier.floateval import evaluate_points
 
-        P = self.float_control_net()
-        arrays = [np.asarray(p, dtype=float).ravel() for p in params]
-        N = max(a.shape[0] for a in arrays)
-        arrays = [np.broadcast_to(a, (N,)) if a.shape[0] == 1 else a for a in arrays]
-        if self.k == 1:
-            B = bernstein_matrix(self.degrees[0], arrays[0])
-            H = B @ P
-        elif self.k == 2:
-            Bu = bernstein_matrix(self.degrees[0], arrays[0])
-            Bv = bernstein_matrix(self.degrees[1], arrays[1])
-            H = np.einsum("ki,kj,ijc->kc", Bu, Bv, P, optimize=True)
-        else:
-            H = P
-            for d in range(self.k):
-                B = bernstein_matrix(self.degrees[d], arrays[d])
-                H = np.einsum("ki,ki...->k...", B, H) if d else np.einsum("ki,i...->k...", B, H)
-        if self.rational:
-            with np.errstate(divide="ignore", invalid="ignore"):
-                return H[:, 1:] / H[:, :1]
-        return H
+        return evaluate_points(self.float_control_net(), self.rational, params)
 
     # ------------------------------------------------------------------------------------------------
     # parameters
