@@ -44,11 +44,12 @@ from pathlib import Path
 from typing import Any
 
 from symgeom.bezier import BezierCurve, BezierSurface
-from symgeom.bspline import BSplineCurve, BSplineSurface
 from symgeom.errors import ExactnessError, InputError
 from symgeom.exact.grammar import number_to_string
 from symgeom.exact.jsondata import check_keys, child, loads_json, number_from_json, read_json
-from symgeom.patchset import SIDES, Edge, Seam, SurfaceSet
+
+# B-splines and surface sets are imported where they are read or written: writing a Bezier patch (``symgeom
+# blend``) needs neither.
 
 TYPES = ("bezier-curve", "bezier-surface", "bspline-curve", "bspline-surface", "surface-set")
 SURFACE_TYPES = ("bezier-surface", "bspline-surface")
@@ -116,16 +117,6 @@ def _points_to_json(net: Any) -> Any:
 
 def to_dict(obj: Any) -> dict:
     """The JSON-ready dict of a Bezier or B-spline curve or surface, or of a surface set."""
-    if isinstance(obj, SurfaceSet):
-        d = {
-            "type": "surface-set",
-            "patches": [to_dict(p) for p in obj.patches],
-            "seams": [
-                {"edges": [[s.a.patch, s.a.side], [s.b.patch, s.b.side]], "reversed": s.reversed} for s in obj.seams
-            ],
-        }
-        d.update({k: v for k, v in obj.meta.items() if k not in d})
-        return d
     if isinstance(obj, BezierCurve):
         return {
             "type": "bezier-curve",
@@ -140,6 +131,19 @@ def to_dict(obj: Any) -> dict:
             "degree": list(obj.degree),
             "points": _points_to_json(obj.points),
         }
+    from symgeom.bspline import BSplineCurve, BSplineSurface
+    from symgeom.patchset import SurfaceSet
+
+    if isinstance(obj, SurfaceSet):
+        d = {
+            "type": "surface-set",
+            "patches": [to_dict(p) for p in obj.patches],
+            "seams": [
+                {"edges": [[s.a.patch, s.a.side], [s.b.patch, s.b.side]], "reversed": s.reversed} for s in obj.seams
+            ],
+        }
+        d.update({k: v for k, v in obj.meta.items() if k not in d})
+        return d
     if isinstance(obj, BSplineCurve):
         return {
             "type": "bspline-curve",
@@ -232,6 +236,8 @@ def from_dict(d: Any, where: str = "", extra: tuple = ()) -> Any:
         if list(obj.degree) != deg:
             raise InputError(f"{child(where, 'degree')}: {deg} does not match the control net {obj.degree}")
         return obj
+    from symgeom.bspline import BSplineCurve, BSplineSurface
+
     knots = d.get("knots")
     if t == "bspline-curve":
         if not isinstance(knots, list):
@@ -247,7 +253,10 @@ def from_dict(d: Any, where: str = "", extra: tuple = ()) -> Any:
     return BSplineSurface(deg, (ku, kv), net, rational=rational)
 
 
-def _edge(e: Any, where: str) -> Edge:
+def _edge(e: Any, where: str) -> Any:
+    """An :class:`~symgeom.patchset.Edge` read from ``[patch index, side]``."""
+    from symgeom.patchset import SIDES, Edge
+
     if not (isinstance(e, list) and len(e) == 2):
         raise InputError(f'{where}: an edge is [patch index, side], e.g. [0, "u=1"]')
     if not _is_int(e[0]):
@@ -259,9 +268,11 @@ def _edge(e: Any, where: str) -> Edge:
     return Edge(e[0], e[1])
 
 
-def _surface_set(d: dict, where: str) -> SurfaceSet:
+def _surface_set(d: dict, where: str) -> Any:
     """A surface set: {"type": "surface-set", "patches": [surfaces], "seams": [{"edges": [[i, side], [j, side]],
     "reversed": false}]}; the keys of whole blends and imports and "meta" are kept in ``meta``."""
+    from symgeom.patchset import Seam, SurfaceSet
+
     patches = d.get("patches")
     if not isinstance(patches, list) or not patches:
         raise InputError(f"{child(where, 'patches')}: a surface-set needs a non-empty list of patches")

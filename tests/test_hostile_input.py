@@ -195,6 +195,9 @@ def assert_refused(argv: list[str], folder: Path, must_mention: str | None = Non
 # Each case: the argv with X where the hostile text goes, and the name the message must give (None: any).
 
 OPTION_CASES = [
+    (["verify", "--list", "--jobs=X"], "--jobs"),
+    (["verify", "--list", "--jobs=0"], "--jobs"),
+    (["bench", "product", "--repeat=X"], "--repeat"),
     (["eval", "--input", "curve.json", "--at=X"], "--at"),
     (["eval", "--input", "surface.json", "--at=1/2,X"], "--at"),
     (["eval", "--input=X", "--at", "1/2"], None),

@@ -12,17 +12,49 @@ the whole domain; in exact arithmetic these bounds are certified.
 * :func:`cubic_approximation` -- Alg. 6.1; :mod:`symgeom.analysis.measures` -- steepness, silhouettes, speed,
   twist, curves on surfaces, sec. 6.2-6.5.
 
+>>> from symgeom.analysis import SurfaceAnalysis
 >>> from symgeom.analysis.fixtures import stereographic_sphere
 >>> SurfaceAnalysis(stereographic_sphere()).gaussian_curvature("1/2", "1/3")  # the unit sphere
 1
 """
 
-from symgeom.analysis.cubic import cubic_approximation
-from symgeom.analysis.exact_offset import exact_offset_curve, exact_offset_surface
-from symgeom.analysis.offset import CurveOffset, offset_curve, offset_error
-from symgeom.analysis.offset_surface import SurfaceOffset, offset_surface, self_intersection_regions
-from symgeom.analysis.properties import SurfaceAnalysis
-from symgeom.analysis.trichotomy import curvature_regions, trichotomy
+from __future__ import annotations
+
+import importlib
+from typing import Any
+
+from symgeom.analysis.offset_surface import offset_surface  # a name that is also a submodule's: imported eagerly
+from symgeom.analysis.trichotomy import trichotomy  # a name that is also a submodule's: imported eagerly
+
+_LAZY = {
+    "cubic_approximation": "symgeom.analysis.cubic",
+    "exact_offset_curve": "symgeom.analysis.exact_offset",
+    "exact_offset_surface": "symgeom.analysis.exact_offset",
+    "CurveOffset": "symgeom.analysis.offset",
+    "offset_curve": "symgeom.analysis.offset",
+    "offset_error": "symgeom.analysis.offset",
+    "SurfaceOffset": "symgeom.analysis.offset_surface",
+    "self_intersection_regions": "symgeom.analysis.offset_surface",
+    "SurfaceAnalysis": "symgeom.analysis.properties",
+    "curvature_regions": "symgeom.analysis.trichotomy",
+}
+"""Each public name and the module that defines it, imported on first use (PEP 562 ``__getattr__``): importing
+one submodule of the package does not import the others."""
+
+
+def __getattr__(name: str) -> Any:
+    """A public name of :data:`_LAZY`, imported from its module on first use."""
+    module = _LAZY.get(name)
+    if module is None:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    value = getattr(importlib.import_module(module), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(_LAZY))
+
 
 __all__ = [
     "CurveOffset",

@@ -23,7 +23,7 @@ from flint import fmpq
 from symgeom.analysis.properties import SurfaceAnalysis
 from symgeom.analysis.teapot import oriented_teapot
 from symgeom.analysis.trichotomy import trichotomy
-from symgeom.bench.harness import CaseResult, case, goal, time_call
+from symgeom.bench.harness import CaseResult, case, goal, time_interleaved
 from symgeom.bspline import BSplineSurface, KnotVector
 from symgeom.errors import VerificationError
 
@@ -70,16 +70,19 @@ def _bspline16():
 def bench_gaussian_numerator(repeat: int = 7) -> CaseResult:
     B = _bspline16()
     patches = [P for _d, P in B.bezier_patches()]
-    t_ours, ours = time_call(
-        "symgeom SurfaceAnalysis(patch).gaussian_numerator, 16 patches",
-        lambda: [SurfaceAnalysis(P).gaussian_numerator for P in patches],
+    (t_ours, ours), (t_sym, theirs) = time_interleaved(
+        [
+            (
+                "symgeom SurfaceAnalysis(patch).gaussian_numerator, 16 patches",
+                lambda: [SurfaceAnalysis(P).gaussian_numerator for P in patches],
+            ),
+            (
+                "sympy expressions: expand, diff, det, expand, 16 patches",
+                lambda: [_sympy_properties(P)[0] for P in patches],
+            ),
+        ],
         repeat,
-    )
-    t_sym, theirs = time_call(
-        "sympy expressions: expand, diff, det, expand, 16 patches",
-        lambda: [_sympy_properties(P)[0] for P in patches],
-        1,
-        True,
+        clear_sympy=True,
     )
     if not all(_same(a, b) for a, b in zip(ours, theirs)):
         raise VerificationError("symgeom and sympy disagree on |L^|")
@@ -90,46 +93,43 @@ def bench_gaussian_numerator(repeat: int = 7) -> CaseResult:
         "Gaussian-curvature numerator |L^| of a bicubic B-spline surface with 16 patches (rule degree (14, 14))",
         [t_ours, t_sym],
         {"sympy_expr / symgeom": ratio},
-        {"sympy_expr / symgeom >= 20": goal(ratio, ">=", 20)},
-        [
-            f"{coeffs} Bernstein coefficients in total; both pipelines give the same polynomials exactly",
-            "the sympy baseline runs once (it takes seconds); symgeom is the median of the repeats",
-        ],
+        {"sympy_expr / symgeom >= 20": goal(ratio, ">=", 20, of="sympy_expr / symgeom")},
+        [f"{coeffs} Bernstein coefficients in total; both pipelines give the same polynomials exactly"],
     )
 
 
 @case("teapot-trichotomy")
-def bench_teapot(repeat: int = 3) -> CaseResult:
+def bench_teapot(repeat: int = 7) -> CaseResult:
     P, orient = oriented_teapot()
-    t_tri, T = time_call(
-        "symgeom trichotomy of the 32 teapot patches (tolerance 1/32, certified cells)",
-        lambda: trichotomy(P, "1/32", bounds=False, trimming_curves=False, orientation=orient),
-        max(1, repeat // 2),
+    (t_tri, T), (t_ours, ours), (t_sym, theirs) = time_interleaved(
+        [
+            (
+                "symgeom trichotomy of the 32 teapot patches (tolerance 1/32, certified cells)",
+                lambda: trichotomy(P, "1/32", bounds=False, trimming_curves=False, orientation=orient),
+            ),
+            (
+                "symgeom property surfaces |L^| and l^11 of the 32 patches",
+                lambda: [(A.gaussian_numerator, A.second_form_numerators[0]) for A in map(SurfaceAnalysis, P)],
+            ),
+            ("sympy expressions: the same property surfaces", lambda: [_sympy_properties(S) for S in P]),
+        ],
+        repeat,
+        clear_sympy=True,
     )
     if T.labels()["concave"] != 0:
         raise VerificationError("the teapot should have no concave regions")
-    t_ours, ours = time_call(
-        "symgeom property surfaces |L^| and l^11 of the 32 patches",
-        lambda: [(A.gaussian_numerator, A.second_form_numerators[0]) for A in map(SurfaceAnalysis, P)],
-        repeat,
-    )
-    t_sym, theirs = time_call(
-        "sympy expressions: the same property surfaces",
-        lambda: [_sympy_properties(S) for S in P],
-        1,
-        True,
-    )
     for (a, b), (c, d) in zip(ours, theirs):
         if not (_same(a, c) and _same(b, d)):
             raise VerificationError("symgeom and sympy disagree on the teapot's property surfaces")
     ratio = t_sym.median_ms / t_ours.median_ms
     ratio_e2e = t_sym.median_ms / t_tri.median_ms
+    key = "sympy_expr / symgeom (property surfaces)"
     return CaseResult(
         "teapot-trichotomy",
         "trichotomy of the Utah teapot (32 bicubic patches): no concave region; property surfaces vs sympy",
         [t_tri, t_ours, t_sym],
-        {"sympy_expr / symgeom (property surfaces)": ratio, "sympy_properties / symgeom_whole_trichotomy": ratio_e2e},
-        {"sympy_expr / symgeom >= 20": goal(ratio, ">=", 20)},
+        {key: ratio, "sympy_properties / symgeom_whole_trichotomy": ratio_e2e},
+        {"sympy_expr / symgeom >= 20": goal(ratio, ">=", 20, of=key)},
         [
             f"regions: {T.labels()}; {len(T.cells)} certified or boundary cells",
             "the whole certified trichotomy (property surfaces, subdivision, regions) is compared with the sympy "

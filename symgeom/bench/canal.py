@@ -13,7 +13,7 @@ from __future__ import annotations
 import sympy as sp
 from flint import fmpq
 
-from symgeom.bench.harness import CaseResult, case, goal, time_call
+from symgeom.bench.harness import CaseResult, case, goal, time_interleaved
 from symgeom.blends.catalogue import build, quartic_cone_cone, viviani
 from symgeom.errors import VerificationError
 from symgeom.exact.field import to_sympy
@@ -81,7 +81,7 @@ def _check_same_boundaries(patch, naive, tu) -> None:
 
 
 @case("canal")
-def bench_canal(repeat: int = 3) -> CaseResult:
+def bench_canal(repeat: int = 7) -> CaseResult:
     timings = []
     ratios = {}
     goals = {}
@@ -89,19 +89,23 @@ def bench_canal(repeat: int = 3) -> CaseResult:
         ("viviani", viviani(fmpq(16, 25), fmpq(1, 2))),
         ("quartic cone/cone", quartic_cone_cone(3, 4, 13, fmpq(9, 25), fmpq(1, 4))),
     ):
-        t_ours, patch = time_call(
-            f"symgeom Alg. 2.13 end to end: {name} (Thm 2.2{2 if name == 'viviani' else 1})",
-            lambda conf=conf: build(conf),
+        (t_ours, patch), (t_naive, (naive, tu)) = time_interleaved(
+            [
+                (
+                    f"symgeom Alg. 2.13 end to end: {name} (Thm 2.2{2 if name == 'viviani' else 1})",
+                    lambda conf=conf: build(conf),
+                ),
+                (f"naive sympy-expression pipeline: {name}", lambda conf=conf: _naive_pipeline(conf)),
+            ],
             repeat,
-        )
-        t_naive, (naive, tu) = time_call(
-            f"naive sympy-expression pipeline: {name}", lambda conf=conf: _naive_pipeline(conf), 1, True
+            clear_sympy=True,
         )
         _check_same_boundaries(patch, naive, tu)
         timings += [t_ours, t_naive]
         r = t_naive.median_ms / t_ours.median_ms
-        ratios[f"naive_sympy / symgeom ({name})"] = r
-        goals[f"{name}: naive sympy / symgeom >= 10"] = goal(r, ">=", 10)
+        key = f"naive_sympy / symgeom ({name})"
+        ratios[key] = r
+        goals[f"{name}: naive sympy / symgeom >= 10"] = goal(r, ">=", 10, of=key)
     return CaseResult(
         "canal",
         "canal-surface blends end to end: Viviani (8, 2) and quartic cone/cone",

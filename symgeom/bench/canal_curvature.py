@@ -13,7 +13,7 @@ from __future__ import annotations
 import sympy as sp
 from flint import fmpq
 
-from symgeom.bench.harness import CaseResult, case, goal, time_call
+from symgeom.bench.harness import CaseResult, case, goal, time_interleaved
 from symgeom.blends.variable import control_spheres, variable_radius_blend
 from symgeom.canal_geometry.functions import value
 from symgeom.canal_geometry.shape import patch_curvature_certificate
@@ -29,21 +29,6 @@ def _patches():
     cone = variable_radius_blend(n0, n1, control_spheres(n0, n1, [(0, 1), (2, "3/2")]))
     quad = variable_radius_blend(n0, n1, control_spheres(n0, n1, [(0, 1), (1, "3/2"), (2, 1)]))
     return [("linear f (a cone), bidegree (1, 2)", cone, True), ("quadratic f, bidegree (4, 2)", quad, False)]
-
-
-def _once(name: str, fn):
-    """One timed run without warm-up (sympy expressions take several seconds even on the cone)."""
-    import gc
-    import time
-
-    from symgeom.bench.harness import Timing
-
-    sp.core.cache.clear_cache()
-    gc.collect()
-    t0 = time.perf_counter()
-    out = fn()
-    ms = (time.perf_counter() - t0) * 1000
-    return Timing(name, ms, ms, ms, 1), out
 
 
 def _field_kappa1(patch):
@@ -96,23 +81,19 @@ def _naive_kappa1(patch):
 
 
 @case("canal_curvature")
-def bench_canal_curvature(repeat: int = 3) -> CaseResult:
+def bench_canal_curvature(repeat: int = 7) -> CaseResult:
     timings, ratios, goals = [], {}, {}
-    for name, patch, warm in _patches():
-        t_ours, cert = time_call(
-            f"symgeom exact kappa_1 with certificate: {name}", lambda p=patch: patch_curvature_certificate(p), repeat
-        )
-        t_field, res_field = time_call(
-            f"sympy field QQ(t, u): {name}", lambda p=patch: _field_kappa1(p), max(1, repeat // 2), True
-        )
-        results = [("sympy field", t_field, res_field)]
-        if warm:  # sympy expressions take ~8 s on the cone and minutes on the quadratic patch: cone only
-            t_expr, res_expr = _once(
-                f"sympy expressions (diff, cancel), one run: {name}", lambda p=patch: _naive_kappa1(p)
-            )
-            results.append(("sympy expressions", t_expr, res_expr))
+    for name, patch, with_expressions in _patches():
+        calls = [
+            (f"symgeom exact kappa_1 with certificate: {name}", lambda p=patch: patch_curvature_certificate(p)),
+            (f"sympy field QQ(t, u): {name}", lambda p=patch: _field_kappa1(p)),
+        ]
+        if with_expressions:  # sympy expressions take seconds on the cone and minutes on the quadratic patch
+            calls.append((f"sympy expressions (diff, cancel): {name}", lambda p=patch: _naive_kappa1(p)))
+        timed = time_interleaved(calls, repeat, clear_sympy=True)
+        (t_ours, cert), baselines = timed[0], timed[1:]
         timings.append(t_ours)
-        for label, tb, (k_b, (t, u)) in results:
+        for label, (tb, (k_b, (t, u))) in zip(("sympy field", "sympy expressions"), baselines):
             for tv, uv in ((fmpq(1, 3), fmpq(1, 2)), (fmpq(2, 7), fmpq(5, 6))):
                 ours = to_sympy(value(cert.kappa1, {"t": tv, "u": uv}))
                 theirs = k_b.subs({t: sp.Rational(int(tv.p), int(tv.q)), u: sp.Rational(int(uv.p), int(uv.q))})
@@ -121,7 +102,8 @@ def bench_canal_curvature(repeat: int = 3) -> CaseResult:
             timings.append(tb)
             r = tb.median_ms / t_ours.median_ms
             ratios[f"{label} / symgeom ({name})"] = r
-        goals[f"{name}: sympy field / symgeom >= 5"] = goal(ratios[f"sympy field / symgeom ({name})"], ">=", 5)
+        key = f"sympy field / symgeom ({name})"
+        goals[f"{name}: sympy field / symgeom >= 5"] = goal(ratios[key], ">=", 5, of=key)
     return CaseResult(
         "canal_curvature",
         "exact kappa_1(t, u) = tr S - 1/r of variable-radius canal patches",

@@ -11,11 +11,15 @@ the exact values.
   ``lambdify`` of the structured expression (expanded patch coordinates, unexpanded determinants), with and
   without ``cse=True``, and of the fully expanded polynomial.
 
-The C kernels are compiled twice: with the contract's ``-O2`` and with ``-O3 -march=native`` (FMA contraction,
-allowed by the bound; ``-ffast-math`` is refused by the generated file). Goals (issue 7): C at least 20x the
-fastest ``lambdify`` variant, numpy at least 3x ``lambdify`` of the expanded form, and the C kernel's relative
-error under 1e-13 on the blend patch. Every method's error is measured at the same test points against the
-exact values (normwise relative error per point, maximum over the points).
+The C kernels are compiled three times: with the harness's default ``-O3 -ffp-contract=off`` (contraction pinned
+off: the results are bit-identical to ``-O0``/``-O2`` builds, so the golden results and measured errors hold),
+with ``-O3 -march=native -ffp-contract=off`` (this machine's vector units, still bit-identical: the report says so)
+and with ``-O3 -march=native -ffp-contract=fast`` (FMA contraction allowed: the proved bound still holds, and the
+error of that build is measured too; ``-ffast-math`` is refused by the generated file).
+All methods of a case are timed in the same interleaved rounds (:func:`~symgeom.bench.harness.time_interleaved`).
+Goals (issue 7): C at least 20x the fastest ``lambdify`` variant, numpy at least 3x ``lambdify`` of the expanded
+form, and the C kernels' relative error under 1e-13 on the blend patch. Every method's error is measured at the
+same test points against the exact values (normwise relative error per point, maximum over the points).
 
 >>> from symgeom.bench.harness import cases
 >>> any(name.startswith("codegen") for name in cases())
@@ -31,7 +35,7 @@ import numpy as np
 import sympy as sp
 from flint import fmpq
 
-from symgeom.bench.harness import CaseResult, Timing, case, goal, time_call
+from symgeom.bench.harness import CaseResult, Timing, case, goal, time_interleaved
 from symgeom.codegen.constants import double_to_fmpq
 from symgeom.codegen.harness import compiled, verify
 from symgeom.codegen.kernel import build_kernel
@@ -40,7 +44,14 @@ from symgeom.codegen.toolchain import find
 from symgeom.exact.field import to_sympy
 
 NPOINTS = 200_000
-NATIVE = ["-O3", "-march=native"]
+DEFAULT_C = ["-O3", "-ffp-contract=off"]
+NATIVE_NO_CONTRACT = ["-O3", "-march=native", "-ffp-contract=off"]
+NATIVE = ["-O3", "-march=native", "-ffp-contract=fast"]
+C_BUILDS = (
+    (DEFAULT_C, "C -O3 -ffp-contract=off"),
+    (NATIVE_NO_CONTRACT, "C -O3 -march=native -ffp-contract=off"),
+    (NATIVE, "C -O3 -march=native"),
+)
 
 
 def _inputs(kernel, n: int, seed: int = 11) -> list[np.ndarray]:
@@ -89,11 +100,6 @@ def _compiled_runner(kernel, target, name, flags):
     return run, desc
 
 
-def _measure(label, kernel, runner, X, samples, repeat):
-    t, _r = time_call(label, lambda: runner(X), repeat)
-    return t, _accuracy(kernel, runner, samples)
-
-
 def _rate(t: Timing, n: int) -> float:
     return n / (t.median_ms / 1e3) / 1e6
 
@@ -105,7 +111,7 @@ def _run_case(name, description, kernel, baselines, repeat, goals_spec, notes):
     methods = {}
     cc = find("cc")
     if cc is not None:
-        for flags, tag in ((["-O2"], "C -O2"), (NATIVE, "C -O3 -march=native")):
+        for flags, tag in C_BUILDS:
             r, _d = _compiled_runner(kernel, "c", f"bench_{name.replace('-', '_')}", flags)
             methods[f"{tag} ({kernel.strategy})"] = r
     else:
@@ -114,12 +120,24 @@ def _run_case(name, description, kernel, baselines, repeat, goals_spec, notes):
     methods[f"numpy kernel ({kernel.strategy})"] = r
     for label, runner in baselines.items():
         methods[label] = runner
-    for label, runner in methods.items():
-        reps = repeat if not label.startswith("sympy") else max(3, repeat // 2)
-        t, a = _measure(label, kernel, runner, X, samples, reps)
+    calls = [(label, lambda runner=runner: runner(X)) for label, runner in methods.items()]
+    results = time_interleaved(calls, repeat)
+    outs = {}
+    for (label, runner), (t, out) in zip(methods.items(), results):
         timings.append(t)
-        acc[label] = a
+        outs[label] = np.asarray(out, dtype=float)
+        acc[label] = _accuracy(kernel, runner, samples)
         rates[label] = _rate(t, NPOINTS)
+    ref = next(iter(outs.values()))
+    scale = float(np.max(np.abs(ref[np.isfinite(ref)]), initial=1.0))
+    for label, out in outs.items():
+        # the same answer (the accuracy itself is measured at the exact sample points above)
+        fin = np.isfinite(ref)
+        diff = (
+            float(np.max(np.abs(out[fin] - ref[fin]), initial=0.0)) if np.array_equal(fin, np.isfinite(out)) else None
+        )
+        if diff is None or not diff <= 1e-4 * scale:
+            raise AssertionError(f"{label} disagrees with {next(iter(outs))} by {diff} (scale {scale:.2e})")
     for label in methods:
         notes.append(f"{label}: {rates[label]:.2f} Mpts/s, max relative error {acc[label]:.2e}")
     lambdas = {k: v for k, v in rates.items() if k.startswith("sympy")}
@@ -148,6 +166,10 @@ def _run_case(name, description, kernel, baselines, repeat, goals_spec, notes):
             goals[f"{k}: relative error <= {target:g}, as digits -log10(max rel error) >= {-math.log10(target):g}"] = (
                 goal(digits, ">=", -math.log10(target))
             )
+    for k in c_keys[1:]:
+        ratios[f"{k} / {c_keys[0]}"] = rates[k] / rates[c_keys[0]]
+        same = np.array_equal(outs[k], outs[c_keys[0]], equal_nan=True)
+        notes.append(f"{k}: values {'bit-identical to' if same else 'differ in the last bits from'} {c_keys[0]}")
     return CaseResult(name, description, timings, ratios, goals, notes)
 
 

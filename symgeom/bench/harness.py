@@ -1,17 +1,22 @@
 """The benchmark harness of ``symgeom bench``: each case times symgeom and its baselines in the same run.
 
-Timing: one untimed warm-up call, then ``repeat`` timed calls with ``gc.collect()`` (and sympy's cache
-cleared) before each; the median is reported, with the spread. Every case also checks that all methods
-produced the same exact result, so a ratio never compares different answers.
+Timing (:func:`time_interleaved`): one untimed warm-up call of each method, then ``max(repeat, MIN_RUNS)`` rounds
+in which every method of the comparison runs once, the order rotated each round, with ``gc.collect()`` (and, if
+asked, sympy's cache cleared) before each call; the objects alive when the measurement starts are frozen
+(``gc.freeze()``) for its duration, so that collection is short. Each method's median is reported with its
+spread (minimum and maximum). Every case also checks that all methods produced the same exact result, so a ratio
+never compares different answers. :func:`time_call` (one method alone) is kept for callers outside the report.
 
->>> t, value = time_call("sum", lambda: sum(range(1000)), repeat=3)
->>> value, t.runs
-(499500, 3)
+>>> (ta, a), (tb, b) = time_interleaved([("sum", lambda: sum(range(1000))), ("len", lambda: len("abc"))], 1)
+>>> a, b, ta.runs, tb.runs, ta.min_ms <= ta.median_ms <= ta.max_ms
+(499500, 3, 5, 5, True)
 >>> seen = []
 >>> with reporting(lambda name, done, runs: seen.append((name, done, runs))):
 ...     _ = time_call("sum", lambda: sum(range(10)), repeat=2)
 >>> seen
 [('sum', 0, 2), ('sum', 1, 2), ('sum', 2, 2)]
+>>> goal(2.5, "<=", 2, of="symgeom / flint")
+{'value': 2.5, 'target': '<= 2', 'met': False, 'of': 'symgeom / flint'}
 """
 
 from __future__ import annotations
@@ -105,9 +110,70 @@ def time_call(name: str, fn: Callable[[], Any], repeat: int, clear_sympy: bool =
     return Timing(name, statistics.median(runs), min(runs), max(runs), len(runs)), result
 
 
-def goal(ratio: float, op: str, target: float) -> dict:
+MIN_RUNS = 5
+"""Every figure of ``symgeom bench`` is the median of at least this many timed runs."""
+
+
+def time_interleaved(
+    calls: list[tuple[str, Callable[[], Any]]], repeat: int, clear_sympy: bool = False
+) -> list[tuple[Timing, Any]]:
+    """Time several calls against each other: one untimed warm-up of each, then ``max(repeat, MIN_RUNS)`` rounds in
+    which every call runs once, the order rotated by one each round (so no call always runs first, after a
+    collection, or while the machine is warm). Returns, in the order given, each call's :class:`Timing` (median,
+    minimum and maximum over its runs: the spread) and its last result. Progress goes to :func:`reporting`.
+
+    >>> (ta, a), (tb, b) = time_interleaved([("a", lambda: 1), ("b", lambda: 2)], repeat=2)
+    >>> (a, b, ta.runs, tb.runs)
+    (1, 2, 5, 5)
+    """
+    report = _PROGRESS.get()
+    n = max(MIN_RUNS, repeat)
+    results: list[Any] = []
+    runs: list[list[float]] = [[] for _ in calls]
+    # the objects alive now (modules, the case's data) are frozen for the measurement, so the collection before
+    # each call walks only what the calls made (a full collection with sympy loaded takes ~0.1-0.3 s)
+    gc.collect()
+    frozen = gc.get_freeze_count() == 0
+    if frozen:
+        gc.freeze()
+    try:
+        for name, fn in calls:
+            if report is not None:
+                report(name, 0, n)
+            results.append(fn())
+        for r in range(n):
+            for j in range(len(calls)):
+                i = (j + r) % len(calls)
+                name, fn = calls[i]
+                if clear_sympy:
+                    from sympy.core.cache import clear_cache
+
+                    clear_cache()
+                gc.collect()
+                t0 = time.perf_counter()
+                results[i] = fn()
+                runs[i].append((time.perf_counter() - t0) * 1e3)
+                if report is not None:
+                    report(name, len(runs[i]), n)
+    finally:
+        if frozen:
+            gc.unfreeze()
+    return [
+        (Timing(name, statistics.median(rs), min(rs), max(rs), len(rs)), res)
+        for (name, _fn), rs, res in zip(calls, runs, results)
+    ]
+
+
+def goal(ratio: float, op: str, target: float, of: str | None = None) -> dict:
+    """A stated goal ``ratio op target`` (``op`` is ``>=`` or ``<=``) and whether it is met; ``of`` names the ratio
+    of the case it is about (the report shows the goal on that ratio's row)."""
+    if op not in (">=", "<="):
+        raise ValueError(f"goal: op must be '>=' or '<=', got {op!r}")
     ok = ratio >= target if op == ">=" else ratio <= target
-    return {"value": round(ratio, 3), "target": f"{op} {target}", "met": bool(ok)}
+    out = {"value": round(ratio, 3), "target": f"{op} {target}", "met": bool(ok)}
+    if of is not None:
+        out["of"] = of
+    return out
 
 
 _CASES: dict[str, Callable[[int], CaseResult]] = {}
@@ -133,4 +199,15 @@ def cases() -> dict[str, Callable[[int], CaseResult]]:
     return dict(_CASES)
 
 
-__all__ = ["CaseResult", "ProgressCallback", "Timing", "case", "cases", "goal", "reporting", "time_call"]
+__all__ = [
+    "MIN_RUNS",
+    "CaseResult",
+    "ProgressCallback",
+    "Timing",
+    "case",
+    "cases",
+    "goal",
+    "reporting",
+    "time_call",
+    "time_interleaved",
+]

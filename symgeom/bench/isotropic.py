@@ -18,7 +18,7 @@ import random
 import sympy as sp
 from flint import fmpq
 
-from symgeom.bench.harness import CaseResult, case, goal, time_call
+from symgeom.bench.harness import CaseResult, case, goal, time_interleaved
 from symgeom.errors import VerificationError
 from symgeom.exact.field import to_sympy
 from symgeom.exact.grammar import as_sympy
@@ -55,21 +55,26 @@ def _sympy_dual(coords: list[str]):
 
 
 @case("isotropic-dual")
-def bench_dual(repeat: int = 5) -> CaseResult:
+def bench_dual(repeat: int = 7) -> CaseResult:
     from symgeom.isotropic.duality import dual_surface
     from symgeom.isotropic.polymap import PolyVector
 
     coords = _random_coords(2026, 2, 2)
     F = PolyVector.from_functions(coords, ("s", "t"), homogeneous=True)
-    t_ours, d = time_call(
-        "symgeom: dual (1.10), FLINT, primitive, no certificate", lambda: dual_surface(F, check=False), repeat
+    (t_ours, d), (t_cert, d_cert), (t_naive, (X, (s, t))) = time_interleaved(
+        [
+            ("symgeom: dual (1.10), FLINT, primitive, no certificate", lambda: dual_surface(F, check=False)),
+            ("symgeom: dual (1.10) with the exact PN certificate", lambda: dual_surface(F)),
+            ("sympy expressions: diff, det, cancel", lambda: _sympy_dual(coords)),
+        ],
+        repeat,
+        clear_sympy=True,
     )
-    t_cert, _ = time_call("symgeom: dual (1.10) with the exact PN certificate", lambda: dual_surface(F), repeat)
-    t_naive, (X, (s, t)) = time_call("sympy expressions: diff, det, cancel", lambda: _sympy_dual(coords), 1, True)
     for sv, tv in ((fmpq(1, 3), fmpq(2, 7)), (fmpq(-2, 5), fmpq(3, 4))):
         ours = [to_sympy(x) for x in d.point(sv, tv)]
+        certified = [to_sympy(x) for x in d_cert.point(sv, tv)]
         theirs = [e.subs({s: sp.Rational(int(sv.p), int(sv.q)), t: sp.Rational(int(tv.p), int(tv.q))}) for e in X]
-        if any(sp.nsimplify(a - b) != 0 for a, b in zip(ours, theirs)):
+        if any(sp.nsimplify(a - b) != 0 for a, b in zip(ours, theirs)) or ours != certified:
             raise VerificationError("symgeom and the sympy baseline disagree on the dual")
     r = t_naive.median_ms / t_ours.median_ms
     return CaseResult(
@@ -77,22 +82,26 @@ def bench_dual(repeat: int = 5) -> CaseResult:
         f"dual PN surface of a random rational surface of bidegree (2, 2) (dual bidegree {d.bidegree})",
         [t_ours, t_cert, t_naive],
         {"sympy / symgeom": r, "sympy / symgeom with certificate": t_naive.median_ms / t_cert.median_ms},
-        {"sympy / symgeom >= 10": goal(r, ">=", 10)},
-        ["both results agree exactly at two rational parameter points"],
+        {"sympy / symgeom >= 10": goal(r, ">=", 10, of="sympy / symgeom")},
+        ["the three results agree exactly at two rational parameter points"],
     )
 
 
 @case("isotropic-classify")
-def bench_classify(repeat: int = 5) -> CaseResult:
+def bench_classify(repeat: int = 7) -> CaseResult:
     from symgeom.isotropic.classify import classify
     from symgeom.isotropic.forms import FORMS
     from symgeom.isotropic.space import IsotropicIsometry as G
 
     g = G.rational_rotation(fmpq(2, 3)) * G.vertical_shear(1, fmpq(-1, 2)) * G.translation_by(1, 2, 3)
     quads = [F.quadric().transform(g) for F in FORMS]
-    t, res = time_call(
-        f"symgeom: classify {len(quads)} quadrics in general position (with exact check)",
-        lambda: [classify(Q) for Q in quads],
+    [(t, res)] = time_interleaved(
+        [
+            (
+                f"symgeom: classify {len(quads)} quadrics in general position (with exact check)",
+                lambda: [classify(Q) for Q in quads],
+            )
+        ],
         repeat,
     )
     if [r.form.key for r in res] != [F.key for F in FORMS]:

@@ -17,12 +17,11 @@ True
 
 from __future__ import annotations
 
-import time
 from fractions import Fraction
 
 import numpy as np
 
-from symgeom.bench.harness import CaseResult, case, goal, time_call
+from symgeom.bench.harness import CaseResult, case, goal, time_interleaved
 from symgeom.errors import VerificationError
 
 
@@ -91,23 +90,35 @@ def _baseline(f1, f2, R, spacing_points: int):
 
 
 @case("march")
-def bench_march(repeat: int = 3) -> CaseResult:
+def bench_march(repeat: int = 7) -> CaseResult:
     from symgeom.blends.catalogue import build
     from symgeom.blends.plane_cone import plane_cone_blend
     from symgeom.numeric import march
     from symgeom.numeric.march import polyline_distance
     from symgeom.numeric.result import marched_blend
 
-    rep = max(1, min(repeat, 3))
     timings, ratios, goals, notes = [], {}, {}, []
     for name, f1, f2, R, exact_ref in _configs():
-        t_m, res = time_call(f"march one spine: {name}", lambda f1=f1, f2=f2, R=R: march(f1, f2, R), rep)
-        timings.append(t_m)
-        n = len(res.samples)
-        goals[f"{name}: time per spine <= 3 s (paper, Pentium III)"] = goal(t_m.median_ms / 1e3, "<=", 3.0)
-        run = _baseline(f1, f2, R, n)
-        t_b, out = time_call(f"baseline: Algorithm Spine from {n} edge points: {name}", run, 1)
-        timings.append(t_b)
+        n = len(march(f1, f2, R).samples)  # the baseline starts from as many edge points as the march has points
+        march_name = f"march one spine: {name}"
+        calls = [
+            (march_name, lambda f1=f1, f2=f2, R=R: march(f1, f2, R)),
+            (f"baseline: Algorithm Spine from {n} edge points: {name}", _baseline(f1, f2, R, n)),
+        ]
+        if exact_ref is not None:
+            kind, obj = exact_ref
+            if kind == "plane-cone":
+                fn = lambda: plane_cone_blend("elliptic", 5, 3, 1, "7/20")  # noqa: E731
+            else:
+                fn = lambda obj=obj: build(obj)  # noqa: E731
+            what = "canonical family cached after the first call" if kind == "plane-cone" else "Alg. 2.13"
+            calls.append((f"reference: symgeom exact blend ({what}): {name}", fn))
+        timed = time_interleaved(calls, repeat)
+        (t_m, res), (t_b, out) = timed[0], timed[1]
+        timings += [t for t, _r in timed]
+        goals[f"{name}: time per spine <= 3 s (paper, Pentium III)"] = goal(
+            t_m.median_ms / 1e3, "<=", 3.0, of=march_name
+        )
         spine = [[float(x) for x in s.a.p] for s in res.samples]
         seg = max(np.linalg.norm(np.diff(np.array(spine), axis=0), axis=1))
         if max(polyline_distance(p, spine) for p, _r1, _r2 in out) > seg:
@@ -120,26 +131,29 @@ def bench_march(repeat: int = 3) -> CaseResult:
             f"(max |d_i - r| = {resid:.1e})"
         )
         if exact_ref is not None:
-            kind, obj = exact_ref
-            if kind == "plane-cone":
-                fn = lambda: plane_cone_blend("elliptic", 5, 3, 1, "7/20")  # noqa: E731
-            else:
-                fn = lambda obj=obj: build(obj)  # noqa: E731
-            what = "canonical family cached after the first call" if kind == "plane-cone" else "Alg. 2.13"
-            t_e, _patch = time_call(f"reference: symgeom exact blend ({what}): {name}", fn, rep)
-            timings.append(t_e)
-            ratios[f"march / exact closed form: {name}"] = t_m.median_ms / t_e.median_ms
+            ratios[f"march / exact closed form: {name}"] = t_m.median_ms / timed[2][0].median_ms
     # residual against tolerance on the elliptic plane/cone blend (exact spine known)
     _pc_name, f1, f2, R, (_k, pc) = _configs()[0]
-    for tol in (1e-6, 1e-8, 1e-10):
-        t0 = time.perf_counter()
-        mb = marched_blend(f1, f2, R, tolerance=tol, exact_objects=list(pc.surfaces), surface=False, recheck_dps=None)
-        dt = time.perf_counter() - t0
+    tolerances = (1e-6, 1e-8, 1e-10)
+    timed = time_interleaved(
+        [
+            (
+                f"march + fit + residuals at tolerance {tol:.0e}: {_pc_name}",
+                lambda tol=tol: marched_blend(
+                    f1, f2, R, tolerance=tol, exact_objects=list(pc.surfaces), surface=False, recheck_dps=None
+                ),
+            )
+            for tol in tolerances
+        ],
+        repeat,
+    )
+    for tol, (t, mb) in zip(tolerances, timed):
+        timings.append(t)
         e = mb.exact
         err = e["fitted_spine_max_distance"]
         notes.append(
-            f"tolerance {tol:.0e}: march + fit + residuals {dt:.2f} s, {len(mb.fitted[0].samples)} fitted points; "
-            f"marched points {e['marched_points_max_distance']:.1e} and fitted spine {err:.1e} from the exact spine"
+            f"tolerance {tol:.0e}: {len(mb.fitted[0].samples)} fitted points; marched points "
+            f"{e['marched_points_max_distance']:.1e} and fitted spine {err:.1e} from the exact spine"
         )
         goals[f"fitted spine within tolerance {tol:.0e} of the exact spine"] = goal(err / tol, "<=", 1.0)
     notes.append("the paper's times are for a Pentium III; these are single-threaded on the benchmark machine")

@@ -18,7 +18,8 @@ T-junction, cone/cone) the same run
   :class:`Analytic`), n the unit face normal (``BRepLProp_SLProps``, face orientation applied) on the side of the
   ball centre;
 * times OCCT's fillet (the fused solid and its edges are built once, untimed) and symgeom's construction + BREP
-  export: one warm-up each, then up to 5 timed runs of each, interleaved; medians with min and max.
+  export in the same interleaved rounds (:func:`symgeom.bench.harness.time_interleaved`: one warm-up each, then
+  ``max(repeat, 5)`` rounds); medians with min and max.
 
 OCP (the ``cad`` extra) is imported only when the case runs; without it the case returns one row saying so.
 
@@ -29,7 +30,6 @@ OCP (the ``cad`` extra) is imported only when the case runs; without it the case
 
 from __future__ import annotations
 
-import gc
 import statistics
 import tempfile
 import time
@@ -40,7 +40,7 @@ from typing import Any
 
 import numpy as np
 
-from symgeom.bench.harness import CaseResult, Timing, case
+from symgeom.bench.harness import CaseResult, Timing, case, time_interleaved
 from symgeom.cad.measure import Analytic, faces_of, measure_faces
 from symgeom.exact.doubles import nearest_double
 
@@ -334,13 +334,15 @@ def _fmt_types(types: dict) -> str:
 
 def run_configuration(conf: Configuration, repeat: int, workdir: Path, grid: int = GRID) -> dict:
     """One row: OCCT's fillet and symgeom's exported surface for ``conf``, measured by the same code, timed in
-    interleaved runs (one warm-up of each, then ``repeat`` timed runs of each, alternating)."""
+    interleaved rounds (:func:`symgeom.bench.harness.time_interleaved`: one warm-up of each, then
+    ``max(repeat, 5)`` rounds, the order rotated). ``repeat`` 0 (tests): one run of each, without warm-up, reported
+    as a single run. A method that fails (in the warm-up or a later round) is reported as failed, without a time."""
     analytic = [Analytic.from_json(s) for s in conf.surfaces]
     R = nearest_double(conf.radius, "radius")
     row: dict[str, Any] = {"case": conf.name, "radius": conf.radius, "note": conf.note}
     occ: dict[str, Any] = {}
     sg: dict[str, Any] = {}
-    # OCCT: the solid and its edges are built once, untimed; the fillet is timed
+    # OCCT: the solid and its edges are built once (in the warm-up, untimed); the fillet is timed
     solid: dict[str, Any] = {}
 
     def occt_run() -> tuple[list, Any]:
@@ -351,53 +353,60 @@ def run_configuration(conf: Configuration, repeat: int, workdir: Path, grid: int
         result, faces = occt_fillet(solid["shape"], solid["edges"], R)
         return faces, result
 
+    construct: list[float] = []
+    export: list[float] = []
+
     def symgeom_run() -> tuple[SymgeomBuild, dict, float]:
         b = symgeom_build(conf)
         rep, dt = symgeom_export(b.obj, workdir / "blend.brep", "brep", prepare=conf.symgeom != "march")
+        construct.append(b.construct_s)
+        export.append(dt)
         return b, rep, dt
 
-    runners = {"occt": occt_run, "symgeom": symgeom_run}
-    first: dict[str, Any] = {}
     errors: dict[str, str] = {}
-    warm: dict[str, float] = {}
-    for name, fn in runners.items():  # warm-up, and the result measured below
-        try:
-            t0 = time.perf_counter()
-            first[name] = fn()
-            warm[name] = time.perf_counter() - t0
-        except Exception as err:  # a failed fillet or construction is a result of the benchmark, shown as such
-            errors[name] = f"{type(err).__name__}: {str(err)[:300]}"
-    runs: dict[str, list[float]] = {n: [] for n in first}
-    construct: list[float] = []
-    export: list[float] = []
-    if repeat <= 0:  # no timed runs (tests): the warm-up run is the only one (OCCT's includes building the solid)
-        for name in first:
-            runs[name].append(warm[name])
-        if "symgeom" in first:
-            construct.append(first["symgeom"][0].construct_s)
-            export.append(first["symgeom"][2])
-    for k in range(max(0, repeat)):
-        order = list(first) if k % 2 == 0 else list(first)[::-1]
-        for name in order:
+    calls_made: dict[str, int] = {}
+
+    def guarded(name: str, fn: Any) -> Any:
+        def run() -> Any:
             if name in errors:
-                continue
-            gc.collect()
-            t0 = time.perf_counter()
+                return None
+            calls_made[name] = calls_made.get(name, 0) + 1
             try:
-                out = runners[name]()
-            except Exception as err:  # it worked once: a later failure is reported, not hidden
-                errors[name] = f"timed run {k + 1}: {type(err).__name__}: {str(err)[:300]}"
-                first.pop(name)
-                continue
-            runs[name].append(time.perf_counter() - t0)
-            if name == "symgeom":
-                construct.append(out[0].construct_s)
-                export.append(out[2])
+                return fn()
+            except Exception as err:  # a failed fillet or construction is a result of the benchmark, shown as such
+                k = calls_made[name]
+                where = "warm-up" if k == 1 else f"timed run {k - 1}"
+                errors[name] = f"{where}: {type(err).__name__}: {str(err)[:300]}"
+                return None
+
+        return run
+
+    calls = [
+        (f"OCCT fillet: {conf.name}", guarded("occt", occt_run)),
+        (f"symgeom construction + BREP export: {conf.name}", guarded("symgeom", symgeom_run)),
+    ]
+    first: dict[str, Any] = {}
+    runs: dict[str, Timing] = {}
+    if repeat <= 0:  # no timed rounds (tests): one run of each (OCCT's includes building the solid)
+        for key, (name, fn) in zip(("occt", "symgeom"), calls):
+            t0 = time.perf_counter()
+            out = fn()
+            runs[key] = _timing(name, [time.perf_counter() - t0])
+            first[key] = out
+    else:
+        for key, (t, out) in zip(("occt", "symgeom"), time_interleaved(calls, repeat)):
+            runs[key], first[key] = t, out
+        if construct:
+            del construct[0]  # the warm-up's
+        if export:
+            del export[0]
+    for key in errors:
+        first.pop(key, None)
     if "occt" in first:
         try:
             m = measure_faces(first["occt"][0], analytic, R, grid, solid=first["occt"][1])
             occ.update(status="ok", error=m["max_error"], faces=m["faces"], types=m["types"], measure=m)
-            occ["time"] = _timing(f"OCCT fillet: {conf.name}", runs["occt"]).to_json()
+            occ["time"] = runs["occt"].to_json()
         except Exception as err:
             errors["occt"] = f"measuring: {type(err).__name__}: {str(err)[:300]}"
     if "occt" in errors:
@@ -418,7 +427,7 @@ def _symgeom_row(
     sg: dict,
     conf: Configuration,
     first: tuple,
-    runs: list[float],
+    runs: Timing,
     construct: list[float],
     export: list[float],
     workdir: Path,
@@ -444,7 +453,7 @@ def _symgeom_row(
     except Exception as err:
         sg["error_step"] = None
         sg["step_failure"] = f"{type(err).__name__}: {str(err)[:300]}"
-    sg["time"] = _timing(f"symgeom construction + BREP export: {conf.name}", runs).to_json()
+    sg["time"] = runs.to_json()
     sg["construct_time"] = _timing(f"symgeom construction: {conf.name}", construct).to_json()
     sg["export_time"] = _timing(f"symgeom BREP export: {conf.name}", export).to_json()
 
@@ -502,9 +511,9 @@ def have_ocp() -> bool:
 
 
 @case("occt-fillet")
-def bench_occt_fillet(repeat: int = 5, configurations: list[Configuration] | None = None) -> CaseResult:
-    """OCCT's fillets and symgeom's exported blends, measured by the same code in one run (see the module); at most
-    5 timed runs of each (``repeat`` 0: the warm-up run only, for tests)."""
+def bench_occt_fillet(repeat: int = 7, configurations: list[Configuration] | None = None) -> CaseResult:
+    """OCCT's fillets and symgeom's exported blends, measured by the same code in one run (see the module); at least
+    5 interleaved rounds (``repeat`` 0: one run of each, for tests)."""
     desc = (
         "OCCT 8 BRepFilletAPI_MakeFillet against symgeom's exported blend (BREP/STEP read back by OCCT): ball-centre "
         f"error on a {GRID} x {GRID} grid per face, and time (OCCT: the fillet; symgeom: construction + export)"
@@ -516,7 +525,7 @@ def bench_occt_fillet(repeat: int = 5, configurations: list[Configuration] | Non
         why = f"skipped: needs the cad extra (OCCT's Python binding): {INSTALL_HINT}"
         rows = [{"case": c.name, "skipped": why} for c in confs]
         return OcctCaseResult("occt-fillet", desc, [], {}, {}, [why], rows=rows)
-    rep = max(0, min(repeat, 5))
+    rep = max(0, repeat)
     rows, timings, ratios, notes = [], [], {}, []
     with tempfile.TemporaryDirectory(prefix="symgeom-bench-occt-") as tmp:
         for conf in confs:

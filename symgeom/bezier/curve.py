@@ -13,9 +13,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import Any
 
-import numpy as np
-
-from symgeom.bezier.form import BernsteinForm, _as_scalar, register_form_class
+from symgeom.bezier.form import BernsteinForm, _as_scalar, _is_array, register_form_class
 from symgeom.errors import InputError
 from symgeom.exact.bernstein import bernstein_to_power, power_to_bernstein
 from symgeom.exact.coerce import is_float_like, refuse_float
@@ -75,14 +73,28 @@ class _Algebra:
     __hash__ = None  # type: ignore[assignment]
 
     def __call__(self, *params: Any):
-        if any(isinstance(p, np.ndarray) for p in params):
+        if _any_array(params):
             return self.evaluate(*params)
         p = self.point(params)
         return p[0] if self.dimension == 1 else tuple(p)
 
-    def evaluate(self, *params: Any) -> np.ndarray:
-        """Float evaluation at arrays of parameters (broadcast): shape (N, dimension), or (N,) if scalar."""
-        out = self.evaluate_float([np.asarray(p, dtype=float) for p in params])
+    def evaluate(self, *params: Any) -> Any:
+        """Float evaluation at arrays of parameters (broadcast): shape (N, dimension), or (N,) if scalar.
+
+        Each array is raveled; all have length 1 or a common N (:func:`symgeom.bezier.floateval.evaluate_points`).
+        A surface given two equal-shape 2-D arrays that form a grid (``np.meshgrid``, either indexing) is
+        evaluated by the tensor-product products of :func:`~symgeom.bezier.floateval.evaluate_grid`, with the same
+        result layout; :meth:`BezierSurface.evaluate_grid` takes the grid's axes directly."""
+        P = self.float_control_net()
+        from symgeom.bezier.floateval import evaluate_grid, evaluate_points, grid_axes
+
+        found = grid_axes(params) if self.k == 2 else None
+        if found is not None:
+            axes, xy = found
+            G = evaluate_grid(P, self.rational, axes)
+            out = (G.transpose(1, 0, 2) if xy else G).reshape(-1, G.shape[-1])
+        else:
+            out = evaluate_points(P, self.rational, params)
         return out[:, 0] if self.dimension == 1 else out
 
     def homogeneous(self, *params: Any) -> tuple:
@@ -158,7 +170,7 @@ def _flatten(net, depth):
 
 
 def _constant_vector(obj: BernsteinForm, other: Any) -> list:
-    if isinstance(other, (list, tuple, np.ndarray)):
+    if isinstance(other, (list, tuple)) or _any_array([other]):
         return list(other)
     if obj.dimension != 1:
         raise InputError(
@@ -276,3 +288,7 @@ class BezierCurve(_Algebra, BernsteinForm):
 register_form_class(1, BezierCurve)
 
 __all__ = ["BezierCurve"]
+
+
+def _any_array(xs: Sequence[Any]) -> bool:
+    return any(_is_array(x) for x in xs)

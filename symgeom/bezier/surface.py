@@ -9,8 +9,6 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import Any
 
-import numpy as np
-
 from symgeom.bezier.curve import BezierCurve, _Algebra
 from symgeom.bezier.form import BernsteinForm, register_form_class
 from symgeom.errors import InputError
@@ -30,6 +28,25 @@ def surface_direction(direction: Any) -> int:
         return _DIRS[direction]
     except (KeyError, TypeError):
         raise InputError(f"direction must be 0/'u' or 1/'v', got {direction!r}") from None
+
+
+def grid_values(x: Any, lo: float, hi: float, name: str = "u") -> Any:
+    """The values of one grid axis: an int N gives N equally spaced values on [lo, hi], anything else is an
+    array of values (raveled).
+
+    >>> grid_values(3, 0.0, 1.0).tolist(), grid_values([0.25], 0.0, 1.0).tolist()
+    ([0.0, 0.5, 1.0], [0.25])
+    """
+    import numpy as np
+
+    if isinstance(x, (int, np.integer)) and not isinstance(x, bool):
+        if x < 0:
+            raise InputError(f"grid {name}: the number of values must be >= 0, got {x}")
+        return np.linspace(lo, hi, int(x))
+    try:
+        return np.asarray(x, dtype=float).ravel()
+    except (TypeError, ValueError):
+        raise InputError(f"grid {name}: expected an int or an array of numbers, got {type(x).__name__}") from None
 
 
 class BezierSurface(_Algebra, BernsteinForm):
@@ -53,12 +70,19 @@ class BezierSurface(_Algebra, BernsteinForm):
     def degree(self) -> tuple[int, int]:
         return self.degrees  # type: ignore[return-value]
 
-    def evaluate_grid(self, nu: int, nv: int) -> np.ndarray:
-        """Float values on a uniform nu x nv grid of [0,1]^2: shape (nu, nv, dimension)."""
-        u = np.linspace(0.0, 1.0, nu)
-        v = np.linspace(0.0, 1.0, nv)
-        U, V = np.meshgrid(u, v, indexing="ij")
-        return self.evaluate(U.ravel(), V.ravel()).reshape(nu, nv, -1)
+    def evaluate_grid(self, u: Any, v: Any) -> Any:
+        """Float values on the tensor grid of ``u`` x ``v``: shape (Nu, Nv, dimension), ``[i, j]`` at
+        ``(u[i], v[j])``. Each of ``u``, ``v`` is an array of parameter values or an int N (N equally spaced
+        values on [0, 1]). Two matrix products per coordinate (:func:`symgeom.bezier.floateval.evaluate_grid`).
+
+        >>> S = BezierSurface([[[0], [1]], [[2], [3]]])  # 2 u + v
+        >>> S.evaluate_grid(2, [0.5])[..., 0].tolist()
+        [[0.5], [2.5]]
+        """
+        axes = [grid_values(x, 0.0, 1.0, name) for x, name in ((u, "u"), (v, "v"))]
+        from symgeom.bezier.floateval import evaluate_grid
+
+        return evaluate_grid(self.float_control_net(), self.rational, axes)
 
     # -- operations ----------------------------------------------------------------------------------------
     def derivative(self, direction: Any = 0) -> BezierSurface:
@@ -150,4 +174,4 @@ class BezierSurface(_Algebra, BernsteinForm):
 
 register_form_class(2, BezierSurface)
 
-__all__ = ["BezierSurface"]
+__all__ = ["BezierSurface", "grid_values"]

@@ -2,16 +2,45 @@
 one patch (:func:`plane_cone_blend`, :func:`~symgeom.blends.spec.blend_from_spec`), the special positions with
 torus and cylinder blends (:func:`special_blend`), and whole blends as surface sets (:func:`whole_blend`).
 
+>>> from symgeom.blends import plane_cone_blend
 >>> patch = plane_cone_blend("parabolic", 1, None, "1/4", 1)      # a = 1, R = 1/4, v0 = 1
 >>> patch.configuration, patch.bidegree, patch.verify().passed
 ('plane/cone, parabolic spine', (4, 2), True)
 """
 
-from symgeom.blends.plane_cone import plane_cone_blend, plane_cone_blend_general
-from symgeom.blends.special import special_blend, special_position
-from symgeom.blends.whole import WholeBlend, whole_blend
-from symgeom.canal.patch import BlendPatch
-from symgeom.canal.verify import Certificate, verify_blend_patch
+from __future__ import annotations
+
+import importlib
+from typing import Any
+
+_LAZY = {
+    "plane_cone_blend": "symgeom.blends.plane_cone",
+    "plane_cone_blend_general": "symgeom.blends.plane_cone",
+    "special_blend": "symgeom.blends.special",
+    "special_position": "symgeom.blends.special",
+    "WholeBlend": "symgeom.blends.whole",
+    "whole_blend": "symgeom.blends.whole",
+    "BlendPatch": "symgeom.canal.patch",
+    "Certificate": "symgeom.canal.verify",
+    "verify_blend_patch": "symgeom.canal.verify",
+}
+"""Each public name and the module that defines it, imported on first use (PEP 562 ``__getattr__``): importing
+one submodule of the package does not import the others."""
+
+
+def __getattr__(name: str) -> Any:
+    """A public name of :data:`_LAZY`, imported from its module on first use."""
+    module = _LAZY.get(name)
+    if module is None:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    value = getattr(importlib.import_module(module), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(_LAZY))
+
 
 __all__ = [
     "BlendPatch",

@@ -24,7 +24,6 @@ from symgeom.errors import DegenerateConfigurationError, NotRationalError
 from symgeom.exact.field import FieldElement, exact, field_of, shrink, sqrt_of, to_sympy
 from symgeom.exact.upoly import UPoly
 from symgeom.exact.vectors import cross, dot3, sign
-from symgeom.isotropic.linalg import rank
 from symgeom.laguerre.surfaces import NaturalQuadric, OrientedPlane, SphereSurface
 
 
@@ -126,6 +125,8 @@ def conic_point(K) -> list:
 
 def _complement(d0) -> tuple[list, list]:
     """Two unit coordinate vectors completing d0 to a basis."""
+    from symgeom.isotropic.linalg import rank
+
     out: list = []
     for e in ([1, 0, 0], [0, 1, 0], [0, 0, 1]):
         if len(out) < 2 and rank([d0, *out, e]) == len(out) + 2:
@@ -135,6 +136,8 @@ def _complement(d0) -> tuple[list, list]:
 
 def node_spine(Q0, Q1, P) -> list:
     """Spine through the node P of the intersection of two quadrics tangent at P (rational functions of t)."""
+    from symgeom.isotropic.linalg import rank
+
     A0, g0, _c0 = Q0
     A1, g1, _c1 = Q1
     G0, G1 = _grad(A0, g0, P), _grad(A1, g1, P)

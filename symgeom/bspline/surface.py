@@ -14,7 +14,8 @@ import numpy as np
 from flint import fmpq
 
 from symgeom.bezier import BezierSurface
-from symgeom.bezier.surface import surface_direction
+from symgeom.bezier.floateval import evaluate_grid, evaluate_points, grid_axes
+from symgeom.bezier.surface import grid_values, surface_direction
 from symgeom.bspline.blossom import lincomb, points_from_pieces, spline_blossom, spline_pieces
 from symgeom.bspline.curve import BSplineCurve, SplineAlgebra, _merge_knots, elevated_knots, exact_point
 from symgeom.bspline.knots import KnotVector, product_knots
@@ -105,26 +106,73 @@ class BSplineSurface(SplineAlgebra):
         h = pts[jv] if kv == 0 else spline_blossom(self.knots_v, kv, pts, jv, [vv] * kv)
         return [shrink(x) for x in h]
 
-    def evaluate(self, u: Any, v: Any) -> np.ndarray:
-        uu = np.asarray(u, dtype=float).ravel()
-        vv = np.asarray(v, dtype=float).ravel()
-        uu, vv = np.broadcast_arrays(uu, vv)
+    def _cells(self) -> tuple[list[float], list[float], list[tuple[int, int, float, float, float, float, Any]]]:
+        """The float breakpoints in u and v and, per Bezier patch, (cell indices, box as floats, patch)."""
         patches = self.bezier_patches()
         ue = sorted({float(d[0]) for d, _ in patches} | {float(d[1]) for d, _ in patches})
         ve = sorted({float(d[2]) for d, _ in patches} | {float(d[3]) for d, _ in patches})
+        cells = []
+        for (u0, u1, v0, v1), S in patches:
+            box = float(u0), float(u1), float(v0), float(v1)
+            cells.append((ue.index(box[0]), ve.index(box[2]), *box, S))
+        return ue, ve, cells
+
+    def evaluate(self, u: Any, v: Any) -> np.ndarray:
+        """Float evaluation at arrays of parameters (each raveled, of length 1 or a common N): shape
+        (N, dimension), or (N,) if scalar; a point on a breakpoint belongs to the cell on its right. Two
+        equal-shape 2-D arrays forming a grid (``np.meshgrid``, either indexing) go through
+        :meth:`evaluate_grid`, with the same result layout."""
+        found = grid_axes([u, v])
+        if found is not None:
+            (au, av), xy = found
+            G = self.evaluate_grid(au, av)
+            G = G.transpose(1, 0, *range(2, G.ndim)) if xy else G
+            return G.reshape(-1) if self.dimension == 1 else G.reshape(-1, self.dimension)
+        uu = np.asarray(u, dtype=float).ravel()
+        vv = np.asarray(v, dtype=float).ravel()
+        try:
+            uu, vv = np.broadcast_arrays(uu, vv)
+        except ValueError:
+            raise InputError(f"parameter arrays of lengths {uu.shape[0]} and {vv.shape[0]} do not broadcast") from None
+        ue, ve, cells = self._cells()
         iu = np.clip(np.searchsorted(ue, uu, side="right") - 1, 0, len(ue) - 2)
         iv = np.clip(np.searchsorted(ve, vv, side="right") - 1, 0, len(ve) - 2)
         out = np.zeros((uu.shape[0], self.dimension))
-        for (u0, u1, v0, v1), S in patches:
-            a = ue.index(float(u0))
-            b = ve.index(float(v0))
+        for a, b, u0, u1, v0, v1, S in cells:
             sel = (iu == a) & (iv == b)
             if not sel.any():
                 continue
-            s = (uu[sel] - float(u0)) / (float(u1) - float(u0))
-            t = (vv[sel] - float(v0)) / (float(v1) - float(v0))
-            out[sel] = S.evaluate(s, t).reshape(-1, self.dimension)
+            s = (uu[sel] - u0) / (u1 - u0)
+            t = (vv[sel] - v0) / (v1 - v0)
+            out[sel] = evaluate_points(S.float_control_net(), S.rational, [s, t])
         return out[:, 0] if self.dimension == 1 else out
+
+    def evaluate_grid(self, u: Any, v: Any) -> np.ndarray:
+        """Float values on the tensor grid of ``u`` x ``v``: shape (Nu, Nv, dimension), ``[i, j]`` at
+        ``(u[i], v[j])``; an int N in place of an array gives N equally spaced values over the domain. Each
+        Bezier patch evaluates the block of grid values in its cell by two matrix products per coordinate
+        (:func:`symgeom.bezier.floateval.evaluate_grid`); cells as in :meth:`evaluate`."""
+        (ua, ub), (va, vb) = ((float(a), float(b)) for a, b in self.domain)
+        uu = grid_values(u, ua, ub, "u")
+        vv = grid_values(v, va, vb, "v")
+        ue, ve, cells = self._cells()
+        iu = np.clip(np.searchsorted(ue, uu, side="right") - 1, 0, len(ue) - 2)
+        iv = np.clip(np.searchsorted(ve, vv, side="right") - 1, 0, len(ve) - 2)
+        out = np.zeros((uu.shape[0], vv.shape[0], self.dimension))
+        rows = {a: np.flatnonzero(iu == a) for a in range(len(ue) - 1)}
+        cols = {b: np.flatnonzero(iv == b) for b in range(len(ve) - 1)}
+        for a, b, u0, u1, v0, v1, S in cells:
+            su, sv = rows[a], cols[b]
+            if not su.size or not sv.size:
+                continue
+            s = (uu[su] - u0) / (u1 - u0)
+            t = (vv[sv] - v0) / (v1 - v0)
+            block = evaluate_grid(S.float_control_net(), S.rational, [s, t])
+            if su[-1] - su[0] == su.size - 1 and sv[-1] - sv[0] == sv.size - 1:
+                out[su[0] : su[-1] + 1, sv[0] : sv[-1] + 1] = block  # sorted axes: a contiguous block
+            else:
+                out[np.ix_(su, sv)] = block
+        return out
 
     # -- Bezier extraction ---------------------------------------------------------------------------------------
     def bezier_patches(self) -> list[tuple[tuple[fmpq, fmpq, fmpq, fmpq], BezierSurface]]:

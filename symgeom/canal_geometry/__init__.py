@@ -7,35 +7,59 @@ spheres and Dupin cyclides (Thms 3.20-3.23, :mod:`.cyclide`) and corner blends (
 :mod:`.corner`). Curves of spheres are :class:`symgeom.laguerre.curves.SphereCurve`; the regularity tests are in
 :mod:`symgeom.laguerre.regularity`.
 
+>>> from symgeom.canal_geometry import osculating_pe_circle
 >>> from symgeom.laguerre.curves import SphereCurve
 >>> osculating_pe_circle(SphereCurve(["t", "t**2/2", "0"], "1/2"), 0).radius_squared   # kappa_m = 1 at the vertex
 1
 """
 
-from symgeom.canal_geometry.certify import certify_kappa1, certify_patch
-from symgeom.canal_geometry.continuity import (
-    bezier_join_conditions,
-    curve_join,
-    end_sphere_contact,
-    sphere_contact_along,
-    surface_join,
-)
-from symgeom.canal_geometry.corner import (
-    endpoint_curvature_squared,
-    sequential_corner_blend,
-    spherical_corner_blend,
-    thm_3_27_conditions,
-)
-from symgeom.canal_geometry.curvature import fundamental_forms_at, kappa1_from_normal, principal_curvatures_at
-from symgeom.canal_geometry.cyclide import (
-    dupin_cyclide_patch,
-    osculating_cyclide,
-    osculating_pe_circle,
-    osculating_spheres,
-    patch_curve,
-)
-from symgeom.canal_geometry.envelope import envelope_geometry
-from symgeom.canal_geometry.shape import canal_curvature_certificate, patch_curvature_certificate, surface_jet
+from __future__ import annotations
+
+import importlib
+from typing import Any
+
+_LAZY = {
+    "certify_kappa1": "symgeom.canal_geometry.certify",
+    "certify_patch": "symgeom.canal_geometry.certify",
+    "bezier_join_conditions": "symgeom.canal_geometry.continuity",
+    "curve_join": "symgeom.canal_geometry.continuity",
+    "end_sphere_contact": "symgeom.canal_geometry.continuity",
+    "sphere_contact_along": "symgeom.canal_geometry.continuity",
+    "surface_join": "symgeom.canal_geometry.continuity",
+    "endpoint_curvature_squared": "symgeom.canal_geometry.corner",
+    "sequential_corner_blend": "symgeom.canal_geometry.corner",
+    "spherical_corner_blend": "symgeom.canal_geometry.corner",
+    "thm_3_27_conditions": "symgeom.canal_geometry.corner",
+    "fundamental_forms_at": "symgeom.canal_geometry.curvature",
+    "kappa1_from_normal": "symgeom.canal_geometry.curvature",
+    "principal_curvatures_at": "symgeom.canal_geometry.curvature",
+    "dupin_cyclide_patch": "symgeom.canal_geometry.cyclide",
+    "osculating_cyclide": "symgeom.canal_geometry.cyclide",
+    "osculating_pe_circle": "symgeom.canal_geometry.cyclide",
+    "osculating_spheres": "symgeom.canal_geometry.cyclide",
+    "patch_curve": "symgeom.canal_geometry.cyclide",
+    "envelope_geometry": "symgeom.canal_geometry.envelope",
+    "canal_curvature_certificate": "symgeom.canal_geometry.shape",
+    "patch_curvature_certificate": "symgeom.canal_geometry.shape",
+    "surface_jet": "symgeom.canal_geometry.shape",
+}
+"""Each public name and the module that defines it, imported on first use (PEP 562 ``__getattr__``): importing
+one submodule of the package does not import the others."""
+
+
+def __getattr__(name: str) -> Any:
+    """A public name of :data:`_LAZY`, imported from its module on first use."""
+    module = _LAZY.get(name)
+    if module is None:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    value = getattr(importlib.import_module(module), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(_LAZY))
+
 
 __all__ = [
     "bezier_join_conditions",

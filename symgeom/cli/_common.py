@@ -25,10 +25,9 @@ def exact_option(text: Any, option: str, variables: Sequence[str] | None = ()) -
     >>> exact_option("7/20", "--v0")
     7/20
     """
-    from symgeom.exact.field import FieldElement, from_sympy
-    from symgeom.exact.grammar import parse_expression
+    from symgeom.exact.field import FieldElement, exact_expression
 
-    v = from_sympy(parse_expression(text, variables=variables, what=option))
+    v = exact_expression(text, variables, what=option)
     if isinstance(v, FieldElement) and v.field.has_imaginary_unit and v.imag != 0:
         raise InputError(f"{option}: {text!r:.60} is not a real number")
     return v

@@ -26,8 +26,6 @@ import argparse
 import json
 from typing import Any
 
-from flint import fmpq
-
 from symgeom.cli._common import bounded_int, list_option, positive_rational_option
 from symgeom.errors import InputError
 
@@ -48,6 +46,8 @@ def add_parser(sub: Any) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    from flint import fmpq
+
     from symgeom import io
     from symgeom.analysis.trichotomy import curvature_regions, trichotomy
     from symgeom.bezier import BezierSurface
@@ -92,6 +92,8 @@ def run(args: argparse.Namespace) -> int:
 
 def eval_q(s: str):
     """A rational that symgeom printed (``"p/q"`` or ``"p"``) as an ``fmpq``."""
+    from flint import fmpq
+
     if "/" in s:
         a, b = s.split("/")
         return fmpq(int(a), int(b))

@@ -37,7 +37,6 @@ from symgeom.cli._common import (
     read_json_option,
 )
 from symgeom.errors import InputError, VerificationError
-from symgeom.exact.guards import check_construction_size
 
 COMMAND = "canal"
 
@@ -117,6 +116,7 @@ def _run_point(args: argparse.Namespace) -> int:
     if args.digits < 1 or args.digits > 1000:
         raise InputError("--digits must be between 1 and 1000")
     from symgeom.exact.grammar import parse_angle
+    from symgeom.exact.guards import check_construction_size
 
     parse_angle(args.theta, "--theta")  # refuse a bad angle before any work
     spine = parse_vector(args.spine, what="--spine")

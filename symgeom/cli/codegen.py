@@ -2,7 +2,7 @@
 
     symgeom codegen --target c|numpy|cuda|rust --input GEOMETRY.json --name NAME -o DIR
                     [--quantity point] [--strategy auto] [--tolerance 1e-11] [--points 512] [--seed 0]
-                    [--flags "-O2"] [--time-points 200000] [--no-verify] [--json]
+                    [--flags "-O3 -ffp-contract=off"] [--time-points 200000] [--no-verify] [--json]
 
 Writes the source (and a header for C and CUDA) and ``report.json`` into DIR. The kernel is compiled with the
 machine's compiler, run at exact test points and compared with the exact values; a kernel whose error exceeds
@@ -31,7 +31,6 @@ import argparse
 import json
 import os
 import re
-import shlex
 import sys
 from pathlib import Path
 from typing import Any
@@ -41,14 +40,26 @@ from symgeom.errors import InputError
 
 COMMAND = "codegen"
 
+TARGETS = ("c", "numpy", "cuda", "rust")
+"""The names of :data:`symgeom.codegen.backends.BACKENDS`, written out so that the parser is built without importing
+the code generator (numpy, the backends); ``tests/test_startup.py`` checks that they agree."""
+STRATEGIES = ("auto", "de-casteljau", "basis", "horner", "expanded", "factored", "factored-horner")
+"""The names of :data:`symgeom.codegen.kernel.STRATEGIES` (likewise)."""
+QUANTITIES = (
+    "point",
+    "derivative",
+    "derivative-u",
+    "derivative-v",
+    "normal",
+    "gaussian-curvature-numerator",
+    "curvature-numerator",
+)
+"""The names of :data:`symgeom.codegen.quantities.QUANTITIES` (likewise)."""
+
 
 def add_parser(sub: Any) -> None:
-    from symgeom.codegen.backends import BACKENDS
-    from symgeom.codegen.kernel import STRATEGIES
-    from symgeom.codegen.quantities import QUANTITIES
-
     p = sub.add_parser("codegen", help="generate verified numeric kernels (C, numpy, CUDA, Rust) of an exact object")
-    p.add_argument("--target", required=True, choices=list(BACKENDS), help="kernel language")
+    p.add_argument("--target", required=True, choices=list(TARGETS), help="kernel language")
     p.add_argument("--input", "-i", required=True, help="geometry JSON (e.g. `symgeom blend` output) or expression")
     p.add_argument("--name", required=True, help="kernel name (an identifier that no target language reserves)")
     p.add_argument(
@@ -62,7 +73,7 @@ def add_parser(sub: Any) -> None:
     p.add_argument(
         "--flags",
         help='compiler flags from a whitelist (symgeom.codegen.flags), written --flags="-O3 -march=native" '
-        "(default -O2; rust: --edition 2021 -O)",
+        "(default -O3 -ffp-contract=off, cuda -O2; rust: --edition 2021 -O)",
     )
     p.add_argument("--time-points", default="200000", help="points for the timing, 0..10000000 (0: no timing)")
     p.add_argument("--no-verify", action="store_true", help="write the kernel without compiling and checking it")
@@ -171,6 +182,8 @@ def run(args: argparse.Namespace) -> int:
     flags = None
     if args.flags is not None:
         try:
+            import shlex
+
             flags = shlex.split(args.flags)
         except ValueError as err:
             raise InputError(f"--flags {args.flags!r} cannot be split into arguments: {err}") from None

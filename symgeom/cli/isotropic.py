@@ -28,7 +28,6 @@ from typing import Any
 
 from symgeom.cli._common import bounded_int
 from symgeom.errors import InputError
-from symgeom.exact.guards import check_construction_size
 
 COMMAND = "isotropic"
 
@@ -163,6 +162,7 @@ def _parse_quadric(text: str):
 def _dual(args: argparse.Namespace) -> int:
     from symgeom import io
     from symgeom.exact.grammar import RESERVED
+    from symgeom.exact.guards import check_construction_size
     from symgeom.isotropic.duality import dual_surface, undual
     from symgeom.isotropic.polymap import PolyVector
 

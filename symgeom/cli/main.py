@@ -30,20 +30,44 @@ from collections.abc import Sequence
 from symgeom import __version__
 from symgeom.errors import InputError, SymgeomError
 
+COMMANDS = {
+    "analyze": ("analyze", "surface analysis: curvature trichotomy and bounds (Elber ch. 4)"),
+    "blend": ("blend", "closed-form rolling-ball blends (JSON in the geometry schema)"),
+    "canal": ("canal", "canal surfaces from curves in R^{3,1}: principal curvatures (Dahl 2014, sec. 3.4)"),
+    "codegen": ("codegen", "generate verified numeric kernels (C, numpy, CUDA, Rust) of an exact object"),
+    "export": ("export", "write geometry JSON as STEP, IGES, BREP, STL, OBJ or glTF (needs [cad])"),
+    "import": ("import_cad", "read a STEP, IGES or BREP file into exact symgeom JSON (needs [cad])"),
+    "isotropic": ("isotropic", "quadrics in isotropic space, i-M circles and dual PN surfaces"),
+    "march": ("march", "numeric rolling-ball blend by marching on the Voronoi surface (Jaiswal 2001)"),
+    "offset": ("offset", "offset a curve or surface with a certified global error bound (Elber ch. 3)"),
+    "oracle": ("oracle", "exact test vectors: parameters and exact values (points, derivatives, curvature)"),
+    "schema": ("schema", "print the JSON Schema of an input or output format (--list: every name)"),
+}
+"""The verbs of the modules of ``symgeom.cli``: verb -> (module, the help line its ``add_parser`` gives). A command
+line imports only the module of its verb; the others appear in the parser by name and help line only
+(``tests/test_startup.py`` checks this table against :func:`_command_modules`)."""
+
+_EVERY = "*"
+"""``_parser(_EVERY)``: every verb with its whole parser."""
+
 
 def _command_modules() -> list:
     """The subcommand modules of ``symgeom.cli``: every module other than ``main`` that defines ``COMMAND``,
-    ``add_parser(subparsers)`` and ``run(args) -> int`` (one module per command, discovered in name order)."""
+    ``add_parser(subparsers)`` and ``run(args) -> int`` (one module per command, discovered in name order). The
+    modules import nothing heavy at their top (their ``run`` does), so building the parser stays cheap; the
+    folder is listed directly (``pkgutil.iter_modules`` would import ``inspect``)."""
     import importlib
-    import pkgutil
 
     import symgeom.cli as pkg
 
+    names = sorted(
+        {f.name[:-3] for folder in pkg.__path__ for f in os.scandir(folder) if f.name.endswith(".py") and f.is_file()}
+    )
     mods = []
-    for info in sorted(pkgutil.iter_modules(pkg.__path__), key=lambda m: m.name):
-        if info.name in ("main", "__main__") or info.name.startswith("_"):
+    for name in names:
+        if name in ("main", "__main__") or name.startswith("_") or not name.isidentifier():
             continue
-        mod = importlib.import_module(f"symgeom.cli.{info.name}")
+        mod = importlib.import_module(f"symgeom.cli.{name}")
         if hasattr(mod, "COMMAND") and hasattr(mod, "add_parser") and hasattr(mod, "run"):
             mods.append(mod)
     return mods
@@ -71,16 +95,23 @@ def _one_line(text: str, most: int = 600) -> str:
 
 
 def _apply_limits(items: Sequence[str] | None) -> None:
+    env = os.environ.get("SYMGEOM_LIMITS")
+    if not env and not items:
+        return
     from symgeom.exact.guards import parse_limit_assignments, set_limits
 
-    env = os.environ.get("SYMGEOM_LIMITS")
     if env:
         set_limits(**parse_limit_assignments([env], "SYMGEOM_LIMITS"))
     if items:
         set_limits(**parse_limit_assignments(items, "--limit"))
 
 
-def _parser() -> argparse.ArgumentParser:
+def _parser(verb: str | None = _EVERY) -> argparse.ArgumentParser:
+    """The parser of the command line: ``verb``'s options in full (every verb's for :data:`_EVERY`); the other verbs
+    of :data:`COMMANDS` by name and help line only, so ``None`` gives the parser that finds the verb (and prints the
+    overview ``--help``) without importing any command module."""
+    import importlib
+
     from symgeom.cli import progress
     from symgeom.cli._common import bounded_int
 
@@ -104,17 +135,43 @@ def _parser() -> argparse.ArgumentParser:
     v.add_argument("--json", action="store_true", help="print a JSON list instead of the table")
     v.add_argument("--list", action="store_true", help="list the result ids without running them")
     v.add_argument("--verbose", "-v", action="store_true", help="print the evidence of every verdict")
+    where = v.add_mutually_exclusive_group()
+    where.add_argument(
+        "--jobs",
+        "-j",
+        metavar="N",
+        help="run the records on N worker processes, 1 to 256 (default: the CPUs this process may use; "
+        "1: one after another in this process); verdicts and order are the same",
+    )
+    where.add_argument(
+        "--scheduler",
+        metavar="ADDRESS",
+        help="run the records on the Dask cluster of this scheduler (e.g. tcp://127.0.0.1:8786); needs the "
+        "optional extra symgeom[distributed]",
+    )
     progress.add_options(v)
 
     b = sub.add_parser("bench", help="benchmarks with their baselines measured in the same run")
     b.add_argument("cases", nargs="*", metavar="CASE", help="case names (default: all)")
-    b.add_argument("--json", action="store_true", help="print JSON instead of the table")
-    b.add_argument("--repeat", type=bounded_int(1, 1000), default=7, help="timed runs per method (default 7)")
+    b_out = b.add_mutually_exclusive_group()
+    b_out.add_argument("--json", action="store_true", help="print JSON instead of the table")
+    b_out.add_argument(
+        "--markdown", action="store_true", help="print one Markdown table of every timing and ratio (the README's)"
+    )
+    b.add_argument(
+        "--repeat",
+        type=bounded_int(1, 1000),
+        default=7,
+        help="interleaved timed rounds per comparison, at least 5 are run (default 7)",
+    )
     b.add_argument("--strict", action="store_true", help="exit 1 if a stated goal is not met")
     progress.add_options(b)
 
-    for mod in _command_modules():
-        mod.add_parser(sub)
+    for command, (module, text) in COMMANDS.items():
+        if verb in (_EVERY, command):
+            importlib.import_module(f"symgeom.cli.{module}").add_parser(sub)
+        else:
+            sub.add_parser(command, help=text, add_help=False)
 
     e = sub.add_parser("eval", help="evaluate a curve or surface given as geometry JSON")
     e.add_argument("--input", "-i", required=True, help="geometry JSON file (see README)")
@@ -133,14 +190,21 @@ def _parser() -> argparse.ArgumentParser:
 
 def _cmd_verify(args: argparse.Namespace) -> int:
     from symgeom.cli.progress import Progress
-    from symgeom.verify import METHODS, run, select
+    from symgeom.verify import METHODS, select
+    from symgeom.verify.parallel import executor, parse_jobs, warm_up
 
+    jobs = parse_jobs(args.jobs)  # a bad value is refused, also with --list
     if args.list:
         for r in select(args.ids):
             print(f"{r.id:42s} {r.method:8s} {r.source}")
         return 0
+    if args.scheduler is None:
+        warm_up(jobs)  # the worker processes' imports overlap with loading the records here
     records = select(args.ids)  # validate the ids (and the options, below) before printing anything
-    with Progress(args, total=len(records), desc="verify", unit="results") as bar:
+    with (
+        executor(records, jobs=jobs, scheduler=args.scheduler) as run,
+        Progress(args, total=len(records), desc="verify", unit="results") as bar,
+    ):
         if not args.json:
             bar.write(f"{'id':42s} {'status':8s} {'method':8s} {'time':>9s}  title")
 
@@ -159,7 +223,10 @@ def _cmd_verify(args: argparse.Namespace) -> int:
             elif args.verbose:
                 bar.write(f"    evidence: {o.verdict.evidence}")
 
-        outs = run(args.ids, progress=show, starting=lambda rec: bar.note(rec.id))
+        outs = []
+        for o in run(starting=lambda rec: bar.note(rec.id)):  # in record order, as they finish
+            outs.append(o)
+            show(o)
     results = [o.to_json() for o in outs]
     counts = {s: sum(1 for o in outs if o.status == s) for s in ("proved", "erratum", "failed")}
     methods = {m: sum(1 for o in outs if o.method == m) for m in METHODS}
@@ -176,7 +243,7 @@ def _cmd_verify(args: argparse.Namespace) -> int:
 
 
 def _cmd_bench(args: argparse.Namespace) -> int:
-    from symgeom.bench import cases
+    from symgeom.bench import cases, report
     from symgeom.bench.harness import reporting
     from symgeom.cli.progress import Progress
 
@@ -184,7 +251,9 @@ def _cmd_bench(args: argparse.Namespace) -> int:
     names = args.cases or list(avail)
     for n in names:
         if n not in avail:
-            raise InputError(f"unknown benchmark {n!r}; available: {', '.join(avail)}")
+            raise InputError(f"CASE: unknown benchmark {n!r}; available: {', '.join(avail)}")
+    flags = ["--json"] if args.json else ["--markdown"] if args.markdown else []
+    meta = report.machine(args.repeat, [*args.cases, "--repeat", str(args.repeat), *flags])
     results = []
     with Progress(args, total=len(names), desc="bench", unit="cases") as bar:
         for n in names:
@@ -193,32 +262,13 @@ def _cmd_bench(args: argparse.Namespace) -> int:
                 r = avail[n](args.repeat)
             bar.update()
             results.append(r)
-            if not args.json:
-                bar.write(f"\n== {r.case}: {r.description}")
-                for t in r.timings:
-                    bar.write(
-                        f"   {t.name:72s} {t.median_ms:10.3f} ms  (min {t.min_ms:.3f}, max {t.max_ms:.3f}, n={t.runs})"
-                    )
-                for k, val in r.ratios.items():
-                    bar.write(f"   ratio {k:64s} {val:10.2f}")
-                for k, g in r.goals.items():
-                    bar.write(f"   goal  {k:64s} {'met' if g['met'] else 'NOT MET'} ({g['value']})")
-                for note in r.notes:
-                    bar.write(f"   note: {note}")
-    import platform
-
-    import flint
-    import sympy
-
-    meta = {
-        "python": platform.python_version(),
-        "sympy": sympy.__version__,
-        "flint": flint.__version__,
-        "machine": platform.machine(),
-        "symgeom": __version__,
-    }
+            if not (args.json or args.markdown):  # the header (taken at the start) comes with the first result
+                for line in (report.header_lines(meta) if len(results) == 1 else []) + ["", *report.text_lines(r)]:
+                    bar.write(line)
     if args.json:
-        print(json.dumps({"meta": meta, "cases": [r.to_json() for r in results]}, indent=2))
+        print(json.dumps(report.to_json(results, meta), indent=2))
+    elif args.markdown:
+        print(report.markdown(results, meta), end="")
     unmet = [k for r in results for k, g in r.goals.items() if not g["met"]]
     if unmet and args.strict:
         return 1
@@ -273,32 +323,47 @@ def _cmd_eval(args: argparse.Namespace) -> int:
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the ``symgeom`` command line (``argv`` without the program name); returns the exit code. Limits
     changed with ``--limit`` hold for this call only."""
-    import dataclasses
-
-    from symgeom.exact.guards import LIMITS
-
-    saved = dataclasses.asdict(LIMITS)
+    saved = _limits_now()
     try:
         return _main(argv)
     finally:
-        for k, v in saved.items():
-            setattr(LIMITS, k, v)
+        _restore_limits(saved)
+
+
+def _limits_now() -> dict | None:
+    """The size limits in force, or ``None`` when :mod:`symgeom.exact.guards` is not imported yet (its limits
+    are then the defaults): ``--help`` and the light verbs need not import it."""
+    guards = sys.modules.get("symgeom.exact.guards")
+    return None if guards is None else dict(vars(guards.LIMITS))
+
+
+def _restore_limits(saved: dict | None) -> None:
+    """Put back the limits of :func:`_limits_now` (the defaults when it gave ``None``)."""
+    guards = sys.modules.get("symgeom.exact.guards")
+    if guards is None:
+        return
+    for k, v in (vars(guards.Limits()) if saved is None else saved).items():
+        setattr(guards.LIMITS, k, v)
 
 
 def _main(argv: Sequence[str] | None) -> int:
     # exact results can have more than Python's default 4300 digits; the input limits bound their size instead
     sys.set_int_max_str_digits(0)
     try:
-        parser = _parser()
-        args = parser.parse_args(argv)
-        if args.command is None:
+        parser = _parser(None)
+        verb = parser.parse_known_args(argv)[0].command
+        if verb is None:
+            parser.parse_args(argv)  # the mistakes of the options before any verb
             parser.print_help()
             return 0
+        args = (parser if verb not in COMMANDS else _parser(verb)).parse_args(argv)
         _apply_limits(args.limit)
         handlers = {"verify": _cmd_verify, "bench": _cmd_bench, "eval": _cmd_eval}
-        for mod in _command_modules():
-            handlers[mod.COMMAND] = mod.run
-        return handlers[args.command](args)
+        if verb in COMMANDS:
+            import importlib
+
+            return importlib.import_module(f"symgeom.cli.{COMMANDS[verb][0]}").run(args)
+        return handlers[verb](args)
     except SymgeomError as err:
         if os.environ.get("SYMGEOM_DEBUG"):
             raise

@@ -29,7 +29,6 @@ from typing import Any
 
 from symgeom.cli._common import bounded_int, exact_option, positive_rational_option, write_output
 from symgeom.errors import InputError
-from symgeom.exact.field import decimal
 
 COMMAND = "offset"
 
@@ -88,6 +87,7 @@ def run(args: argparse.Namespace) -> int:
     from symgeom.analysis.trichotomy import round_up
     from symgeom.bezier import BezierCurve, BezierSurface
     from symgeom.bspline import BSplineCurve, BSplineSurface
+    from symgeom.exact.field import decimal
 
     obj = io.load(args.input)
     if (args.distance is None) == (args.distance_function is None):

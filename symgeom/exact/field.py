@@ -38,12 +38,31 @@ from flint import ctx as flint_ctx
 
 from symgeom.errors import ExactnessError, FieldError, InputError, NotRationalError
 from symgeom.exact.coerce import is_float_like, plain_rational, refuse_float, to_rational
-from symgeom.exact.grammar import as_sympy, parse_expression
+from symgeom.exact.grammar import as_sympy, parse_expression, parse_with
 
 _IDENT = re.compile(r"^[A-Za-z][A-Za-z0-9_]*$")
 _MAX_FACTOR_DIGITS = 60
 
 Scalar = Union[fmpq, "FieldElement"]
+
+
+class _Later:
+    """An error message written when it is shown (``str``): a message that prints a :class:`FieldElement` goes
+    through sympy's printer, which a caught error (a sign test of a symbolic value) never needs."""
+
+    __slots__ = ("make",)
+
+    def __init__(self, make: Any):
+        self.make = make
+
+    def __str__(self) -> str:
+        return self.make()
+
+    def __repr__(self) -> str:
+        return repr(self.make())
+
+    def __reduce__(self):  # pickled (an error sent from a worker process) as the plain message
+        return (str, (self.make(),))
 
 
 # --------------------------------------------------------------------------------------------------------
@@ -345,7 +364,7 @@ def _check_independent(rs: tuple[Radical, ...]) -> None:
 
 
 def _not_in(x: Any, F: Field):
-    raise FieldError(f"{x} is not an element of {F}; its field is {getattr(x, 'field', 'QQ')}")
+    raise FieldError(_Later(lambda: f"{x} is not an element of {F}; its field is {getattr(x, 'field', 'QQ')}"))
 
 
 QQ = Field.get()
@@ -419,7 +438,7 @@ class FieldElement:
 
     def to_rational(self) -> fmpq:
         if not self.is_rational():
-            raise NotRationalError(f"{self} is not a rational number")
+            raise NotRationalError(_Later(lambda: f"{self} is not a rational number"))
         return self.num.leading_coefficient() if not self.num.is_zero() else fmpq(0)
 
     @property
@@ -624,9 +643,9 @@ class FieldElement:
         if self.num.is_zero():
             return 0
         if self.free_params:
-            raise FieldError(f"the sign of {self} depends on the parameters {self.free_params}")
+            raise FieldError(_Later(lambda: f"the sign of {self} depends on the parameters {self.free_params}"))
         if self.field.has_imaginary_unit and not self.imag == 0:
-            raise FieldError(f"{self} is not real; complex numbers have no sign")
+            raise FieldError(_Later(lambda: f"{self} is not real; complex numbers have no sign"))
         val = self.real if self.field.has_imaginary_unit else self
         if not isinstance(val, FieldElement):
             return (val > 0) - (val < 0)
@@ -639,7 +658,7 @@ class FieldElement:
                 return -1
             prec *= 2
             if prec > 1 << 20:  # pragma: no cover - impossible for a nonzero algebraic number of sane size
-                raise FieldError(f"could not decide the sign of {self}")
+                raise FieldError(_Later(lambda: f"could not decide the sign of {self}"))
 
     def _cmp(self, o: Any) -> int:
         d = self - o
@@ -736,7 +755,7 @@ class FieldElement:
         v: Scalar = self
         if self.field.has_imaginary_unit:
             if self.imag != 0:
-                raise FieldError(f"{self} is not a real number")
+                raise FieldError(_Later(lambda: f"{self} is not a real number"))
             v = self.real
         if isinstance(v, FieldElement) and v.is_rational():
             v = v.to_rational()
@@ -778,6 +797,12 @@ class FieldElement:
         return _to_sympy_value(self)
 
     def __repr__(self) -> str:
+        """sympy's printer on :meth:`to_sympy` (``2*sqrt(2)/3 + 5/3``); a rational or a single term ``c*g`` (``g`` a
+        parameter power, ``I`` or the square root of a prime) is written here directly, as that printer writes
+        it, without importing sympy."""
+        text = _short_text(self)
+        if text is not None:
+            return text
         import sympy
 
         return sympy.sstr(self.to_sympy())
@@ -793,6 +818,96 @@ class FieldElement:
 
 class _ImaginaryUnitGuard:
     pass
+
+
+def _term_text(p: int, q: int, g: str | None) -> str:
+    """sympy's text of the term ``(p/q) * g`` (``g`` printed without parentheses, or None for 1)."""
+    if g is None:
+        return str(p) if q == 1 else f"{p}/{q}"
+    sign, p = ("-", -p) if p < 0 else ("", p)
+    if p == 1:
+        return f"{sign}{g}" if q == 1 else f"{sign}{g}/{q}"
+    return f"{sign}{p}*{g}" if q == 1 else f"{sign}{p}*{g}/{q}"
+
+
+def _short_text(x: FieldElement) -> str | None:
+    """sympy's text of ``x`` when ``x`` is rational (``p``, ``p/q``), one term ``c*g`` with ``g`` a parameter
+    power (``a``, ``a**2``), ``I`` or ``sqrt(p)`` for a prime p (``-3*a/2``, ``sqrt(2)/2``, ``2*I``), or a real
+    number of several terms :func:`_real_sum_text` writes; else None (sympy's printer writes it)."""
+    if not x.den.is_constant():
+        return None
+    if x.num.is_zero():
+        return "0"
+    terms = x.num.to_dict()
+    if len(terms) != 1:
+        return _real_sum_text(x, terms)
+    ((mono, c),) = terms.items()
+    used = [(i, int(e)) for i, e in enumerate(mono) if e]
+    if len(used) > 1:
+        return _real_sum_text(x, terms)
+    c = c / x.den.leading_coefficient()
+    p, q = int(c.p), int(c.q)
+    if not used:
+        return _term_text(p, q, None)
+    ((i, e),) = used
+    F = x.field
+    if i < F.nrad:
+        if not F.radicals[i].numeric:
+            return None
+        g = F.radicals[i].name
+    else:
+        name = F.params[i - F.nrad]
+        g = name if e == 1 else f"{name}**{e}"
+    return _term_text(p, q, g)
+
+
+def _real_sum_text(x: FieldElement, terms: dict) -> str | None:
+    """sympy's text of a real number ``sum c_k sqrt(P_k)`` of several terms (square roots of primes only, no
+    parameters, no ``I``), else None.
+
+    sympy multiplies the square roots of each term into one, ``sqrt(2)*sqrt(5) = sqrt(10)``; its printer orders
+    the terms of such a sum by their value as floats (``Expr.as_ordered_terms``: they are all numbers), except that
+    ``q + c*sqrt(P)`` with ``q > 0 > c`` keeps the rational first (``16/9 - 2*sqrt(10)/9``), and joins them with
+    `` + `` and `` - ``. Terms closer in value than one part in 10^9 (where the float order could be sympy's
+    argument order instead) are left to sympy."""
+    F = x.field
+    if F.params or any(not r.numeric or r.numeric_value == -1 for r in F.radicals):
+        return None
+    lc = x.den.leading_coefficient()
+    items = []
+    for mono, c in terms.items():
+        c = c / lc
+        radicand = 1
+        for i, e in enumerate(mono):
+            if e:
+                radicand *= F.radicals[i].numeric_value
+        try:
+            value = float(c) * math.sqrt(radicand)
+        except OverflowError:
+            return None
+        if value == 0 or not math.isfinite(value):
+            return None
+        g = None if radicand == 1 else f"sqrt({radicand})"
+        items.append((value, g, _term_text(int(c.p), int(c.q), g)))
+    if len(items) == 2:
+        rational = [it for it in items if it[1] is None]
+        other = [it for it in items if it[1] is not None]
+        if rational and rational[0][0] > 0 and other[0][0] < 0:
+            items = [rational[0], other[0]]
+            return _join_terms([it[2] for it in items])
+    items.sort(key=lambda it: it[0])
+    for (v, _, _), (w, _, _) in zip(items, items[1:]):
+        if (w - v) * 10**9 <= max(abs(v), abs(w)):
+            return None
+    return _join_terms([it[2] for it in items])
+
+
+def _join_terms(texts: list[str]) -> str:
+    """Terms joined as sympy's printer joins the terms of a sum (``-3/10 + 3*sqrt(10)/20``)."""
+    out = texts[0]
+    for t in texts[1:]:
+        out += f" - {t[1:]}" if t.startswith("-") else f" + {t}"
+    return out
 
 
 def _rebuild_element(field: Field, s: str):
@@ -918,7 +1033,7 @@ def sqrt_of(x: Scalar, base: Field | None = None) -> tuple[Scalar, Field]:
             out = out * F.radical(r)
         return out, F
     if x.used_radicals:
-        raise NotRationalError(f"nested radicals are not supported: sqrt({x})")
+        raise NotRationalError(_Later(lambda: f"nested radicals are not supported: sqrt({x})"))
     if x.is_rational():
         return sqrt_of(x.to_rational(), base.join(x.field))
     F0 = x.field
@@ -988,12 +1103,91 @@ def exact(x: Any, field: Field | None = None, what: str = "value") -> Scalar:
         return to_rational(x)
     if isinstance(x, str):
         v = plain_rational(x, what)
-        return v if v is not None else from_sympy(parse_expression(x, what=what))
+        return v if v is not None else exact_expression(x, what=what)
     refuse_float(x, what)
     mod = type(x).__module__
     if mod.startswith("sympy"):
         return from_sympy(x)
     return to_rational(x, what)
+
+
+class _ExactValues:
+    """The values of the input grammar built directly as exact scalars (fmpq and :class:`FieldElement`), with the
+    arithmetic of :func:`_walk`; ``pi`` and the trigonometric functions are refused (:func:`exact_expression`
+    then reads the text through sympy)."""
+
+    def number(self, q: fmpq) -> Scalar:
+        return q
+
+    def constant(self, name: str) -> Scalar:
+        if name != "I":
+            raise NotRationalError(f"{name} is not exact algebraic data")
+        F = Field.get((), [_numeric_radical(-1)])
+        return F.radical(F.radicals[0])
+
+    def symbol(self, name: str) -> Scalar:
+        return Field.get((name,)).param(name)
+
+    def function(self, name: str, arg: Scalar) -> Scalar:
+        raise NotRationalError(f"{name}(...) is not exact algebraic data")
+
+    def neg(self, a: Scalar) -> Scalar:
+        return -a
+
+    def add(self, a: Scalar, b: Scalar) -> Scalar:
+        return _add(a, b)
+
+    def sub(self, a: Scalar, b: Scalar) -> Scalar:
+        return _add(a, -b)
+
+    def mul(self, a: Scalar, b: Scalar) -> Scalar:
+        return _mul(a, b)
+
+    def div(self, a: Scalar, b: Scalar) -> Scalar:
+        return _mul(a, b.inverse() if isinstance(b, FieldElement) else 1 / b)
+
+    def is_zero(self, a: Scalar) -> bool:
+        return a == 0
+
+    def is_number(self, a: Scalar) -> bool:
+        return not isinstance(a, FieldElement) or not a.free_params
+
+    def rational(self, a: Scalar) -> tuple[int, int] | None:
+        return (int(a.p), int(a.q)) if type(a) is fmpq else None
+
+    def power(self, base: Scalar, exponent: fmpq) -> Scalar:
+        p, q = int(exponent.p), int(exponent.q)
+        if q == 1:
+            if p < 0 and base == 0:
+                raise ZeroDivisionError("division by zero")
+            return base**p
+        root, _F = sqrt_of(base)
+        return root**p
+
+
+_EXACT_VALUES = _ExactValues()
+
+
+def exact_expression(text: str, variables: Iterable[str] | None = None, what: str = "value") -> Scalar:
+    """The exact scalar that ``text`` denotes in the input grammar: the value of ``from_sympy(parse_expression(text,
+    variables, what=what))``, in the same field, built without sympy.
+
+    The text is read once into exact scalars directly (:class:`_ExactValues`). That value is the answer when it
+    is rational, or when it lies in no smaller field than the one it was computed in: the sympy route then gives
+    the same normal form in the same field. Otherwise (sympy's automatic simplification may have cancelled a
+    parameter or a radical, ``"a - a"``, ``"I**2"``), and on every error, the text is read through sympy as
+    before, so values, fields and messages are unchanged.
+
+    >>> exact_expression("(5 + 2*sqrt(2))/3"), exact_expression("I**2"), exact_expression("a/(1 + a**2)")
+    (2*sqrt(2)/3 + 5/3, -1, a/(a**2 + 1))
+    """
+    try:
+        v = parse_with(_EXACT_VALUES, text, variables, what=what)
+    except Exception:  # the sympy route below raises the error (or finds the value) as it always did
+        v = None
+    if type(v) is fmpq or (isinstance(v, FieldElement) and not v.is_rational() and v.shrink() is v):
+        return v
+    return from_sympy(parse_expression(text, variables, what=what))
 
 
 def _nearest_double(q: fmpq) -> float:
@@ -1028,8 +1222,6 @@ def decimal(x: Any) -> Any:
     >>> decimal("1/4"), decimal("10**400")
     (0.25, '1.0e+400')
     """
-    import mpmath
-
     v = exact(x)
     try:
         f = float(v)
@@ -1037,6 +1229,8 @@ def decimal(x: Any) -> Any:
             return f
     except OverflowError:
         pass
+    import mpmath
+
     with mpmath.workdps(40):
         return mpmath.nstr(to_mp(v, 40), 17)
 
@@ -1206,6 +1400,7 @@ __all__ = [
     "Scalar",
     "decimal",
     "exact",
+    "exact_expression",
     "field_of",
     "from_sympy",
     "parse_expression",

@@ -1,8 +1,9 @@
 """The one input grammar: every string a user gives symgeom (an option, a JSON field, a file) is read here.
 
 User text is data, never code: no ``sympify``, ``parse_expr``, ``eval`` or ``exec`` ever sees it. This module
-reads it with its own small recursive-descent parser and builds sympy objects directly from the parse, with
-the size of everything it builds bounded *before* it is built, so no input can hang the process or abort it
+reads it with its own small recursive-descent parser and builds sympy objects directly from the parse (or, through
+:func:`parse_with`, other values: :func:`symgeom.exact.field.exact` builds exact scalars without importing sympy),
+with the size of everything it builds bounded *before* it is built, so no input can hang the process or abort it
 inside FLINT.
 
 The grammar (ASCII only; white space is spaces, tabs and line breaks)::
@@ -47,6 +48,8 @@ import re
 from collections.abc import Iterable
 from typing import Any, NamedTuple
 
+from flint import fmpq
+
 from symgeom.errors import InputError, NotRationalError, ResourceLimitError, SymgeomError
 from symgeom.exact.coerce import decimal_literal, refuse_float
 from symgeom.exact.guards import LIMITS
@@ -60,6 +63,7 @@ RESERVED = frozenset(
 )
 """Names that are never variables (sympy would read them as constants or functions)."""
 MAX_NAME_LENGTH = 64
+_HALF = fmpq(1, 2)
 
 _TOKEN = re.compile(
     r"(?P<ws>[ \t\r\n]+)"
@@ -96,6 +100,67 @@ def _show(text: str) -> str:
     return r
 
 
+class SympyValues:
+    """What the parser builds: sympy expressions (the default of :func:`parse_expression`). Another class with
+    these methods builds other values from the same parse (:func:`symgeom.exact.field.exact` builds exact
+    scalars directly, without importing sympy); a method may raise to refuse a value it cannot build."""
+
+    @property
+    def sympy(self) -> Any:
+        """The sympy module, imported when the first value is built (a text the tokenizer refuses needs none)."""
+        import sympy
+
+        return sympy
+
+    def number(self, q: Any) -> Any:
+        """The rational ``q`` (an ``fmpq``)."""
+        return self.sympy.Rational(int(q.p), int(q.q))
+
+    def constant(self, name: str) -> Any:
+        """``I`` or ``pi``."""
+        return self.sympy.I if name == "I" else self.sympy.pi
+
+    def symbol(self, name: str) -> Any:
+        return self.sympy.Symbol(name)
+
+    def function(self, name: str, arg: Any) -> Any:
+        """A trigonometric function or its inverse (``sqrt`` is a power, :meth:`power`)."""
+        sp = self.sympy
+        fn = {"sin": sp.sin, "cos": sp.cos, "tan": sp.tan, "asin": sp.asin, "acos": sp.acos, "atan": sp.atan}[name]
+        return fn(arg)
+
+    def neg(self, a: Any) -> Any:
+        return -a
+
+    def add(self, a: Any, b: Any) -> Any:
+        return a + b
+
+    def sub(self, a: Any, b: Any) -> Any:
+        return a - b
+
+    def mul(self, a: Any, b: Any) -> Any:
+        return a * b
+
+    def div(self, a: Any, b: Any) -> Any:
+        return a / b
+
+    def is_zero(self, a: Any) -> Any:
+        """True when ``a`` is known to be zero (a false value otherwise)."""
+        return a.is_zero
+
+    def is_number(self, a: Any) -> Any:
+        """True when ``a`` has no parameters."""
+        return a.is_number
+
+    def rational(self, a: Any) -> tuple[int, int] | None:
+        """``(p, q)`` when ``a`` is the rational constant p/q (q > 0), else None (exponents must be such)."""
+        return (int(a.p), int(a.q)) if a.is_Rational else None
+
+    def power(self, base: Any, exponent: Any) -> Any:
+        """``base ** exponent`` for a rational constant exponent with denominator 1 or 2."""
+        return self.sympy.Pow(base, exponent)
+
+
 class _Parser:
     def __init__(
         self,
@@ -104,7 +169,9 @@ class _Parser:
         variables: Iterable[str] | None,
         functions: Iterable[str],
         constants: Iterable[str],
+        values: Any = None,
     ):
+        self.values = SympyValues() if values is None else values
         self.text = text
         self.what = what
         self.variables = None if variables is None else frozenset(variables)
@@ -197,7 +264,7 @@ class _Parser:
             v = self.parse_unary()
             self.depth -= 1
             if t.text == "-":
-                return v._replace(expr=-v.expr)
+                return v._replace(expr=self.values.neg(v.expr))
             return v
         return self.parse_power()
 
@@ -233,21 +300,16 @@ class _Parser:
 
     # -- values ---------------------------------------------------------------------------------------------
     def number(self, t: _Tok) -> _Node:
-        import sympy
-
         try:
             q = decimal_literal(t.text)
         except ResourceLimitError as err:
             raise self.fail(str(err), t.pos, ResourceLimitError) from None
-        value = sympy.Rational(int(q.p), int(q.q))
-        return _Node(value, 0, _bits(value))
+        return _Node(self.values.number(q), 0, _bits(q))
 
     def name(self, t: _Tok) -> _Node:
-        import sympy
-
         s = t.text
         if s in self.constants:
-            return _Node(sympy.I if s == "I" else sympy.pi, 0, 2)
+            return _Node(self.values.constant(s), 0, 2)
         if s in RESERVED:
             allowed = ", ".join(sorted(self.constants)) or "none"
             if s in ("pi", "E"):
@@ -265,11 +327,9 @@ class _Parser:
                 raise self.fail(f"unknown name {s!r} (a number is expected here)", t.pos)
             allowed = ("the parameter " if len(vs) == 1 else "the parameters ") + ", ".join(vs)
             raise self.fail(f"unknown name {s!r} (allowed: {allowed})", t.pos)
-        return _Node(sympy.Symbol(s), 1, 1, 1, frozenset((s,)))
+        return _Node(self.values.symbol(s), 1, 1, 1, frozenset((s,)))
 
     def call(self, t: _Tok) -> _Node:
-        import sympy
-
         f = t.text
         if f not in self.functions:
             allowed = ", ".join(sorted(self.functions)) or "none"
@@ -280,50 +340,43 @@ class _Parser:
         self.expect(")")
         self.depth -= 1
         if f == "sqrt":
-            return self.power(arg, _Node(sympy.Rational(1, 2), 0, 1), t.pos)
-        fn = {
-            "sin": sympy.sin,
-            "cos": sympy.cos,
-            "tan": sympy.tan,
-            "asin": sympy.asin,
-            "acos": sympy.acos,
-            "atan": sympy.atan,
-        }[f]
-        return arg._replace(expr=fn(arg.expr))
+            return self.power(arg, _Node(self.values.number(_HALF), 0, 1), t.pos)
+        return arg._replace(expr=self.values.function(f, arg.expr))
 
     def add(self, a: _Node, b: _Node, minus: bool, pos: int) -> _Node:
-        expr = a.expr - b.expr if minus else a.expr + b.expr
+        expr = self.values.sub(a.expr, b.expr) if minus else self.values.add(a.expr, b.expr)
         v = _Node(expr, max(a.degree, b.degree), max(a.bits, b.bits) + 1, a.terms + b.terms, a.names | b.names)
         return self.bounded(v, pos)
 
     def mul(self, a: _Node, b: _Node, divide: bool, pos: int) -> _Node:
         if divide:
-            if b.expr.is_zero:
+            if self.values.is_zero(b.expr):
                 raise self.fail("division by zero", pos)
-            expr = a.expr / b.expr
+            expr = self.values.div(a.expr, b.expr)
         else:
-            expr = a.expr * b.expr
+            expr = self.values.mul(a.expr, b.expr)
         v = _Node(expr, a.degree + b.degree, a.bits + b.bits, a.terms * b.terms, a.names | b.names)
         return self.bounded(v, pos)
 
     def power(self, base: _Node, exponent: _Node, pos: int) -> _Node:
-        import sympy
-
         x = exponent.expr
-        if not (x.is_Rational and x.q in (1, 2)):
+        pq = self.values.rational(x)
+        if pq is None or pq[1] not in (1, 2):
             raise self.fail("exponents must be integer constants (or halves, for square roots)", pos)
-        n = abs(int(x.p))
+        p, q = pq
+        n = abs(p)
         if n > LIMITS.max_input_power:
+            shown = str(p) if q == 1 else f"{p}/{q}"
             raise self.fail(
-                f"the exponent {x} is beyond the limit max_input_power = {LIMITS.max_input_power} "
+                f"the exponent {shown} is beyond the limit max_input_power = {LIMITS.max_input_power} "
                 "(--limit max_input_power=N raises it)",
                 pos,
                 ResourceLimitError,
             )
-        if x < 0 and base.expr.is_zero:
+        if p < 0 and self.values.is_zero(base.expr):
             raise self.fail("division by zero (a negative power of 0)", pos)
-        if x.q == 2:
-            if base.degree == 0 and base.expr.is_number and base.bits > LIMITS.max_radicand_bits:
+        if q == 2:
+            if base.degree == 0 and self.values.is_number(base.expr) and base.bits > LIMITS.max_radicand_bits:
                 raise self.fail(
                     f"the radicand has about {base.bits} bits, above the limit max_radicand_bits = "
                     f"{LIMITS.max_radicand_bits} (square roots of numbers are factored; "
@@ -337,7 +390,7 @@ class _Parser:
             degree, bits = base.degree * n, base.bits * n
             terms = _power_terms(base.terms, n)
         self.bounded(_Node(None, degree, bits, terms, base.names), pos)
-        return _Node(sympy.Pow(base.expr, x), degree, bits, terms, base.names)
+        return _Node(self.values.power(base.expr, x), degree, bits, terms, base.names)
 
     def bounded(self, v: _Node, pos: int) -> _Node:
         if v.degree > LIMITS.max_input_degree:
@@ -434,6 +487,25 @@ def parse_expression(
     return _Parser(text, what, variables, functions, constants).parse_all().expr
 
 
+def parse_with(
+    values: Any,
+    text: str,
+    variables: Iterable[str] | None = None,
+    *,
+    functions: Iterable[str] = FUNCTIONS_ALGEBRAIC,
+    constants: Iterable[str] = ("I",),
+    what: str = "expression",
+) -> Any:
+    """:func:`parse_expression` building its value with ``values`` (an object with the methods of
+    :class:`SympyValues`) instead of sympy: the same grammar, checks and limits.
+
+    >>> parse_with(SympyValues(), "2**-3")
+    1/8
+    """
+    text = _check_text(text, what)
+    return _Parser(text, what, variables, functions, constants, values).parse_all().expr
+
+
 def parse_vector(
     text: str,
     variables: Iterable[str] | None = None,
@@ -507,12 +579,46 @@ def number_to_string(x: Any) -> str:
     """An exact scalar as text that :func:`parse_expression` reads back to the same value (sympy's printer:
     ``16/9 - 2*sqrt(10)/9``, ``a/(a**2 + 1)``, ``I``).
 
+    Rationals (``int``, ``fmpz``, ``fmpq``, ``Fraction`` and rational field elements) are written here directly,
+    ``p`` or ``p/q`` in lowest terms as sympy's printer writes them, without importing sympy, and so are the field
+    elements that :meth:`symgeom.exact.field.FieldElement.__repr__` writes itself (one term, or a real sum of
+    square roots of numbers); every other value goes through sympy's printer, byte for byte as before.
+
     >>> number_to_string(parse_expression("(5 + 2*sqrt(2))/3"))
     '2*sqrt(2)/3 + 5/3'
+    >>> number_to_string(fmpq(-7, 20)), number_to_string(2**70)
+    ('-7/20', '1180591620717411303424')
     """
+    q = _rational_or_none(x)
+    if q is not None:
+        p, d = q
+        return str(p) if d == 1 else f"{p}/{d}"
+    if hasattr(x, "to_sympy") and hasattr(x, "field"):
+        return repr(x)  # a field element: sympy's text of x.to_sympy(), written directly where it can be
     import sympy
 
     return sympy.sstr(as_sympy(x))
+
+
+def _rational_or_none(x: Any) -> tuple[int, int] | None:
+    """``(p, q)`` (lowest terms, q > 0) for the exact rationals :func:`number_to_string` writes itself, else None."""
+    from fractions import Fraction
+
+    from flint import fmpz
+
+    if type(x) is fmpq:
+        return int(x.p), int(x.q)
+    if isinstance(x, (int, fmpz)) and not isinstance(x, bool):
+        return int(x), 1
+    if isinstance(x, Fraction):
+        return x.numerator, x.denominator
+    if isinstance(x, fmpq):
+        return int(x.p), int(x.q)
+    is_rational = getattr(x, "is_rational", None)
+    if hasattr(x, "to_sympy") and hasattr(x, "field") and callable(is_rational) and is_rational():
+        q = x.to_rational()
+        return int(q.p), int(q.q)
+    return None
 
 
 def parse_angle(text: str, what: str = "angle") -> Any:
@@ -536,9 +642,11 @@ __all__ = [
     "FUNCTIONS_ALGEBRAIC",
     "FUNCTIONS_ANGLE",
     "RESERVED",
+    "SympyValues",
     "as_sympy",
     "number_to_string",
     "parse_angle",
     "parse_expression",
     "parse_vector",
+    "parse_with",
 ]

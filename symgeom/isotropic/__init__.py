@@ -16,22 +16,54 @@ Layer rule: this package uses :mod:`symgeom.exact`, :mod:`symgeom.bezier` and :m
 [-2*s/(s**2 + t**2 + 1), -2*t/(s**2 + t**2 + 1), -2*(s**2 + t**2)/(s**2 + t**2 + 1)]
 """
 
-from symgeom.isotropic.circles import IMCircle, classify_curve, is_im_circle
-from symgeom.isotropic.classify import Classification, classify, count_types
-from symgeom.isotropic.duality import (
-    DualSurface,
-    dual_surface,
-    isotropic_surface,
-    plane_of_point,
-    point_of_plane,
-    undual,
-)
-from symgeom.isotropic.families import CircleFamily, im_circle_families
-from symgeom.isotropic.forms import FORMS, CanonicalForm, form
-from symgeom.isotropic.polymap import PolyVector
-from symgeom.isotropic.quadric import Quadric
-from symgeom.isotropic.space import IsotropicIsometry, isotropic_distance_squared, isotropic_product
-from symgeom.isotropic.spheres import IMSphere
+from __future__ import annotations
+
+import importlib
+from typing import Any
+
+from symgeom.isotropic.classify import classify  # a name that is also a submodule's: imported eagerly
+
+_LAZY = {
+    "IMCircle": "symgeom.isotropic.circles",
+    "classify_curve": "symgeom.isotropic.circles",
+    "is_im_circle": "symgeom.isotropic.circles",
+    "Classification": "symgeom.isotropic.classify",
+    "count_types": "symgeom.isotropic.classify",
+    "DualSurface": "symgeom.isotropic.duality",
+    "dual_surface": "symgeom.isotropic.duality",
+    "isotropic_surface": "symgeom.isotropic.duality",
+    "plane_of_point": "symgeom.isotropic.duality",
+    "point_of_plane": "symgeom.isotropic.duality",
+    "undual": "symgeom.isotropic.duality",
+    "CircleFamily": "symgeom.isotropic.families",
+    "im_circle_families": "symgeom.isotropic.families",
+    "FORMS": "symgeom.isotropic.forms",
+    "CanonicalForm": "symgeom.isotropic.forms",
+    "form": "symgeom.isotropic.forms",
+    "PolyVector": "symgeom.isotropic.polymap",
+    "Quadric": "symgeom.isotropic.quadric",
+    "IsotropicIsometry": "symgeom.isotropic.space",
+    "isotropic_distance_squared": "symgeom.isotropic.space",
+    "isotropic_product": "symgeom.isotropic.space",
+    "IMSphere": "symgeom.isotropic.spheres",
+}
+"""Each public name and the module that defines it, imported on first use (PEP 562 ``__getattr__``): importing
+one submodule of the package does not import the others."""
+
+
+def __getattr__(name: str) -> Any:
+    """A public name of :data:`_LAZY`, imported from its module on first use."""
+    module = _LAZY.get(name)
+    if module is None:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    value = getattr(importlib.import_module(module), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(_LAZY))
+
 
 __all__ = [
     "FORMS",

@@ -9,22 +9,31 @@ For a homogeneous parametrization G = (W, X_1, X_2, X_3) over Q:
   several primes, lifted by the Chinese remainder theorem and rational reconstruction, and accepted only when
   the polynomial P(W, X) composed with G vanishes identically (an exact FLINT composition).
 
-So the returned degree is exact (lower bound plus a verified equation of that degree).
+So the returned degree is exact (lower bound plus a verified equation of that degree). The primes are below 2^32,
+so the matrix of monomial values modulo p is built at once with numpy (a product of two residues fits in 64 bits)
+and handed to FLINT's ``nmod_mat`` for the rank and the kernel; the points are drawn once, in a fixed seeded order,
+and every degree uses a prefix of the same sequence.
+
+>>> _monomials(1)
+[(1, 0, 0, 0), (0, 0, 0, 1), (0, 0, 1, 0), (0, 1, 0, 0)]
 """
 
 from __future__ import annotations
 
 import math
+import random
 from dataclasses import dataclass
 
-from flint import fmpq, fmpq_mpoly, fmpq_mpoly_ctx, fmpz, nmod_mat
+import numpy as np
+from flint import fmpq, fmpq_mpoly, fmpq_mpoly_ctx, fmpz, fmpz_mat, nmod_mat
 
 from symgeom.errors import FieldError, ResourceLimitError, VerificationError
 from symgeom.isotropic.polymap import PolyVector
 
 
-def _primes(count: int = 12, below: int = 2**60) -> tuple[int, ...]:
-    """The largest ``count`` primes below 2^60 (FLINT's is_prime is a proof for 64-bit integers)."""
+def _primes(count: int = 24, below: int = 2**32) -> tuple[int, ...]:
+    """The largest ``count`` primes below 2^32 (FLINT's is_prime is a proof for 64-bit integers): residues
+    multiply without overflow in unsigned 64-bit integers, and 24 of them give a CRT modulus of about 768 bits."""
     out = []
     x = below
     while len(out) < count:
@@ -62,8 +71,16 @@ def _integer_polys(G: PolyVector) -> list[dict[tuple[int, int], int]]:
     return out
 
 
-def _evaluate(polys: list[dict], s: int, t: int) -> list[int]:
-    return [sum(c * s**i * t**j for (i, j), c in p.items()) for p in polys]
+def _powers(x: int, top: int) -> list[int]:
+    out = [1]
+    for _ in range(top):
+        out.append(out[-1] * x)
+    return out
+
+
+def _evaluate_powers(polys: list[dict], sp: list[int], tp: list[int]) -> list[int]:
+    """The integer values of the polynomials ``{(i, j): c}`` at (s, t), given the powers of s and t."""
+    return [sum(c * sp[i] * tp[j] for (i, j), c in p.items()) for p in polys]
 
 
 @dataclass
@@ -82,52 +99,62 @@ class ImplicitResult:
         return sympy.expand(e)
 
 
+class _Points:
+    """Distinct points of the surface at pseudo-random integer parameters, drawn in a fixed (seeded) order: the first
+    ``count`` are the same whatever is asked later, so the degrees of one search share their points (a grid would
+    put the points on few curves and could give spurious low-degree equations)."""
+
+    def __init__(self, polys: list[dict], seed: int = 1):
+        self.polys = polys
+        self.rng = random.Random(seed)
+        self.values: list[list[int]] = []
+        self.seen: set[tuple[int, ...]] = set()
+        self.tries = 0
+        self.top = max((max(i, j) for p in polys for (i, j) in p), default=0)
+
+    def first(self, count: int) -> list[list[int]]:
+        """The values (W, X_1, X_2, X_3) at the first ``count`` points with a nonzero weight."""
+        while len(self.values) < count:
+            self.tries += 1
+            if self.tries > 50 * count + 1000:  # pragma: no cover
+                raise ResourceLimitError("too few points with a nonzero weight")
+            s, t = self.rng.randint(-60, 60), self.rng.randint(-60, 60)
+            v = _evaluate_powers(self.polys, _powers(s, self.top), _powers(t, self.top))
+            if v[0] != 0:
+                g = math.gcd(*v) * (1 if v[0] > 0 else -1)
+                key = tuple(x // g for x in v)  # the point of projective space: distinct points only
+                if key not in self.seen:
+                    self.seen.add(key)
+                    self.values.append(v)
+        return self.values[:count]
+
+
 def _sample_values(polys: list[dict], count: int, seed: int = 1) -> list[list[int]]:
-    """Values at ``count`` distinct points of the surface, at pseudo-random integer parameters (a grid would put
-    the points on few curves and could give spurious low-degree equations)."""
-    import random
-    from fractions import Fraction
-
-    rng = random.Random(seed)
-    vals = []
-    seen = set()
-    tries = 0
-    while len(vals) < count:
-        tries += 1
-        if tries > 50 * count + 1000:  # pragma: no cover
-            raise ResourceLimitError("too few points with a nonzero weight")
-        s, t = rng.randint(-60, 60), rng.randint(-60, 60)
-        v = _evaluate(polys, s, t)
-        if v[0] != 0:
-            key = tuple(Fraction(x, v[0]) for x in v[1:])
-            if key not in seen:  # distinct points of the surface only
-                seen.add(key)
-                vals.append(v)
-    return vals
+    """Values at the first ``count`` distinct points of :class:`_Points` with this ``seed``."""
+    return _Points(polys, seed).first(count)
 
 
-def _rows(vals: list[list[int]], monos, p: int | None = None):
-    maxd = max(sum(m) for m in monos)
-    rows = []
-    for v in vals:
-        pw = [[pow(x, e, p) if p else x**e for e in range(maxd + 1)] for x in v]
-        row = [pw[0][m[0]] * pw[1][m[1]] * pw[2][m[2]] * pw[3][m[3]] for m in monos]
-        rows.append([x % p for x in row] if p else row)
-    return rows
+def _matrix_mod(vals: list[list[int]], monos: list[tuple[int, int, int, int]], p: int) -> nmod_mat:
+    """The matrix of the monomials ``monos`` at the points ``vals`` modulo ``p`` (< 2^32): a column of residues per
+    monomial, as products of power tables (numpy, unsigned 64-bit: no product of two residues overflows)."""
+    q = np.uint64(p)
+    V = np.array([[x % p for x in v] for v in vals], dtype=np.uint64)
+    E = np.array(monos, dtype=np.intp)
+    top = int(E.max())
+    M = None
+    for k in range(4):
+        P = np.empty((len(vals), top + 1), dtype=np.uint64)  # P[:, e] = V[:, k]^e mod p
+        P[:, 0] = 1
+        for e in range(1, top + 1):
+            P[:, e] = P[:, e - 1] * V[:, k] % q
+        M = P[:, E[:, k]] if M is None else M * P[:, E[:, k]] % q
+    return nmod_mat(fmpz_mat(len(vals), len(monos), M.ravel().tolist()), p)
 
 
-def _matrix_mod(vals, monos, p: int) -> nmod_mat:
-    rows = _rows(vals, monos, p)
-    return nmod_mat(len(rows), len(monos), [x for r in rows for x in r], p)
-
-
-def _kernel_mod(vals, monos, p: int):
-    X, nullity = _matrix_mod(vals, monos, p).nullspace()
-    return [[int(X[i, j]) for i in range(len(monos))] for j in range(nullity)]
-
-
-def _rank_mod(vals, monos, p: int) -> int:
-    return _matrix_mod(vals, monos, p).rank()
+def _kernel(A: nmod_mat) -> list[list[int]]:
+    """A basis of the right kernel of ``A`` (FLINT's ``nullspace``), as lists of residues."""
+    X, nullity = A.nullspace()
+    return [[int(X[i, j]) for i in range(A.ncols())] for j in range(nullity)]
 
 
 def _ratrecon(a: int, m: int) -> fmpq | None:
@@ -152,29 +179,34 @@ def implicit_equation(G: PolyVector, max_degree: int = 12) -> ImplicitResult:
     (2, X1**2 + X2**2 - X3)
     """
     polys = _integer_polys(G)
+    points = _Points(polys)
     p0 = PRIMES[0]
     for d in range(1, max_degree + 1):
         monos = _monomials(d)
-        vals = _sample_values(polys, len(monos) + 30)
-        if _rank_mod(vals, monos, p0) == len(monos):
+        vals = points.first(len(monos) + 30)
+        A = _matrix_mod(vals, monos, p0)
+        if A.rank() == len(monos):
             continue  # proved: no equation of degree d
         try:
-            return _lift(G, polys, vals, monos, d)
+            return _lift(G, vals, monos, d, A)
         except VerificationError:
             # a kernel mod p that is not an equation over Q: more points, and decide again
             vals = _sample_values(polys, 2 * len(monos) + 60, seed=d + 7)
-            if _rank_mod(vals, monos, p0) == len(monos):
+            A = _matrix_mod(vals, monos, p0)
+            if A.rank() == len(monos):
                 continue
-            return _lift(G, polys, vals, monos, d)
+            return _lift(G, vals, monos, d, A)
     raise ResourceLimitError(f"the implicit degree exceeds {max_degree}")
 
 
-def _lift(G: PolyVector, polys, vals, monos, d: int) -> ImplicitResult:
+def _lift(G: PolyVector, vals, monos, d: int, first: nmod_mat) -> ImplicitResult:
+    """The equation of degree ``d`` from its kernels modulo the primes (``first``: the matrix modulo ``PRIMES[0]``,
+    already built), by CRT and rational reconstruction, accepted only if it vanishes on G."""
     residues: list[list[int]] = []
     primes: list[int] = []
     last = None
     for p in PRIMES:
-        ker = _kernel_mod(vals, monos, p)
+        ker = _kernel(first if p == PRIMES[0] else _matrix_mod(vals, monos, p))
         if len(ker) != 1:
             continue  # a bad prime (or a reducible surface: several equations)
         v = ker[0]

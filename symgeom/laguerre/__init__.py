@@ -3,26 +3,55 @@ natural quadrics with their isotropic hypersurfaces, Lemma 2.4, Cor. 2.5 (:mod:`
 (:mod:`.contact`), focal spheres (:mod:`.dandelin`), curves of spheres and their Frenet invariants (:mod:`.curves`)
 and the exact regularity tests (3.45)-(3.47), Thms 3.25-3.26 (:mod:`.regularity`).
 
+>>> from symgeom.laguerre import OrientedSphere, causal_character
 >>> causal_character((3, 0, 0, 5)), OrientedSphere((0, 0, 1), 1).tangential_distance_squared((0, 0, -1, -1))
 ('time-like', 0)
 """
 
-from symgeom.laguerre.contact import contact_residual, point_residual, touching_curve
-from symgeom.laguerre.curves import SphereCurve
-from symgeom.laguerre.dandelin import FocalSpheres, focal_spheres, foci
-from symgeom.laguerre.minkowski import (
-    OrientedSphere,
-    causal_character,
-    minkowski_norm_squared,
-    minkowski_product,
-)
-from symgeom.laguerre.regularity import (
-    canal_is_developable,
-    canal_radius_is_regular,
-    curvature_squared,
-    pipe_radius_is_regular,
-)
-from symgeom.laguerre.surfaces import Cone, NaturalQuadric, OrientedPlane, SphereSurface, quadric_from_json
+from __future__ import annotations
+
+import importlib
+from typing import Any
+
+_LAZY = {
+    "contact_residual": "symgeom.laguerre.contact",
+    "point_residual": "symgeom.laguerre.contact",
+    "touching_curve": "symgeom.laguerre.contact",
+    "SphereCurve": "symgeom.laguerre.curves",
+    "FocalSpheres": "symgeom.laguerre.dandelin",
+    "focal_spheres": "symgeom.laguerre.dandelin",
+    "foci": "symgeom.laguerre.dandelin",
+    "OrientedSphere": "symgeom.laguerre.minkowski",
+    "causal_character": "symgeom.laguerre.minkowski",
+    "minkowski_norm_squared": "symgeom.laguerre.minkowski",
+    "minkowski_product": "symgeom.laguerre.minkowski",
+    "canal_is_developable": "symgeom.laguerre.regularity",
+    "canal_radius_is_regular": "symgeom.laguerre.regularity",
+    "curvature_squared": "symgeom.laguerre.regularity",
+    "pipe_radius_is_regular": "symgeom.laguerre.regularity",
+    "Cone": "symgeom.laguerre.surfaces",
+    "NaturalQuadric": "symgeom.laguerre.surfaces",
+    "OrientedPlane": "symgeom.laguerre.surfaces",
+    "SphereSurface": "symgeom.laguerre.surfaces",
+    "quadric_from_json": "symgeom.laguerre.surfaces",
+}
+"""Each public name and the module that defines it, imported on first use (PEP 562 ``__getattr__``): importing
+one submodule of the package does not import the others."""
+
+
+def __getattr__(name: str) -> Any:
+    """A public name of :data:`_LAZY`, imported from its module on first use."""
+    module = _LAZY.get(name)
+    if module is None:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    value = getattr(importlib.import_module(module), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(_LAZY))
+
 
 __all__ = [
     "Cone",

@@ -7,28 +7,69 @@ algorithm: :mod:`.spine` (eq. (4), Algorithm Spine, the corrector), :mod:`.edge`
 :mod:`.exact_spine`; :mod:`.result` (``symgeom march``), :mod:`.spec`. Failures are
 :class:`symgeom.errors.MarchingError` with a reason, where, and the last good state.
 
+>>> from symgeom.numeric import FLOAT, as_law, context_for
 >>> context_for(40).dps, context_for("float") is FLOAT, as_law("range:1/2").describe()
 (40, True, 'range:1/2')
 """
 
-from symgeom.numeric.context import FLOAT, MPContext, context_for, mp
-from symgeom.numeric.edge import edge_points
-from symgeom.numeric.faces import Face, Foot, FootError, parse_bounds
-from symgeom.numeric.march import MarchResult, face_from, march
-from symgeom.numeric.parametric import ParametricFace
-from symgeom.numeric.quadrics import ConeFace, PlaneFace, SphereFace, quadric_face
-from symgeom.numeric.radius import (
-    ArcLengthRadius,
-    ConstantRadius,
-    GeneralRadius,
-    RadiusLaw,
-    RangeRadius,
-    as_law,
-    parse_radius_law,
-)
-from symgeom.numeric.result import MarchedBlend, marched_blend
-from symgeom.numeric.spine import Assignment, Pair, spine_from_edge
-from symgeom.numeric.trace import Branch, MarchOptions, Sample, Termination
+from __future__ import annotations
+
+import importlib
+from typing import Any
+
+from symgeom.numeric.march import march  # a name that is also a submodule's: imported eagerly
+
+_LAZY = {
+    "FLOAT": "symgeom.numeric.context",
+    "MPContext": "symgeom.numeric.context",
+    "context_for": "symgeom.numeric.context",
+    "mp": "symgeom.numeric.context",
+    "edge_points": "symgeom.numeric.edge",
+    "Face": "symgeom.numeric.faces",
+    "Foot": "symgeom.numeric.faces",
+    "FootError": "symgeom.numeric.faces",
+    "parse_bounds": "symgeom.numeric.faces",
+    "MarchResult": "symgeom.numeric.march",
+    "face_from": "symgeom.numeric.march",
+    "ParametricFace": "symgeom.numeric.parametric",
+    "ConeFace": "symgeom.numeric.quadrics",
+    "PlaneFace": "symgeom.numeric.quadrics",
+    "SphereFace": "symgeom.numeric.quadrics",
+    "quadric_face": "symgeom.numeric.quadrics",
+    "ArcLengthRadius": "symgeom.numeric.radius",
+    "ConstantRadius": "symgeom.numeric.radius",
+    "GeneralRadius": "symgeom.numeric.radius",
+    "RadiusLaw": "symgeom.numeric.radius",
+    "RangeRadius": "symgeom.numeric.radius",
+    "as_law": "symgeom.numeric.radius",
+    "parse_radius_law": "symgeom.numeric.radius",
+    "MarchedBlend": "symgeom.numeric.result",
+    "marched_blend": "symgeom.numeric.result",
+    "Assignment": "symgeom.numeric.spine",
+    "Pair": "symgeom.numeric.spine",
+    "spine_from_edge": "symgeom.numeric.spine",
+    "Branch": "symgeom.numeric.trace",
+    "MarchOptions": "symgeom.numeric.trace",
+    "Sample": "symgeom.numeric.trace",
+    "Termination": "symgeom.numeric.trace",
+}
+"""Each public name and the module that defines it, imported on first use (PEP 562 ``__getattr__``): importing
+one submodule of the package does not import the others."""
+
+
+def __getattr__(name: str) -> Any:
+    """A public name of :data:`_LAZY`, imported from its module on first use."""
+    module = _LAZY.get(name)
+    if module is None:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    value = getattr(importlib.import_module(module), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(_LAZY))
+
 
 __all__ = [
     "FLOAT",

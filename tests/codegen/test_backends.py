@@ -48,7 +48,8 @@ def test_numpy_kernel_of_the_blend_is_within_its_bound(blend_kernel):
 
 def test_c_kernel_of_the_blend_meets_the_issue(tmp_path):
     """`symgeom codegen --target c` on `symgeom blend` output: a file anyone can compile with
-    `cc -O2 -shared -fPIC`, called through the stated contract, within 1e-13 relative error of the exact patch."""
+    `cc -O3 -ffp-contract=off -shared -fPIC`, called through the stated contract, within 1e-13 relative error of
+    the exact patch."""
     cc = need("cc")
     b = tmp_path / "blend.json"
     r = _cli(
@@ -64,7 +65,9 @@ def test_c_kernel_of_the_blend_meets_the_issue(tmp_path):
     assert rep["verification"]["max_rel_error"] < 1e-13
     # compile it ourselves, exactly as the header says, and call it through the contract
     lib = tmp_path / "libblend.so"
-    r = subprocess.run([cc.path, "-O2", "-shared", "-fPIC", str(out / "blend.c"), "-o", str(lib)], capture_output=True)
+    assert "Build: cc -O3 -ffp-contract=off -shared -fPIC blend.c" in (out / "blend.c").read_text()
+    flags = ["-O3", "-ffp-contract=off", "-shared", "-fPIC"]
+    r = subprocess.run([cc.path, *flags, str(out / "blend.c"), "-o", str(lib)], capture_output=True)
     assert r.returncode == 0, r.stderr
     fn = ctypes.CDLL(str(lib)).blend
     dp = ctypes.POINTER(ctypes.c_double)

@@ -7,7 +7,9 @@ Contract (surfaces; curves drop ``v``; expressions name their variables)::
 Constants are hexadecimal floating constants (exact), integer powers are products (never ``pow``), each
 statement is one IEEE operation in the program's order, and ``s*a + t*b`` patterns are left for the compiler
 to contract into FMAs (allowed by the bound). The file refuses to compile under ``-ffast-math`` and with
-excess precision (x87), where the stated bound would not hold. ``cc -O2 -shared -fPIC NAME.c`` builds it.
+excess precision (x87), where the stated bound would not hold. ``cc -O3 -ffp-contract=off -shared -fPIC NAME.c``
+builds it (the harness's default flags: contraction pinned off, so the measured errors do not depend on the
+compiler's contraction defaults; ``-march=native`` may be added, with or without contraction: the bound holds).
 """
 
 from __future__ import annotations
@@ -109,9 +111,9 @@ class CBackend(Backend):
     name = "c"
     language = "C99"
     toolchain_kind = "cc"
-    default_flags = ("-O2",)
+    default_flags = ("-O3", "-ffp-contract=off")
     extensions = ("c", "h")
-    hint = "cc -O2 -shared -fPIC {name}.c -o lib{name}.so (C99 or later; link nothing)"
+    hint = "cc -O3 -ffp-contract=off -shared -fPIC {name}.c -o lib{name}.so (C99 or later; link nothing)"
     standard = "c99"
     qualifier = "static inline"
     restrict = "restrict"

@@ -85,6 +85,7 @@ class CudaBackend(CBackend):
     name = "cuda"
     language = "CUDA C++"
     toolchain_kind = "nvcc"
+    default_flags = ("-O2",)
     extensions = ("cu", "cuh")
     hint = "nvcc -O2 -shared -Xcompiler -fPIC {name}.cu -o lib{name}.so (CUDA 11 or later)"
     standard = "cuda"

@@ -14,7 +14,7 @@
  *   under IEEE 754 binary64 arithmetic with round to nearest (standard model with gradual underflow).
  *   Fused multiply-add contraction is allowed; reassociation (-ffast-math, -Ofast) is not and is refused.
  *   Outside the domain no bound is stated.
- * Build: cc -O2 -shared -fPIC bspline_surface.c -o libbspline_surface.so (C99 or later; link nothing)
+ * Build: cc -O3 -ffp-contract=off -shared -fPIC bspline_surface.c -o libbspline_surface.so (C99 or later; link nothing)
  *
  * void bspline_surface(size_t n, const double *u, const double *v, double *out);
  *   evaluates at the n points (u[k], v[k]), k < n;

@@ -12,7 +12,7 @@
  *   under IEEE 754 binary64 arithmetic with round to nearest (standard model with gradual underflow).
  *   Fused multiply-add contraction is allowed; reassociation (-ffast-math, -Ofast) is not and is refused.
  *   Outside the domain no bound is stated.
- * Build: cc -O2 -shared -fPIC expression_field.c -o libexpression_field.so (C99 or later; link nothing)
+ * Build: cc -O3 -ffp-contract=off -shared -fPIC expression_field.c -o libexpression_field.so (C99 or later; link nothing)
  */
 #include <stddef.h>
 #include <float.h>

@@ -13,7 +13,7 @@
  *   under IEEE 754 binary64 arithmetic with round to nearest (standard model with gradual underflow).
  *   Fused multiply-add contraction is allowed; reassociation (-ffast-math, -Ofast) is not and is refused.
  *   Outside the domain no bound is stated.
- * Build: cc -O2 -shared -fPIC quarter_circle.c -o libquarter_circle.so (C99 or later; link nothing)
+ * Build: cc -O3 -ffp-contract=off -shared -fPIC quarter_circle.c -o libquarter_circle.so (C99 or later; link nothing)
  *
  * void quarter_circle(size_t n, const double *t, double *out);
  *   evaluates at the n points (t[k]), k < n;
