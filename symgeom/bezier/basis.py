@@ -137,10 +137,10 @@ def substitute(
     check_degrees(bound, what)
     if p.is_zero():
         return target.ctx.constant(0)
-    if F.is_rational and target.ctx.nvars() == 1:
-        return _substitute_univariate(p, bc, images, degrees, target, keep)
     if all(A.is_constant() and not A.is_zero() for A, _B in images.values()):
         return _substitute_affine(p, bc, images, degrees, target, keep)
+    if F.is_rational and target.ctx.nvars() == 1:
+        return _substitute_univariate(p, bc, images, degrees, target, keep)
     order = sorted(images)
     nrad, k = F.nrad, bc.k
     tk = target.k

@@ -10,8 +10,7 @@ torus and cylinder blends (:func:`special_blend`), and whole blends as surface s
 
 from __future__ import annotations
 
-import importlib
-from typing import Any
+from symgeom.lazy import lazy_names
 
 _LAZY = {
     "plane_cone_blend": "symgeom.blends.plane_cone",
@@ -28,18 +27,7 @@ _LAZY = {
 one submodule of the package does not import the others."""
 
 
-def __getattr__(name: str) -> Any:
-    """A public name of :data:`_LAZY`, imported from its module on first use."""
-    module = _LAZY.get(name)
-    if module is None:
-        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-    value = getattr(importlib.import_module(module), name)
-    globals()[name] = value
-    return value
-
-
-def __dir__() -> list[str]:
-    return sorted(set(globals()) | set(_LAZY))
+__getattr__, __dir__ = lazy_names(globals(), _LAZY)
 
 
 __all__ = [

@@ -10,8 +10,7 @@ the lifting to C^2, the lifting coefficient and its split, Algs 2.13, 3.5 and 3.
 
 from __future__ import annotations
 
-import importlib
-from typing import Any
+from symgeom.lazy import lazy_names
 
 _LAZY = {
     "ball_curve": "symgeom.canal.algorithm",
@@ -24,18 +23,7 @@ _LAZY = {
 one submodule of the package does not import the others."""
 
 
-def __getattr__(name: str) -> Any:
-    """A public name of :data:`_LAZY`, imported from its module on first use."""
-    module = _LAZY.get(name)
-    if module is None:
-        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-    value = getattr(importlib.import_module(module), name)
-    globals()[name] = value
-    return value
-
-
-def __dir__() -> list[str]:
-    return sorted(set(globals()) | set(_LAZY))
+__getattr__, __dir__ = lazy_names(globals(), _LAZY)
 
 
 __all__ = [

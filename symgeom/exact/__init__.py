@@ -1,6 +1,6 @@
 """The exact core: rationals, coefficient fields Q(params)(radicals), polynomials over Q(i), sympy bridge.
 
-Layer rule: nothing here imports from the rest of symgeom except :mod:`symgeom.errors`.
+Layer rule: nothing here imports from the rest of symgeom except :mod:`symgeom.errors` and :mod:`symgeom.lazy`.
 
 The names below are loaded on first use (PEP 562 ``__getattr__``), so importing a light submodule such as
 :mod:`symgeom.exact.guards` (the command line does, before every verb) does not load FLINT or the field code.
@@ -13,8 +13,7 @@ The names below are loaded on first use (PEP 562 ``__getattr__``), so importing 
 
 from __future__ import annotations
 
-import importlib
-from typing import Any
+from symgeom.lazy import lazy_names
 
 _LAZY = {
     "from_float": "coerce",
@@ -37,23 +36,7 @@ _LAZY = {
 """Each public name of the package and the submodule that defines it."""
 
 
-def __getattr__(name: str) -> Any:
-    """The public names of :data:`_LAZY` (imported from their submodule on first use), and the submodules."""
-    module = _LAZY.get(name)
-    if module is None:
-        try:
-            return importlib.import_module(f"{__name__}.{name}")
-        except ModuleNotFoundError as err:
-            if err.name != f"{__name__}.{name}":
-                raise
-            raise AttributeError(f"module {__name__!r} has no attribute {name!r}") from None
-    value = getattr(importlib.import_module(f"{__name__}.{module}"), name)
-    globals()[name] = value
-    return value
-
-
-def __dir__() -> list[str]:
-    return sorted(set(globals()) | set(_LAZY))
+__getattr__, __dir__ = lazy_names(globals(), _LAZY, submodules=True)
 
 
 __all__ = [
