@@ -1,4 +1,4 @@
-"""Hypothesis strategies for exact rational data."""
+"""Hypothesis strategies for exact rational data, and exact test placements."""
 
 from fractions import Fraction
 
@@ -50,3 +50,16 @@ def surfaces(draw, max_degree=3, dim=None, rational=None):
             row.append(p)
         net.append(row)
     return BezierSurface(net, rational=rat)
+
+
+def moved_spec(conf):
+    """A catalogue configuration moved by an exact rotation (Cayley) and a translation, as a blend spec."""
+    from flint import fmpq_mat
+
+    p, q, r = fmpq(2, 7), fmpq(1, 3), fmpq(-1, 4)
+    A = fmpq_mat(3, 3, [0, -r, q, r, 0, -p, -q, p, 0])
+    Id = fmpq_mat(3, 3, [1, 0, 0, 0, 1, 0, 0, 0, 1])
+    M = (Id - A) * (Id + A).inv()
+    M = [[M[i, j] for j in range(3)] for i in range(3)]
+    tr = [2, fmpq(-1, 3), fmpq(5, 2)]
+    return {"surfaces": [s.transform(M, tr).to_json() for s in conf.surfaces], "radius": str(conf.radius)}

@@ -20,40 +20,20 @@ the whole domain; in exact arithmetic these bounds are certified.
 
 from __future__ import annotations
 
-from symgeom.analysis.offset_surface import offset_surface  # a name that is also a submodule's: imported eagerly
-from symgeom.analysis.trichotomy import trichotomy  # a name that is also a submodule's: imported eagerly
+# the names that are also a submodule's are imported eagerly (Python would replace them by the submodule)
+from symgeom.analysis.offset_surface import offset_surface as offset_surface
+from symgeom.analysis.trichotomy import trichotomy as trichotomy
 from symgeom.lazy import lazy_names
 
-_LAZY = {
-    "cubic_approximation": "symgeom.analysis.cubic",
-    "exact_offset_curve": "symgeom.analysis.exact_offset",
-    "exact_offset_surface": "symgeom.analysis.exact_offset",
-    "CurveOffset": "symgeom.analysis.offset",
-    "offset_curve": "symgeom.analysis.offset",
-    "offset_error": "symgeom.analysis.offset",
-    "SurfaceOffset": "symgeom.analysis.offset_surface",
-    "self_intersection_regions": "symgeom.analysis.offset_surface",
-    "SurfaceAnalysis": "symgeom.analysis.properties",
-    "curvature_regions": "symgeom.analysis.trichotomy",
-}
-"""Each public name and the module that defines it, imported on first use (PEP 562 ``__getattr__``): importing
-one submodule of the package does not import the others."""
-
-
-__getattr__, __dir__ = lazy_names(globals(), _LAZY)
-
-
-__all__ = [
-    "CurveOffset",
-    "SurfaceAnalysis",
-    "SurfaceOffset",
-    "cubic_approximation",
-    "curvature_regions",
-    "exact_offset_curve",
-    "exact_offset_surface",
-    "offset_curve",
-    "offset_error",
-    "offset_surface",
-    "self_intersection_regions",
-    "trichotomy",
-]
+__getattr__, __dir__, __all__ = lazy_names(
+    globals(),
+    {
+        "cubic": ["cubic_approximation"],
+        "exact_offset": ["exact_offset_curve", "exact_offset_surface"],
+        "offset": ["CurveOffset", "offset_curve", "offset_error"],
+        "offset_surface": ["SurfaceOffset", "self_intersection_regions"],
+        "properties": ["SurfaceAnalysis"],
+        "trichotomy": ["curvature_regions"],
+    },
+    eager=("offset_surface", "trichotomy"),
+)

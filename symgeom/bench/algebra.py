@@ -37,6 +37,7 @@ from flint import fmpq, fmpq_mpoly, fmpq_mpoly_ctx, fmpq_poly
 from symgeom.bench.harness import CaseResult, Timing, case, goal, time_interleaved
 from symgeom.bezier import BezierCurve, BezierSurface
 from symgeom.errors import VerificationError
+from symgeom.exact.bernstein import bernstein_to_power
 
 SURFACE_CTX = fmpq_mpoly_ctx.get(("u", "v"), "lex")
 U, V, T = sp.symbols("u v t")
@@ -64,21 +65,13 @@ def _curve_points(rnd: Callable[[], fmpq], n: int) -> list:
 
 
 def power_from_bernstein(b: Sequence[Any]) -> fmpq_poly:
-    """The power-basis polynomial sum_i b_i C(n, i) t^i (1 - t)^(n - i) of Bernstein coefficients ``b``.
-
-    With a_i = b_i C(n, i) and A*(x) = sum_i a_i x^(n - i): sum_i a_i t^i (1 - t)^(n - i) = t^n A*(1/t - 1), so the
-    power coefficients are those of A*(y - 1) (a Taylor shift) in reverse order.
+    """The power-basis polynomial of Bernstein coefficients ``b`` (:func:`symgeom.exact.bernstein.bernstein_to_power`,
+    one FLINT Taylor shift over Q).
 
     >>> power_from_bernstein([1, 1, 1, 1]).coeffs(), power_from_bernstein([0, 0, 1]).coeffs()
     ([1], [0, 0, 1])
     """
-    n = len(b) - 1
-    a, c = [], 1
-    for i, x in enumerate(b):
-        a.append(fmpq(x) * c)
-        c = c * (n - i) // (i + 1)
-    shifted = fmpq_poly(a[::-1])(fmpq_poly([-1, 1]))
-    return fmpq_poly([shifted[n - j] for j in range(n + 1)])
+    return fmpq_poly(bernstein_to_power(b))
 
 
 def power_from_bernstein_net(net: Sequence[Sequence[Sequence[Any]]]) -> fmpq_mpoly:

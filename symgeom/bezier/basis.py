@@ -16,8 +16,8 @@ FLINT operations:
 * derivative (2.1)-(2.3):  dH/db - dH/da at (1, x), which is (1 + x) h' - n h by Euler's identity
   a H_a + b H_b = n H;
 * subdivision, affine and Moebius reparametrization, composition (6.1)-(6.3), evaluation: the homogeneous
-  substitution H(A, B) = sum_i c_i A**(n - i) B**i (:func:`substitute`), by Horner's rule in B with the powers
-  of A.
+  substitution H(A, B) = sum_i c_i A**(n - i) B**i (:func:`substitute`): one native FLINT composition when A
+  is a constant, else a divide-and-conquer sum with balanced products (:func:`homogeneous_sum`).
 
 The control points are recovered by dividing coefficients by the binomials. This module holds the contexts and
 the small helpers shared by curves and surfaces.
@@ -117,8 +117,9 @@ def substitute(
     H(A, B) = sum_i c_i prod_d A_d**(n_d - i_d) B_d**i_d, with A_d, B_d polynomials of ``target``. The directions
     not substituted go to the directions ``keep[d]`` of ``target`` (default: the same index). The field's radicals
     and parameters keep their place (``target`` has the same field). The degree of the result is bounded and
-    checked (:func:`~symgeom.exact.guards.check_degrees`) before any work; the sum is evaluated by Horner's rule in
-    B_d, direction after direction (Elber 1992, eq. (6.1)-(6.3) for compositions).
+    checked (:func:`~symgeom.exact.guards.check_degrees`) before any work. One native FLINT composition when every
+    A_d is a constant; else the sum is taken direction after direction by :func:`homogeneous_sum` (Elber 1992,
+    eq. (6.1)-(6.3) for compositions), over Q into one variable on integer polynomials.
     """
     from symgeom.exact.guards import check_degrees
 
@@ -160,25 +161,27 @@ def substitute(
         for mono, coef in zip(p.monoms(), p.coeffs()):
             groups.setdefault(key_of(mono), {})[target_exponents((*mono, 0))] = coef
     polys = {key: target.ctx.from_dict(terms) for key, terms in groups.items()}
-    prefixes = {key[:j] for key in polys for j in range(1, len(order))}
+    out = _nested_sum(polys, [(degrees[d], *images[d]) for d in order], target.ctx.constant(0))
+    return reduce_radicals(F, out) if F.nrad else out
 
-    def horner(level: int, prefix: tuple[int, ...]) -> fmpq_mpoly:
-        d = order[level]
-        n = degrees[d]
-        A, B = images[d]
+
+def _nested_sum(polys: dict[tuple[int, ...], Any], directions: list[tuple[int, Any, Any]], zero: Any) -> Any:
+    """sum over the keys (i_0, i_1, ...) of polys[key] prod_d A_d**(n_d - i_d) B_d**i_d, for ``directions`` the
+    list of (n_d, A_d, B_d): :func:`homogeneous_sum` in the first direction of the sums in the others."""
+    prefixes = {key[:j] for key in polys for j in range(1, len(directions))}
+
+    def level_sum(level: int, prefix: tuple[int, ...]) -> Any:
+        n, A, B = directions[level]
         coeffs = []
         for i in range(n + 1):
             key = (*prefix, i)
-            if level + 1 == len(order):
+            if level + 1 == len(directions):
                 coeffs.append(polys.get(key))
-            elif key in prefixes:
-                coeffs.append(horner(level + 1, key))
             else:
-                coeffs.append(None)
-        return homogeneous_sum(coeffs, A, B, target.ctx.constant(0))
+                coeffs.append(level_sum(level + 1, key) if key in prefixes else None)
+        return homogeneous_sum(coeffs, A, B, zero)
 
-    out = horner(0, ())
-    return reduce_radicals(F, out) if F.nrad else out
+    return level_sum(0, ())
 
 
 def homogeneous_sum(coeffs: list[Any], A: Any, B: Any, zero: Any) -> Any:
@@ -251,14 +254,20 @@ def _substitute_affine(
     return reduce_radicals(F, out) if F.nrad else out
 
 
-def _integer_poly(p: fmpq_mpoly, var: int = 0) -> tuple[fmpz_poly, fmpz]:
-    """(z, D) with p = z / D, z an integer polynomial in the variable ``var`` of p (p free of the others)."""
-    coeffs = p.coeffs()
+def _common_denominator(coeffs: list[fmpq]) -> fmpz:
+    """The least common multiple of the denominators."""
     D = fmpz(1)
     for c in coeffs:
         q = c.q
         if q != 1:
             D = D * (q // D.gcd(q))
+    return D
+
+
+def _integer_poly(p: fmpq_mpoly, var: int = 0) -> tuple[fmpz_poly, fmpz]:
+    """(z, D) with p = z / D, z an integer polynomial in the variable ``var`` of p (p free of the others)."""
+    coeffs = p.coeffs()
+    D = _common_denominator(coeffs)
     dense = [0] * (p.degrees()[var] + 1) if coeffs else []
     for mono, c in zip(p.monoms(), coeffs):
         dense[mono[var]] = c.p * (D // c.q)
@@ -273,8 +282,8 @@ def _substitute_univariate(
     target: BernsteinContext,
     keep: dict[int, int],
 ) -> fmpq_mpoly:
-    """:func:`substitute` over Q into one variable, by Horner's rule on dense integer polynomials (``fmpz_poly``,
-    FLINT's fastest product): the images are scaled to integers per direction, which scales the result by
+    """:func:`substitute` over Q into one variable, on dense integer polynomials (``fmpz_poly``, FLINT's fastest
+    product): the images are scaled to integers per direction, which scales the result by
     prod_d D_d**n_d, divided out at the end."""
     order = sorted(images)
     zimg = {}
@@ -288,12 +297,8 @@ def _substitute_univariate(
         scale = scale * D ** degrees[d]
     kept = next(iter(keep), None)
     # group by the exponents of the substituted directions: integer polynomials in the kept direction
-    L = fmpz(1)
     coeffs = p.coeffs()
-    for c in coeffs:
-        q = c.q
-        if q != 1:
-            L = L * (q // L.gcd(q))
+    L = _common_denominator(coeffs)
     groups: dict[tuple[int, ...], dict[int, fmpz]] = {}
     for mono, c in zip(p.monoms(), coeffs):
         key = tuple(mono[d] for d in order)
@@ -305,24 +310,7 @@ def _substitute_univariate(
         for e, v in terms.items():
             dense[e] = v
         polys[key] = fmpz_poly(dense)
-    prefixes = {key[:j] for key in polys for j in range(1, len(order))}
-
-    def horner(level: int, prefix: tuple[int, ...]) -> fmpz_poly:
-        d = order[level]
-        n = degrees[d]
-        A, B = zimg[d]
-        coeffs_i = []
-        for i in range(n + 1):
-            key = (*prefix, i)
-            if level + 1 == len(order):
-                coeffs_i.append(polys.get(key))
-            elif key in prefixes:
-                coeffs_i.append(horner(level + 1, key))
-            else:
-                coeffs_i.append(None)
-        return homogeneous_sum(coeffs_i, A, B, fmpz_poly([]))
-
-    z = horner(0, ())
+    z = _nested_sum(polys, [(degrees[d], *zimg[d]) for d in order], fmpz_poly([]))
     out = target.ctx.from_dict({(i,): c for i, c in enumerate(z.coeffs()) if c != 0})
     return out / (L * scale)
 
@@ -331,8 +319,8 @@ def _substitute_univariate(
 def binomials(n: int) -> tuple[int, ...]:
     """binom(n, i) for i = 0..n, the factors between control points and coefficients of H.
 
-    >>> binomials(4), bernstein_matrix(2, [0.5]).tolist()
-    ((1, 4, 6, 4, 1), [[0.25, 0.5, 0.25]])
+    >>> binomials(4)
+    (1, 4, 6, 4, 1)
     """
     return tuple(comb(n, i) for i in range(n + 1))
 
@@ -342,27 +330,9 @@ def inverse_binomials(n: int) -> tuple[fmpq, ...]:
     return tuple(fmpq(1, comb(n, i)) for i in range(n + 1))
 
 
-def bernstein_matrix(n: int, t: Any) -> Any:
-    """Float Bernstein basis values B_i^n(t_k), shape (len(t), n + 1), by the stable recurrence
-    B_i^n = (1 - t) B_i^{n-1} + t B_{i-1}^{n-1} (all terms non-negative on [0, 1])."""
-    import numpy as np
-
-    t = np.asarray(t, dtype=float)
-    B = np.zeros((t.shape[0], n + 1))
-    B[:, 0] = 1.0
-    s = 1.0 - t
-    for j in range(1, n + 1):
-        prev = B[:, :j].copy()
-        B[:, 0] = s * prev[:, 0]
-        B[:, 1:j] = s[:, None] * prev[:, 1:j] + t[:, None] * prev[:, : j - 1]
-        B[:, j] = t * prev[:, j - 1]
-    return B
-
-
 __all__ = [
     "BernsteinContext",
     "bernstein_context",
-    "bernstein_matrix",
     "binomials",
     "homogeneous_sum",
     "inverse_binomials",

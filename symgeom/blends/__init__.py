@@ -12,32 +12,13 @@ from __future__ import annotations
 
 from symgeom.lazy import lazy_names
 
-_LAZY = {
-    "plane_cone_blend": "symgeom.blends.plane_cone",
-    "plane_cone_blend_general": "symgeom.blends.plane_cone",
-    "special_blend": "symgeom.blends.special",
-    "special_position": "symgeom.blends.special",
-    "WholeBlend": "symgeom.blends.whole",
-    "whole_blend": "symgeom.blends.whole",
-    "BlendPatch": "symgeom.canal.patch",
-    "Certificate": "symgeom.canal.verify",
-    "verify_blend_patch": "symgeom.canal.verify",
-}
-"""Each public name and the module that defines it, imported on first use (PEP 562 ``__getattr__``): importing
-one submodule of the package does not import the others."""
-
-
-__getattr__, __dir__ = lazy_names(globals(), _LAZY)
-
-
-__all__ = [
-    "BlendPatch",
-    "Certificate",
-    "WholeBlend",
-    "plane_cone_blend",
-    "plane_cone_blend_general",
-    "special_blend",
-    "special_position",
-    "verify_blend_patch",
-    "whole_blend",
-]
+__getattr__, __dir__, __all__ = lazy_names(
+    globals(),
+    {
+        "plane_cone": ["plane_cone_blend", "plane_cone_blend_general"],
+        "special": ["special_blend", "special_position"],
+        "whole": ["WholeBlend", "whole_blend"],
+        "symgeom.canal.patch": ["BlendPatch"],
+        "symgeom.canal.verify": ["Certificate", "verify_blend_patch"],
+    },
+)

@@ -12,24 +12,10 @@ from __future__ import annotations
 
 from symgeom.lazy import lazy_names
 
-_LAZY = {
-    "ball_curve": "symgeom.canal.algorithm",
-    "blend_from_curve": "symgeom.canal.algorithm",
-    "canal_patch": "symgeom.canal.algorithm",
-    "lift": "symgeom.canal.stereographic",
-    "stereographic_projection": "symgeom.canal.stereographic",
-}
-"""Each public name and the module that defines it, imported on first use (PEP 562 ``__getattr__``): importing
-one submodule of the package does not import the others."""
-
-
-__getattr__, __dir__ = lazy_names(globals(), _LAZY)
-
-
-__all__ = [
-    "ball_curve",
-    "blend_from_curve",
-    "canal_patch",
-    "lift",
-    "stereographic_projection",
-]
+__getattr__, __dir__, __all__ = lazy_names(
+    globals(),
+    {
+        "algorithm": ["ball_curve", "blend_from_curve", "canal_patch"],
+        "stereographic": ["lift", "stereographic_projection"],
+    },
+)

@@ -15,45 +15,23 @@ from __future__ import annotations
 
 from symgeom.lazy import lazy_names
 
-_LAZY = {
-    "from_float": "coerce",
-    "is_float_like": "coerce",
-    "rationalize": "coerce",
-    "refuse_float": "coerce",
-    "to_rational": "coerce",
-    "QQ": "field",
-    "Field": "field",
-    "FieldElement": "field",
-    "Radical": "field",
-    "Scalar": "field",
-    "exact": "field",
-    "field_of": "field",
-    "from_sympy": "field",
-    "parse_expression": "field",
-    "sqrt_of": "field",
-    "to_sympy": "field",
-}
-"""Each public name of the package and the submodule that defines it."""
-
-
-__getattr__, __dir__ = lazy_names(globals(), _LAZY, submodules=True)
-
-
-__all__ = [
-    "QQ",
-    "Field",
-    "FieldElement",
-    "Radical",
-    "Scalar",
-    "exact",
-    "field_of",
-    "from_float",
-    "from_sympy",
-    "is_float_like",
-    "parse_expression",
-    "rationalize",
-    "refuse_float",
-    "sqrt_of",
-    "to_rational",
-    "to_sympy",
-]
+__getattr__, __dir__, __all__ = lazy_names(
+    globals(),
+    {
+        "coerce": ["from_float", "is_float_like", "rationalize", "refuse_float", "to_rational"],
+        "field": [
+            "QQ",
+            "Field",
+            "FieldElement",
+            "Radical",
+            "Scalar",
+            "exact",
+            "field_of",
+            "from_sympy",
+            "parse_expression",
+            "sqrt_of",
+            "to_sympy",
+        ],
+    },
+    submodules=True,
+)

@@ -16,14 +16,26 @@ from __future__ import annotations
 from collections.abc import Sequence
 from math import comb
 
-from flint import fmpq
+from flint import fmpq, fmpq_poly, fmpz
 
 from symgeom.exact.field import Scalar
 
 
 def bernstein_to_power(P: Sequence[Scalar]) -> list[Scalar]:
-    """Power-basis coefficients c_0..c_n of the Bernstein polynomial with coefficients P_0..P_n."""
+    """Power-basis coefficients c_0..c_n of the Bernstein polynomial with coefficients P_0..P_n.
+
+    Over Q one FLINT Taylor shift: with a_i = binom(n, i) P_i and A*(x) = sum_i a_i x**(n - i),
+    sum_i a_i t**i (1 - t)**(n - i) = t**n A*(1/t - 1), so the power coefficients are those of A*(y - 1) in reverse
+    order. Field elements (radicals, parameters) by the sum above.
+    """
     n = len(P) - 1
+    if all(isinstance(x, (int, fmpz, fmpq)) for x in P):
+        a, c = [], 1
+        for i, x in enumerate(P):
+            a.append(fmpq(x) * c)
+            c = c * (n - i) // (i + 1)
+        shifted = fmpq_poly(a[::-1])(fmpq_poly([-1, 1]))
+        return [shifted[n - j] for j in range(n + 1)]
     out: list[Scalar] = []
     for k in range(n + 1):
         acc: Scalar = fmpq(0)

@@ -30,7 +30,7 @@ import math
 import re
 from collections.abc import Iterable, Mapping
 from fractions import Fraction
-from functools import cached_property
+from functools import cached_property, cmp_to_key
 from typing import Any, ClassVar, Union
 
 from flint import arb, fmpq, fmpq_mpoly, fmpq_mpoly_ctx, fmpz
@@ -868,38 +868,48 @@ def _real_sum_text(x: FieldElement, terms: dict) -> str | None:
     sympy multiplies the square roots of each term into one, ``sqrt(2)*sqrt(5) = sqrt(10)``; its printer orders
     the terms of such a sum by their value as floats (``Expr.as_ordered_terms``: they are all numbers), except that
     ``q + c*sqrt(P)`` with ``q > 0 > c`` keeps the rational first (``16/9 - 2*sqrt(10)/9``), and joins them with
-    `` + `` and `` - ``. Terms closer in value than one part in 10^9 (where the float order could be sympy's
-    argument order instead) are left to sympy."""
+    `` + `` and `` - ``. The terms are compared exactly (sign, then c**2 P); terms closer in value than one part in
+    10^9 (where the float order could be sympy's argument order instead) are left to sympy."""
     F = x.field
     if F.params or any(not r.numeric or r.numeric_value == -1 for r in F.radicals):
         return None
     lc = x.den.leading_coefficient()
-    items = []
+    items = []  # (c, P, radical text or None, term text) for the term c sqrt(P)
     for mono, c in terms.items():
         c = c / lc
         radicand = 1
         for i, e in enumerate(mono):
             if e:
                 radicand *= F.radicals[i].numeric_value
-        try:
-            value = float(c) * math.sqrt(radicand)
-        except OverflowError:
-            return None
-        if value == 0 or not math.isfinite(value):
+        if c == 0:
             return None
         g = None if radicand == 1 else f"sqrt({radicand})"
-        items.append((value, g, _term_text(int(c.p), int(c.q), g)))
+        items.append((c, radicand, g, _term_text(int(c.p), int(c.q), g)))
     if len(items) == 2:
-        rational = [it for it in items if it[1] is None]
-        other = [it for it in items if it[1] is not None]
+        rational = [it for it in items if it[2] is None]
+        other = [it for it in items if it[2] is not None]
         if rational and rational[0][0] > 0 and other[0][0] < 0:
-            items = [rational[0], other[0]]
-            return _join_terms([it[2] for it in items])
-    items.sort(key=lambda it: it[0])
-    for (v, _, _), (w, _, _) in zip(items, items[1:]):
-        if (w - v) * 10**9 <= max(abs(v), abs(w)):
-            return None
-    return _join_terms([it[2] for it in items])
+            return _join_terms([rational[0][3], other[0][3]])
+    items.sort(key=cmp_to_key(_compare_root_terms))
+    tie = fmpq(10**9 - 1, 10**9) ** 2
+    for (c1, p1, _, _), (c2, p2, _, _) in zip(items, items[1:]):
+        # c1 sqrt(p1) <= c2 sqrt(p2): near if of one sign and the smaller magnitude >= (1 - 10^-9) the larger
+        if (c1 > 0) == (c2 > 0):
+            small, large = sorted((c1 * c1 * p1, c2 * c2 * p2))
+            if small >= tie * large:
+                return None
+    return _join_terms([it[3] for it in items])
+
+
+def _compare_root_terms(a: tuple, b: tuple) -> int:
+    """The exact order of two real terms c sqrt(P) (items of :func:`_real_sum_text`): by sign, then by c**2 P."""
+    (c1, p1, *_), (c2, p2, *_) = a, b
+    if (c1 > 0) != (c2 > 0):
+        return -1 if c1 < 0 else 1
+    m1, m2 = c1 * c1 * p1, c2 * c2 * p2
+    if m1 == m2:
+        return 0
+    return (1 if m1 > m2 else -1) * (1 if c1 > 0 else -1)
 
 
 def _join_terms(texts: list[str]) -> str:

@@ -483,8 +483,7 @@ def parse_expression(
     ...
     symgeom.errors.ResourceLimitError: expression: the exponent 387420489 is beyond the limit ...
     """
-    text = _check_text(text, what)
-    return _Parser(text, what, variables, functions, constants).parse_all().expr
+    return parse_with(SympyValues(), text, variables, functions=functions, constants=constants, what=what)
 
 
 def parse_with(

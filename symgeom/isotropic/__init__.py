@@ -18,62 +18,29 @@ Layer rule: this package uses :mod:`symgeom.exact`, :mod:`symgeom.bezier` and :m
 
 from __future__ import annotations
 
-from symgeom.isotropic.classify import classify  # a name that is also a submodule's: imported eagerly
+# the names that are also a submodule's are imported eagerly (Python would replace them by the submodule)
+from symgeom.isotropic.classify import classify as classify
 from symgeom.lazy import lazy_names
 
-_LAZY = {
-    "IMCircle": "symgeom.isotropic.circles",
-    "classify_curve": "symgeom.isotropic.circles",
-    "is_im_circle": "symgeom.isotropic.circles",
-    "Classification": "symgeom.isotropic.classify",
-    "count_types": "symgeom.isotropic.classify",
-    "DualSurface": "symgeom.isotropic.duality",
-    "dual_surface": "symgeom.isotropic.duality",
-    "isotropic_surface": "symgeom.isotropic.duality",
-    "plane_of_point": "symgeom.isotropic.duality",
-    "point_of_plane": "symgeom.isotropic.duality",
-    "undual": "symgeom.isotropic.duality",
-    "CircleFamily": "symgeom.isotropic.families",
-    "im_circle_families": "symgeom.isotropic.families",
-    "FORMS": "symgeom.isotropic.forms",
-    "CanonicalForm": "symgeom.isotropic.forms",
-    "form": "symgeom.isotropic.forms",
-    "PolyVector": "symgeom.isotropic.polymap",
-    "Quadric": "symgeom.isotropic.quadric",
-    "IsotropicIsometry": "symgeom.isotropic.space",
-    "isotropic_distance_squared": "symgeom.isotropic.space",
-    "isotropic_product": "symgeom.isotropic.space",
-    "IMSphere": "symgeom.isotropic.spheres",
-}
-"""Each public name and the module that defines it, imported on first use (PEP 562 ``__getattr__``): importing
-one submodule of the package does not import the others."""
-
-
-__getattr__, __dir__ = lazy_names(globals(), _LAZY)
-
-
-__all__ = [
-    "FORMS",
-    "CanonicalForm",
-    "CircleFamily",
-    "Classification",
-    "DualSurface",
-    "IMCircle",
-    "IMSphere",
-    "IsotropicIsometry",
-    "PolyVector",
-    "Quadric",
-    "classify",
-    "classify_curve",
-    "count_types",
-    "dual_surface",
-    "form",
-    "im_circle_families",
-    "is_im_circle",
-    "isotropic_distance_squared",
-    "isotropic_product",
-    "isotropic_surface",
-    "plane_of_point",
-    "point_of_plane",
-    "undual",
-]
+__getattr__, __dir__, __all__ = lazy_names(
+    globals(),
+    {
+        "circles": ["IMCircle", "classify_curve", "is_im_circle"],
+        "classify": ["Classification", "count_types"],
+        "duality": [
+            "DualSurface",
+            "dual_surface",
+            "isotropic_surface",
+            "plane_of_point",
+            "point_of_plane",
+            "undual",
+        ],
+        "families": ["CircleFamily", "im_circle_families"],
+        "forms": ["FORMS", "CanonicalForm", "form"],
+        "polymap": ["PolyVector"],
+        "quadric": ["Quadric"],
+        "space": ["IsotropicIsometry", "isotropic_distance_squared", "isotropic_product"],
+        "spheres": ["IMSphere"],
+    },
+    eager=("classify",),
+)

@@ -14,82 +14,31 @@ algorithm: :mod:`.spine` (eq. (4), Algorithm Spine, the corrector), :mod:`.edge`
 
 from __future__ import annotations
 
+# the names that are also a submodule's are imported eagerly (Python would replace them by the submodule)
 from symgeom.lazy import lazy_names
-from symgeom.numeric.march import march  # a name that is also a submodule's: imported eagerly
+from symgeom.numeric.march import march as march
 
-_LAZY = {
-    "FLOAT": "symgeom.numeric.context",
-    "MPContext": "symgeom.numeric.context",
-    "context_for": "symgeom.numeric.context",
-    "mp": "symgeom.numeric.context",
-    "edge_points": "symgeom.numeric.edge",
-    "Face": "symgeom.numeric.faces",
-    "Foot": "symgeom.numeric.faces",
-    "FootError": "symgeom.numeric.faces",
-    "parse_bounds": "symgeom.numeric.faces",
-    "MarchResult": "symgeom.numeric.march",
-    "face_from": "symgeom.numeric.march",
-    "ParametricFace": "symgeom.numeric.parametric",
-    "ConeFace": "symgeom.numeric.quadrics",
-    "PlaneFace": "symgeom.numeric.quadrics",
-    "SphereFace": "symgeom.numeric.quadrics",
-    "quadric_face": "symgeom.numeric.quadrics",
-    "ArcLengthRadius": "symgeom.numeric.radius",
-    "ConstantRadius": "symgeom.numeric.radius",
-    "GeneralRadius": "symgeom.numeric.radius",
-    "RadiusLaw": "symgeom.numeric.radius",
-    "RangeRadius": "symgeom.numeric.radius",
-    "as_law": "symgeom.numeric.radius",
-    "parse_radius_law": "symgeom.numeric.radius",
-    "MarchedBlend": "symgeom.numeric.result",
-    "marched_blend": "symgeom.numeric.result",
-    "Assignment": "symgeom.numeric.spine",
-    "Pair": "symgeom.numeric.spine",
-    "spine_from_edge": "symgeom.numeric.spine",
-    "Branch": "symgeom.numeric.trace",
-    "MarchOptions": "symgeom.numeric.trace",
-    "Sample": "symgeom.numeric.trace",
-    "Termination": "symgeom.numeric.trace",
-}
-"""Each public name and the module that defines it, imported on first use (PEP 562 ``__getattr__``): importing
-one submodule of the package does not import the others."""
-
-
-__getattr__, __dir__ = lazy_names(globals(), _LAZY)
-
-
-__all__ = [
-    "FLOAT",
-    "ArcLengthRadius",
-    "Assignment",
-    "Branch",
-    "ConeFace",
-    "ConstantRadius",
-    "Face",
-    "Foot",
-    "FootError",
-    "GeneralRadius",
-    "MPContext",
-    "MarchOptions",
-    "MarchResult",
-    "MarchedBlend",
-    "Pair",
-    "ParametricFace",
-    "PlaneFace",
-    "RadiusLaw",
-    "RangeRadius",
-    "Sample",
-    "SphereFace",
-    "Termination",
-    "as_law",
-    "context_for",
-    "edge_points",
-    "face_from",
-    "march",
-    "marched_blend",
-    "mp",
-    "parse_bounds",
-    "parse_radius_law",
-    "quadric_face",
-    "spine_from_edge",
-]
+__getattr__, __dir__, __all__ = lazy_names(
+    globals(),
+    {
+        "context": ["FLOAT", "MPContext", "context_for", "mp"],
+        "edge": ["edge_points"],
+        "faces": ["Face", "Foot", "FootError", "parse_bounds"],
+        "march": ["MarchResult", "face_from"],
+        "parametric": ["ParametricFace"],
+        "quadrics": ["ConeFace", "PlaneFace", "SphereFace", "quadric_face"],
+        "radius": [
+            "ArcLengthRadius",
+            "ConstantRadius",
+            "GeneralRadius",
+            "RadiusLaw",
+            "RangeRadius",
+            "as_law",
+            "parse_radius_law",
+        ],
+        "result": ["MarchedBlend", "marched_blend"],
+        "spine": ["Assignment", "Pair", "spine_from_edge"],
+        "trace": ["Branch", "MarchOptions", "Sample", "Termination"],
+    },
+    eager=("march",),
+)

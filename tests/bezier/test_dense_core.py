@@ -110,3 +110,17 @@ def test_surface_restrict_subdivide_and_evaluate(net, u, v):
     assert iso.point([v]) == S.point([u, v])
     left, right = S.subdivide("v", v)
     assert left.point([u, fmpq(1)]) == S.point([u, v]) == right.point([u, fmpq(0)])
+
+
+@given(st.lists(rationals, min_size=1, max_size=30))
+@settings(max_examples=60, deadline=None)
+def test_power_basis_over_q_is_the_binomial_sum(points):
+    # the FLINT Taylor shift of bernstein_to_power against c_k = binom(n, k) sum_i (-1)^(k-i) binom(k, i) P_i
+    from math import comb
+
+    from symgeom.exact.bernstein import bernstein_to_power
+
+    n = len(points) - 1
+    P = [Fraction(int(p.p), int(p.q)) for p in points]
+    expected = [comb(n, k) * sum((-1) ** (k - i) * comb(k, i) * P[i] for i in range(k + 1)) for k in range(n + 1)]
+    assert [Fraction(int(c.p), int(c.q)) for c in bernstein_to_power(points)] == expected

@@ -12,6 +12,7 @@ from symgeom.blends.spec import parse_bounds
 from symgeom.blends.whole import whole_blend
 from symgeom.errors import DegenerateConfigurationError, InputError
 from symgeom.patchset import Edge, SurfaceSet
+from tests.strategies import moved_spec
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 PLANE = {"type": "plane", "normal": ["0", "0", "1"], "offset": "0"}
@@ -116,19 +117,6 @@ def test_bad_bounds(bounds, fragment):
         parse_bounds(bounds)
 
 
-def _moved(conf):
-    """The configuration moved by an exact rotation (Cayley) and a translation, as a spec."""
-    from flint import fmpq_mat
-
-    p, q, r = fmpq(2, 7), fmpq(1, 3), fmpq(-1, 4)
-    A = fmpq_mat(3, 3, [0, -r, q, r, 0, -p, -q, p, 0])
-    Id = fmpq_mat(3, 3, [1, 0, 0, 0, 1, 0, 0, 0, 1])
-    M = (Id - A) * (Id + A).inv()
-    M = [[M[i, j] for j in range(3)] for i in range(3)]
-    tr = [2, fmpq(-1, 3), fmpq(5, 2)]
-    return {"surfaces": [s.transform(M, tr).to_json() for s in conf.surfaces], "radius": str(conf.radius)}
-
-
 def test_quartic_ring_needs_the_recomputed_complement():
     # Thm 2.19 (cylinder/cylinder, one touching point): the Moebius complement of the Alg. 2.13 patch has a base
     # point at t = infinity (an unbalanced split lambda0 conj(lambda1)), which the sampled checks cannot see
@@ -136,7 +124,7 @@ def test_quartic_ring_needs_the_recomputed_complement():
     from symgeom.blends.spec import blend_from_spec
     from symgeom.blends.whole import _complement, arc_never_flips
 
-    spec = _moved(cylinder_cylinder("3/5", "4/5", "1/2", 1, "1/10"))
+    spec = moved_spec(cylinder_cylinder("3/5", "4/5", "1/2", 1, "1/10"))
     comp = _complement(blend_from_spec(spec))
     assert comp.verify().passed  # the sampled verification alone passes ...
     ok, detail = arc_never_flips(comp)

@@ -5,7 +5,6 @@ import subprocess
 import sys
 
 import pytest
-from flint import fmpq, fmpq_mat
 
 from symgeom import io
 from symgeom.bezier import BezierCurve
@@ -14,20 +13,11 @@ from symgeom.blends.variable import control_spheres
 from symgeom.canal.verify import verify_blend_patch
 from symgeom.exact import exact
 from symgeom.laguerre import OrientedPlane, quadric_from_json
+from tests.strategies import moved_spec
 
 
 def _cli(*args):
     return subprocess.run([sys.executable, "-m", "symgeom", *args], capture_output=True, text=True, timeout=300)
-
-
-def _moved(conf):
-    p, q, r = fmpq(2, 7), fmpq(1, 3), fmpq(-1, 4)
-    A = fmpq_mat(3, 3, [0, -r, q, r, 0, -p, -q, p, 0])
-    Id = fmpq_mat(3, 3, [1, 0, 0, 0, 1, 0, 0, 0, 1])
-    M = (Id - A) * (Id + A).inv()
-    M = [[M[i, j] for j in range(3)] for i in range(3)]
-    tr = [2, fmpq(-1, 3), fmpq(5, 2)]
-    return {"surfaces": [s.transform(M, tr).to_json() for s in conf.surfaces], "radius": str(conf.radius)}
 
 
 def _variable_spec():
@@ -40,9 +30,14 @@ def _variable_spec():
 
 
 SPECS = [
-    ("cone/cone elliptic", lambda: _moved(quadratic_cone_cone("elliptic", 13, 5, 2, 1, 4)), "two touching", [6, 2]),
-    ("cylinder/cylinder", lambda: _moved(cylinder_cylinder("5/13", "12/13", "9/25", 1, "1/5")), "one touching", None),
-    ("cone/sphere", lambda: _moved(viviani("9/25", "1/3")), "cone and sphere", [8, 2]),
+    ("cone/cone elliptic", lambda: moved_spec(quadratic_cone_cone("elliptic", 13, 5, 2, 1, 4)), "two touching", [6, 2]),
+    (
+        "cylinder/cylinder",
+        lambda: moved_spec(cylinder_cylinder("5/13", "12/13", "9/25", 1, "1/5")),
+        "one touching",
+        None,
+    ),
+    ("cone/sphere", lambda: moved_spec(viviani("9/25", "1/3")), "cone and sphere", [8, 2]),
     ("plane/plane variable", _variable_spec, "variable", None),
 ]
 

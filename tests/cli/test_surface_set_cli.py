@@ -125,44 +125,14 @@ def test_codegen_every_patch_in_one_folder(tmp_path):
     rc, _o, err = run(["blend", "--spec", str(EXAMPLES / "blend-plane-cone.json"), "--whole", "-o", str(whole)])
     assert rc == 0, err
     out = tmp_path / "k"
-    rc, _text, err = run(
-        [
-            "codegen",
-            "--target",
-            "numpy",
-            "--input",
-            str(whole),
-            "--name",
-            "torus",
-            "-o",
-            str(out),
-            "--points",
-            "16",
-            "--time-points",
-            "0",
-        ]
-    )
+    codegen = ["codegen", "--target", "numpy", "--input", str(whole), "--name", "torus", "-o", str(out)]
+    rc, _text, err = run([*codegen, "--points", "16", "--time-points", "0"])
     assert rc == 0, err
     rep = json.loads((out / "report.json").read_text())
     assert rep["type"] == "surface-set" and [p["name"] for p in rep["patches"]] == ["torus_p0", "torus_p1"]
     assert rep["verification"]["status"] == "passed" and (out / "torus_p1.py").exists()
     # an earlier output is replaced by a run on one patch
-    rc, _t, err = run(
-        [
-            "codegen",
-            "--target",
-            "numpy",
-            "--input",
-            str(whole),
-            "--name",
-            "torus",
-            "-o",
-            str(out),
-            "--patch",
-            "1",
-            "--no-verify",
-        ]
-    )
+    rc, _t, err = run([*codegen, "--patch", "1", "--no-verify"])
     assert rc == 0, err
     assert json.loads((out / "report.json").read_text())["name"] == "torus"
 
