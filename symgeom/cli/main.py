@@ -1,11 +1,12 @@
 """The ``symgeom`` command.
 
 Subcommands: ``verify`` (re-derive every published result), ``bench`` (speed against baselines in the same
-run), ``eval`` (exact or float evaluation of a geometry JSON file), and one module of ``symgeom.cli`` per
-further verb. The error contract: a user mistake (a bad option, a malformed file, a limit exceeded, degenerate
-geometry) prints exactly one line ``symgeom: error: ...`` on stderr and exits 2; 1 means a verification or a
-goal failed; 70 is kept for internal errors (bugs); set ``SYMGEOM_DEBUG=1`` for a traceback. Size limits
-(:mod:`symgeom.exact.guards`) are changed with ``--limit NAME=N`` before the verb, or ``SYMGEOM_LIMITS``.
+run), ``eval`` (exact values of a geometry JSON file at given parameters, on the oracle's machinery), and one
+module of ``symgeom.cli`` per further verb. The error contract: a user mistake (a bad option, a malformed file, a
+limit exceeded, degenerate geometry) prints exactly one line ``symgeom: error: ...`` on stderr and exits 2; 1 means
+a verification or a goal failed; 70 is kept for internal errors (bugs); set ``SYMGEOM_DEBUG=1`` for a traceback.
+Size limits (:mod:`symgeom.exact.guards`) are changed with ``--limit NAME=N`` before the verb, or
+``SYMGEOM_LIMITS``.
 
 >>> import pathlib, tempfile
 >>> from symgeom.cli.main import main
@@ -13,7 +14,7 @@ goal failed; 70 is kept for internal errors (bugs); set ``SYMGEOM_DEBUG=1`` for 
 >>> _ = (d / "c.json").write_text('{"type": "bezier-curve", "points": [["0", "0"], ["1/2", "1"], ["1", "0"]]}')
 
 >>> main(["eval", "--input", str(d / "c.json"), "--at", "1/2"])
-1/2: (1/2, 1/2)  ~ (0.5, 0.5)
+1/2: (1/2, 1/2)  ~ (5.0000000000000000e-01, 5.0000000000000000e-01)
 0
 >>> main(["eval", "--input", str(d / "c.json"), "--at", "__import__('os')"])  # prints one line on stderr
 2
@@ -184,7 +185,16 @@ def _parser(verb: str | None = _EVERY) -> argparse.ArgumentParser:
     e.add_argument(
         "--patch", help="for a surface-set: evaluate only patch K (0-based; default every patch)", metavar="K"
     )
-    e.add_argument("--json", action="store_true")
+    e.add_argument(
+        "--quantity",
+        default="point",
+        help="comma-separated oracle quantities (see symgeom oracle --help; default point)",
+    )
+    e.add_argument("--side", choices=["left", "right", "both"], default="right", help="on a knot: which piece")
+    e.add_argument(
+        "--digits", type=bounded_int(1, 1000), default=17, help="significant digits of the decimals (default 17)"
+    )
+    e.add_argument("--json", action="store_true", help="JSON: exact values and decimals as strings")
     return p
 
 
@@ -276,16 +286,17 @@ def _cmd_bench(args: argparse.Namespace) -> int:
 
 
 def _cmd_eval(args: argparse.Namespace) -> int:
+    """``symgeom eval``: the oracle's machinery (:func:`symgeom.codegen.oracle.oracle`) at the ``--at`` values."""
     from symgeom import io
-    from symgeom.bezier import BezierSurface
-    from symgeom.bspline import BSplineSurface
-    from symgeom.cli._common import exact_option
+    from symgeom.cli._common import exact_option, list_option
     from symgeom.cli.oracle import patch_selection
-    from symgeom.exact.field import decimal
+    from symgeom.codegen.kernel import source_of
+    from symgeom.codegen.oracle import oracle
     from symgeom.patchset import SurfaceSet
 
     if len(args.at) > 10_000:
         raise InputError("--at: at most 10000 parameter values")
+    quantities = list(dict.fromkeys(["point", *list_option(args.quantity, "--quantity")]))
     obj = io.load(args.input)
     if isinstance(obj, SurfaceSet):
         ks = patch_selection(args.patch, len(obj.patches))
@@ -297,26 +308,42 @@ def _cmd_eval(args: argparse.Namespace) -> int:
     out = []
     for at in args.at:
         for k, o in objs:
-            surface = isinstance(o, (BezierSurface, BSplineSurface))
+            n = source_of(o).k
             parts = [s.strip() for s in at.split(",")]
-            if len(parts) != (2 if surface else 1):
-                raise InputError(f"--at {at!r}: give {'u,v' if surface else 't'}")
-            vals = [exact_option(p, "--at") for p in parts]
-            val = o(*vals)
-            coords = val if isinstance(val, tuple) else (val,)
-            row = {
-                "at": parts,
-                "point": [io.number_to_string(c) for c in coords],
-                "decimal": [decimal(c) for c in coords],
-            }
-            out.append(row if k is None else {"patch": k, **row})
+            if len(parts) != n:
+                raise InputError(f"--at {at!r}: give {'u,v' if n == 2 else 't'}")
+            vals = tuple(exact_option(p, "--at") for p in parts)
+            data = oracle(
+                o, at=[vals], side=args.side, digits=args.digits, quantities=quantities, what="--at", extrapolate=True
+            )
+            names = [c["name"] for c in data["columns"]]
+            for sample in data["samples"]:
+                values = sample["values"]
+                coords = [c for c in names if values.get(c) is not None and c in ("x", "y", "z")]
+                row = {
+                    "at": parts,
+                    "side": sample["side"],
+                    "point": [values[c].get("exact", values[c].get("algebraic")) for c in coords],
+                    "decimal": [values[c]["decimal"] for c in coords],
+                }
+                if quantities != ["point"]:
+                    row["values"] = values
+                if sample.get("undefined"):
+                    row["undefined"] = sample["undefined"]
+                out.append(row if k is None else {"patch": k, **row})
     if args.json:
         print(json.dumps(out, indent=2))
     else:
         for o in out:
-            approx = ", ".join(x if isinstance(x, str) else f"{x:.15g}" for x in o["decimal"])
             head = "" if "patch" not in o else f"patch {o['patch']}: "
-            print(f"{head}{','.join(o['at'])}: ({', '.join(o['point'])})  ~ ({approx})")
+            side = "" if set(o["side"]) == {"-"} else f" ({'/'.join(o['side'])})"
+            line = f"{head}{','.join(o['at'])}{side}: ({', '.join(o['point'])})  ~ ({', '.join(o['decimal'])})"
+            extra = [
+                f"{c} = {v['decimal']}" if v else f"{c} = undefined"
+                for c, v in o.get("values", {}).items()
+                if c not in ("x", "y", "z")
+            ]
+            print(line + ("" if not extra else "\n    " + ", ".join(extra)))
     return 0
 
 

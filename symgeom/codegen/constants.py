@@ -172,7 +172,7 @@ def _decimal_of_rational(q: fmpq, digits: int) -> str:
         return "0"
     sign = "-" if q < 0 else ""
     q = abs(q)
-    e = len(str(int(q.p))) - len(str(int(q.q)))
+    e = len(str(q.p)) - len(str(q.q))  # FLINT integers: no length limit on their text
     # normalise so that 10^e <= q < 10^(e+1)
     if q < _pow10(e):
         e -= 1

@@ -375,6 +375,23 @@ QQ = Field.get()
 # --------------------------------------------------------------------------------------------------------
 
 
+def ball_sign(ball: Any, what: Any = "a nonzero number") -> int:
+    """The sign of a real number known to be nonzero, from balls ``ball(prec)`` refined until they exclude 0.
+
+    >>> ball_sign(lambda prec: arb(2).sqrt() - 1)
+    1
+    """
+    prec = 64
+    while prec <= 1 << 20:
+        b = ball(prec)
+        if b > 0:
+            return 1
+        if b < 0:
+            return -1
+        prec *= 2
+    raise FieldError(what)  # pragma: no cover - impossible for a nonzero algebraic number of sane size
+
+
 class FieldElement:
     """An element num/den of a :class:`Field` other than Q, in normal form (see the module docstring).
 
@@ -649,16 +666,7 @@ class FieldElement:
         val = self.real if self.field.has_imaginary_unit else self
         if not isinstance(val, FieldElement):
             return (val > 0) - (val < 0)
-        prec = 64
-        while True:
-            b = val._arb(prec)
-            if b > 0:
-                return 1
-            if b < 0:
-                return -1
-            prec *= 2
-            if prec > 1 << 20:  # pragma: no cover - impossible for a nonzero algebraic number of sane size
-                raise FieldError(_Later(lambda: f"could not decide the sign of {self}"))
+        return ball_sign(val._arb, _Later(lambda: f"could not decide the sign of {self}"))
 
     def _cmp(self, o: Any) -> int:
         d = self - o

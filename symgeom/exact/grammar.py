@@ -585,8 +585,8 @@ def number_to_string(x: Any) -> str:
 
     >>> number_to_string(parse_expression("(5 + 2*sqrt(2))/3"))
     '2*sqrt(2)/3 + 5/3'
-    >>> number_to_string(fmpq(-7, 20)), number_to_string(2**70)
-    ('-7/20', '1180591620717411303424')
+    >>> number_to_string(fmpq(-7, 20)), number_to_string(2**70), len(number_to_string(fmpq(1, 10**5000)))
+    ('-7/20', '1180591620717411303424', 5003)
     """
     q = _rational_or_none(x)
     if q is not None:
@@ -599,24 +599,23 @@ def number_to_string(x: Any) -> str:
     return sympy.sstr(as_sympy(x))
 
 
-def _rational_or_none(x: Any) -> tuple[int, int] | None:
-    """``(p, q)`` (lowest terms, q > 0) for the exact rationals :func:`number_to_string` writes itself, else None."""
+def _rational_or_none(x: Any) -> tuple[Any, Any] | None:
+    """``(p, q)`` as FLINT integers (lowest terms, q > 0; their text has no length limit, unlike Python's ``int``)
+    for the exact rationals :func:`number_to_string` writes itself, else None."""
     from fractions import Fraction
 
     from flint import fmpz
 
-    if type(x) is fmpq:
-        return int(x.p), int(x.q)
-    if isinstance(x, (int, fmpz)) and not isinstance(x, bool):
-        return int(x), 1
-    if isinstance(x, Fraction):
-        return x.numerator, x.denominator
     if isinstance(x, fmpq):
-        return int(x.p), int(x.q)
+        return x.p, x.q
+    if isinstance(x, (int, fmpz)) and not isinstance(x, bool):
+        return fmpz(x), fmpz(1)
+    if isinstance(x, Fraction):
+        return fmpz(x.numerator), fmpz(x.denominator)
     is_rational = getattr(x, "is_rational", None)
     if hasattr(x, "to_sympy") and hasattr(x, "field") and callable(is_rational) and is_rational():
         q = x.to_rational()
-        return int(q.p), int(q.q)
+        return q.p, q.q
     return None
 
 

@@ -201,6 +201,16 @@ def loads_json(text: str | bytes, what: str = "JSON input") -> Any:
 def read_json(path: str | Path, what: str | None = None) -> Any:
     """Read a JSON file strictly and within the limits; ``what`` names it in messages (default: the path)."""
     what = what or str(path)
+    return loads_json(read_input_file(path, what, "a JSON file"), what)
+
+
+def read_input_file(path: str | Path, what: str, kind: str = "a file") -> bytes:
+    """The bytes of an input file: a regular file of at most ``max_json_bytes``, else InputError naming ``what``.
+
+    >>> read_input_file("/", "--at-file /", "a text file")
+    Traceback (most recent call last):
+    symgeom.errors.InputError: --at-file /: is a folder, not a text file
+    """
     if "\x00" in str(path):
         raise InputError(f"cannot read {what}: a file name has no NUL character")
     p = Path(path)
@@ -209,7 +219,7 @@ def read_json(path: str | Path, what: str | None = None) -> Any:
     except OSError as err:
         raise InputError(f"cannot read {what}: {err.strerror or err}") from None
     if is_dir:
-        raise InputError(f"{what}: is a folder, not a JSON file")
+        raise InputError(f"{what}: is a folder, not {kind}")
     if not is_file:
         raise InputError(f"{what}: is not a regular file (a pipe or a device cannot be read safely)")
     if size > LIMITS.max_json_bytes:
@@ -222,7 +232,17 @@ def read_json(path: str | Path, what: str | None = None) -> Any:
             data = f.read(LIMITS.max_json_bytes + 1)
     except OSError as err:
         raise InputError(f"cannot read {what}: {err.strerror or err}") from None
-    return loads_json(data, what)
+    return data
 
 
-__all__ = ["META", "check_keys", "child", "loads_json", "number_from_json", "pointer", "read_json", "shown"]
+__all__ = [
+    "META",
+    "check_keys",
+    "child",
+    "loads_json",
+    "number_from_json",
+    "pointer",
+    "read_input_file",
+    "read_json",
+    "shown",
+]

@@ -156,7 +156,9 @@ def test_oracle_json_and_csv(tmp_path, blend_json):
         assert [io.number_from_json(s["values"][c]["exact"]) for c in "xyz"] == S.point(p)
     out = tmp_path / "o.csv"
     r = _cli("oracle", "-i", str(blend_json), "--points", "5", "--format", "csv", "-o", str(out))
-    assert r.returncode == 0 and out.read_text().startswith("kind,u,v,u_exact,v_exact,x,x_decimal")
+    assert r.returncode == 0 and out.read_text().startswith(
+        "kind,side_u,side_v,u,v,u_exact,v_exact,x,x_decimal,x_scale"
+    )
     assert len(out.read_text().splitlines()) == 6
 
 

@@ -28,7 +28,7 @@ OCTANT = BezierSurface(  # the octant of the unit sphere as a rational biquadrat
 
 def test_points_are_exact_and_decimals_rounded():
     d = oracle(OCTANT, 20, 3, 25, ["point"])
-    assert d["format"] == "symgeom-oracle/1" and d["points"] == 20
+    assert d["format"] == "symgeom-oracle/2" and d["points"] == 20
     for s in d["samples"]:
         p = [_q(x) for x in s["parameters"]["exact"]]
         assert [float(x) for x in s["parameters"]["double"]] == [float(x) for x in p]
@@ -89,8 +89,8 @@ def test_csv_matches_json():
     d = oracle(OCTANT, 6, 0, 8, ["point", "curvature"])
     rows = list(csv.reader(io.StringIO(to_csv(d))))
     head = rows[0]
-    assert head[:5] == ["kind", "u", "v", "u_exact", "v_exact"]
-    assert "x" in head and "x_decimal" in head and "H_decimal" in head and "H" not in head
+    assert head[:7] == ["kind", "side_u", "side_v", "u", "v", "u_exact", "v_exact"]
+    assert {"x", "x_decimal", "x_scale", "H", "H_decimal", "H_scale"} <= set(head)
     for r, s in zip(rows[1:], d["samples"]):
         rec = dict(zip(head, r))
         assert rec["kind"] == s["kind"] and rec["u_exact"] == s["parameters"]["exact"][0]
