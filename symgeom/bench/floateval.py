@@ -73,28 +73,15 @@ def _surfaces() -> list[tuple[str, object]]:
 
 
 def _splipy_surface(S):
-    import splipy
+    from symgeom.interop import to_splipy
 
-    P = S.float_control_net()
-    if not S.rational:
-        P = np.concatenate([np.ones((*P.shape[:-1], 1)), P], axis=-1)
-    bases = [splipy.BSplineBasis(d + 1, [0.0] * (d + 1) + [1.0] * (d + 1)) for d in S.degrees]
-    return splipy.Surface(*bases, np.concatenate([P[..., 1:], P[..., :1]], axis=-1), rational=True, raw=True)
+    return to_splipy(S)
 
 
 def _geomdl_surface(S, size: int):
-    from geomdl import NURBS
+    from symgeom.interop import to_geomdl
 
-    P = S.float_control_net()
-    if not S.rational:
-        P = np.concatenate([np.ones((*P.shape[:-1], 1)), P], axis=-1)
-    m, n = S.degrees
-    g = NURBS.Surface()
-    g.degree_u, g.degree_v = m, n
-    g.ctrlpts_size_u, g.ctrlpts_size_v = m + 1, n + 1
-    g.ctrlptsw = np.concatenate([P[..., 1:], P[..., :1]], axis=-1).reshape(-1, P.shape[-1]).tolist()
-    g.knotvector_u = [0.0] * (m + 1) + [1.0] * (m + 1)
-    g.knotvector_v = [0.0] * (n + 1) + [1.0] * (n + 1)
+    g = to_geomdl(S)
     g.sample_size_u = g.sample_size_v = size
 
     def run():

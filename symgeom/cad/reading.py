@@ -106,10 +106,9 @@ def bezier_surface_json(srf: Any, r: Rationalizer) -> dict:
 
 def bspline_surface_json(srf: Any, r: Rationalizer) -> dict:
     """A ``Geom_BSplineSurface`` in the geometry schema (made non-periodic first, knots in full)."""
-    from OCP.Geom import Geom_BSplineSurface
 
     if srf.IsUPeriodic() or srf.IsVPeriodic():
-        srf = Geom_BSplineSurface.DownCast(srf.Copy())
+        srf = srf.Copy()
         if srf.IsUPeriodic():
             srf.SetUNotPeriodic()
         if srf.IsVPeriodic():
@@ -151,10 +150,9 @@ def bezier_curve_json(c: Any, r: Rationalizer) -> dict:
 
 def bspline_curve_json(c: Any, r: Rationalizer) -> dict:
     """A ``Geom_BSplineCurve`` in the geometry schema (made non-periodic first, knots in full)."""
-    from OCP.Geom import Geom_BSplineCurve
 
     if c.IsPeriodic():
-        c = Geom_BSplineCurve.DownCast(c.Copy())
+        c = c.Copy()
         c.SetNotPeriodic()
     rational = bool(c.IsRational())
     knots = _full_knots(
