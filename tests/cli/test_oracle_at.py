@@ -4,35 +4,17 @@ hostile parameter lists refused with one line naming the option."""
 
 from __future__ import annotations
 
-import contextlib
 import csv
 import io as _io
 import json
-from pathlib import Path
 
 import pytest
 
 from symgeom import io
-from symgeom.cli.main import main
+from tests.cli.inprocess import EXAMPLES, refused, run
 
-EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 CURVE = str(EXAMPLES / "nurbs-curve.json")
 SURFACE = str(EXAMPLES / "nurbs-surface.json")
-
-
-def run(argv: list[str]) -> tuple[int, str, str]:
-    out, err = _io.StringIO(), _io.StringIO()
-    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
-        rc = main(argv)
-    return rc, out.getvalue(), err.getvalue()
-
-
-def refused(argv: list[str], *fragments: str) -> None:
-    rc, _out, err = run(argv)
-    assert rc == 2, err
-    assert err.startswith("symgeom: error: ") and err.count("\n") == 1, err
-    for f in fragments:
-        assert f in err, err
 
 
 def test_at_gives_the_chosen_parameters_and_both_sides_on_knots():

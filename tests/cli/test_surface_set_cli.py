@@ -4,7 +4,6 @@
 from __future__ import annotations
 
 import contextlib
-import io as _io
 import json
 import shutil
 from pathlib import Path
@@ -12,26 +11,8 @@ from pathlib import Path
 import pytest
 
 from symgeom import io
-from symgeom.cli.main import main
 from symgeom.patchset import SurfaceSet
-
-EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
-
-
-def run(argv: list[str]) -> tuple[int, str, str]:
-    out, err = _io.StringIO(), _io.StringIO()
-    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
-        rc = main(argv)
-    return rc, out.getvalue(), err.getvalue()
-
-
-def refused(argv: list[str], *fragments: str) -> str:
-    rc, _out, err = run(argv)
-    assert rc == 2, err
-    assert err.startswith("symgeom: error: ") and err.count("\n") == 1, err
-    for f in fragments:
-        assert f in err, err
-    return err
+from tests.cli.inprocess import EXAMPLES, refused, run
 
 
 @pytest.fixture(scope="module")
