@@ -37,6 +37,7 @@ COMMANDS = {
     "canal": ("canal", "canal surfaces from curves in R^{3,1}: principal curvatures (Dahl 2014, sec. 3.4)"),
     "codegen": ("codegen", "generate verified numeric kernels (C, numpy, CUDA, Rust) of an exact object"),
     "export": ("export", "write geometry JSON as STEP, IGES, BREP, STL, OBJ or glTF (needs [cad])"),
+    "fillet": ("fillet", "round edges of a STEP, IGES or BREP solid with exact rolling-ball blends (needs [cad])"),
     "import": ("import_cad", "read a STEP, IGES or BREP file into exact symgeom JSON (needs [cad])"),
     "isotropic": ("isotropic", "quadrics in isotropic space, i-M circles and dual PN surfaces"),
     "march": ("march", "numeric rolling-ball blend by marching on the Voronoi surface (Jaiswal 2001)"),

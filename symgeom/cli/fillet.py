@@ -1,0 +1,217 @@
+"""``symgeom fillet``: round edges of a STEP, IGES or BREP solid with exact rolling-ball blends (issue 15).
+
+    symgeom fillet --input part.step --list-edges [--units mm|m|in] [--json]
+    symgeom fillet --input part.step --edges 3,7 --radius 1/3 -o rounded.step|.iges|.brep
+                   [--units mm|m|in] [--fallback occt] [--json]
+
+``--list-edges`` prints the edge table of :mod:`symgeom.fillet.edges`: one row per edge, numbered as OCCT's
+``TopExp::MapShapes`` numbers them (FreeCAD's ``Edge1``, ``Edge2``, ...), with the types of its faces, convex or
+concave, its length, the point at its middle parameter, whether it is closed, and whether symgeom rounds it
+exactly (or why not). ``--edges`` rounds the edges given by those numbers with a ball of ``--radius`` (an exact
+rational, in the model's units after OCCT's reader: millimetres unless ``--units`` says otherwise) by
+:func:`symgeom.fillet.rounding.round_edges`, writes the solid to ``-o`` (format from its extension; never over
+the input) and prints the report (``--json``: as JSON). A number out of range, a seam, a degenerate or a tangent
+edge is refused before any work, naming ``--edges``; an edge symgeom cannot round exactly is refused by the
+rounding, or rounded by OCCT's numeric fillet with ``--fallback occt``. Needs the optional extra
+``pip install "symgeom[cad]"``.
+
+>>> import pathlib, tempfile
+>>> from OCP.BRepPrimAPI import BRepPrimAPI_MakeBox
+>>> from symgeom.cad.files import write_shape
+>>> from symgeom.cli.main import main
+>>> d = pathlib.Path(tempfile.mkdtemp())
+>>> write_shape(BRepPrimAPI_MakeBox(1.0, 2.0, 3.0).Shape(), d / "box.step", "step")
+'step'
+>>> main(["fillet", "--input", str(d / "box.step"), "--list-edges"])  # doctest: +ELLIPSIS
+box.step: 12 edges (numbered as OCCT's TopExp::MapShapes, FreeCAD's Edge1, Edge2, ...; units mm)
+edge  faces          convexity    length  point (x, y, z)            closed  exact
+   1  plane/plane    convex            3  (0, 0, 1.5)                no      yes
+...
+0
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+from pathlib import Path
+from typing import Any
+
+from symgeom.cli._common import check_output, list_option, positive_rational_option
+from symgeom.errors import InputError
+
+COMMAND = "fillet"
+
+MAX_EDGES = 256
+"""The most edges one ``--edges`` list takes."""
+
+MAX_RADIUS = 10**6
+"""The largest ``--radius`` (model units)."""
+
+NOT_ROUNDED = ("seam", "degenerate", "tangent", "free", "non-manifold")
+"""Convexities of edges that have nothing to round (refused before any work)."""
+
+
+def add_parser(sub: Any) -> None:
+    p = sub.add_parser(
+        "fillet", help="round edges of a STEP, IGES or BREP solid with exact rolling-ball blends (needs [cad])"
+    )
+    p.add_argument("--input", "-i", required=True, help="the solid (.step/.stp, .iges/.igs, .brep)")
+    p.add_argument("--list-edges", action="store_true", help="print the numbered edges and whether each is exact")
+    p.add_argument("--edges", help="comma list of edge numbers to round (as --list-edges numbers them), e.g. 3,7")
+    p.add_argument("--radius", help="the ball's radius, an exact positive rational in model units (e.g. 1/3)")
+    p.add_argument("-o", "--output", help="the rounded solid to write (.step/.stp, .iges/.igs, .brep)")
+    p.add_argument("--units", default="mm", help="model units of STEP/IGES coordinates: mm (default), m or in")
+    p.add_argument("--fallback", help="occt: round the edges symgeom cannot round exactly with OCCT's fillet")
+    p.add_argument("--json", action="store_true", help="print the table or the report as JSON")
+
+
+def edge_numbers(text: Any, count: int) -> list[int]:
+    """The edge numbers of ``--edges``: a comma list of distinct whole numbers from 1 to ``count``.
+
+    >>> edge_numbers("3, 7", 12)
+    [3, 7]
+    >>> edge_numbers("13", 12)
+    Traceback (most recent call last):
+    ...
+    symgeom.errors.InputError: --edges: edge 13 does not exist; the shape has 12 edges (numbered 1 to 12)
+    """
+    items = list_option(text, "--edges", MAX_EDGES)
+    numbers = []
+    for item in items:
+        if not (item.isascii() and item.isdigit()) or len(item) > 12:
+            raise InputError(f"--edges: {item!r:.40} is not an edge number (a whole number from 1 to {count})")
+        n = int(item)
+        if not 1 <= n <= count:
+            raise InputError(f"--edges: edge {n} does not exist; the shape has {count} edges (numbered 1 to {count})")
+        if n in numbers:
+            raise InputError(f"--edges: edge {n} is given twice")
+        numbers.append(n)
+    return numbers
+
+
+def _number(x: float) -> str:
+    if not math.isfinite(x):
+        return "-"
+    s = f"{x if abs(x) > 1e-12 else 0.0:.6g}"  # rounding noise of OCCT's trigonometry (6e-17) shown as 0
+    return "0" if s == "-0" else s
+
+
+def _point(p: tuple) -> str:
+    return "(" + ", ".join(_number(x) for x in p) + ")"
+
+
+def table_text(table: list, name: str, units: str | None) -> str:
+    """The edge table as text: a header line, then one row per edge."""
+    unit = f"; units {units}" if units else ""
+    lines = [
+        f"{name}: {len(table)} edges (numbered as OCCT's TopExp::MapShapes, FreeCAD's Edge1, Edge2, ...{unit})",
+        f"{'edge':>4}  {'faces':<14} {'convexity':<10} {'length':>8}  {'point (x, y, z)':<26} {'closed':<7} exact",
+    ]
+    for e in table:
+        exact = "yes" if e.exact else f"no: {e.reason}"
+        lines.append(
+            f"{e.number:>4}  {'/'.join(e.face_types) or '-':<14} {e.convexity:<10} {_number(e.length):>8}  "
+            f"{_point(e.point):<26} {'yes' if e.closed else 'no':<7} {exact}"
+        )
+    return "\n".join(lines)
+
+
+def _check_rounding_options(args: argparse.Namespace) -> None:
+    if args.list_edges and args.edges is not None:
+        raise InputError("--list-edges and --edges exclude each other: list the edges first, then round some")
+    if args.list_edges:
+        for option, value in (("--radius", args.radius), ("-o", args.output), ("--fallback", args.fallback)):
+            if value is not None:
+                raise InputError(f"{option}: only with --edges (--list-edges prints the edge table)")
+        return
+    if args.edges is None:
+        raise InputError("give --list-edges (print the edge table) or --edges N,M with --radius and -o")
+    if args.radius is None:
+        raise InputError("--radius: --edges needs the radius of the ball, e.g. --radius 1/3")
+    if args.output is None:
+        raise InputError("-o: --edges needs the file to write the rounded solid to")
+    if args.fallback is not None and args.fallback != "occt":
+        raise InputError(f"--fallback: {args.fallback!r:.40} is not a fallback; the one fallback is occt")
+
+
+def _radius(text: str) -> Any:
+    q = positive_rational_option(text, "--radius", MAX_RADIUS)
+    if not int(q.p) / int(q.q) > 0:
+        raise InputError(f"--radius: {text:.40} is too small for OCCT's doubles")
+    return q
+
+
+def _check_edges(table: list, numbers: list[int]) -> None:
+    for n in numbers:
+        e = table[n - 1]
+        if e.convexity in NOT_ROUNDED:
+            raise InputError(f"--edges: edge {n} cannot be rounded: {e.reason}")
+
+
+def _report_text(report: dict, output: str) -> str:
+    """The rounding report as text: one line per edge, then the solid."""
+    lines = []
+    for e in report.get("edges", []):
+        parts = [f"edge {e.get('edge', e.get('number', '?'))}: {e.get('construction', '?')}"]
+        if e.get("bidegree") is not None:
+            parts.append(f"bidegree {tuple(e['bidegree'])}")
+        if e.get("patches") is not None:
+            parts.append(f"{e['patches']} patch(es)")
+        if e.get("rolling_ball_error") is not None:
+            parts.append(f"rolling-ball error {e['rolling_ball_error']:.3g}")
+        if e.get("occt_error") is not None:
+            parts.append(f"OCCT's fillet {e['occt_error']:.3g}")
+        lines.append(", ".join(parts))
+    vol = [report.get(k) for k in ("volume_before", "volume_after", "occt_volume")]
+    if any(v is not None for v in vol):
+        lines.append("volume: " + ", ".join(f"{k} {v:.9g}" for k, v in zip(("before", "after", "OCCT"), vol) if v))
+    lines.append(f"-> {output}")
+    return "\n".join(lines)
+
+
+def run(args: argparse.Namespace) -> int:
+    from symgeom.cad.require import require_ocp
+
+    require_ocp("fillet")
+    from symgeom.cad.files import SHAPE_FORMATS, format_of, read_shape, unit_of, write_shape
+    from symgeom.fillet.edges import edge_table
+
+    _check_rounding_options(args)
+    fmt_in = format_of(args.input, None, "--input", SHAPE_FORMATS)
+    units = unit_of(args.units)
+    out = fmt_out = radius = None
+    if args.edges is not None:
+        out = check_output(args.output, [args.input])
+        fmt_out = format_of(out, None, "-o", SHAPE_FORMATS)
+        radius = _radius(args.radius)
+    shape = read_shape(args.input, fmt_in, units)
+    table = edge_table(shape)
+    shown_units = units if fmt_in != "brep" else None
+    if args.list_edges:
+        if args.json:
+            doc = {"input": str(args.input), "format": fmt_in, "units": shown_units}
+            doc["edges"] = [e.as_dict() for e in table]
+            print(json.dumps(doc, indent=2))
+        else:
+            print(table_text(table, Path(args.input).name, shown_units))
+        return 0
+    numbers = edge_numbers(args.edges, len(table))
+    _check_edges(table, numbers)
+    from symgeom.fillet.rounding import round_edges
+
+    result = round_edges(shape, numbers, radius, fallback=args.fallback)
+    out = check_output(args.output, [args.input])  # again: nothing may have replaced it by the input meanwhile
+    write_shape(result.shape, out, fmt_out, units)
+    report = dict(result.report)
+    report.update({"input": str(args.input), "output": str(out), "format": fmt_out, "units": shown_units})
+    report.setdefault("radius", str(radius))
+    if args.json:
+        print(json.dumps(report, indent=2, default=str))
+    else:
+        print(_report_text(report, str(out)))
+    return 0
+
+
+__all__ = ["add_parser", "edge_numbers", "run", "table_text"]

@@ -1,0 +1,25 @@
+"""``symgeom fillet``: round the edges of a real CAD solid with exact rolling-ball blends (issue 15), an optional
+part that needs the CAD extra (``pip install "symgeom[cad]"``).
+
+Modules (each imports OCP only inside its functions; importing this package does not need the extra):
+
+* :mod:`~symgeom.fillet.edges`: the edge table (OCCT's ``TopExp::MapShapes`` numbering, FreeCAD's ``EdgeN``):
+  face types, convex or concave, length, a point, seam and degenerate edges, whether symgeom rounds it exactly;
+* :mod:`~symgeom.fillet.rounding`: the rounding of chosen edges with exact blends, and its report.
+
+>>> import symgeom.fillet as fillet
+>>> "edge_table" in dir(fillet)
+True
+"""
+
+from __future__ import annotations
+
+from symgeom.lazy import lazy_names
+
+__getattr__, __dir__, __all__ = lazy_names(
+    globals(),
+    {
+        "edges": ["EdgeInfo", "edge_by_number", "edge_table"],
+        "rounding": ["FilletResult", "round_edges"],
+    },
+)

@@ -1,0 +1,323 @@
+"""Round edges of an OCCT solid with exact rolling-ball blends (issue 15, items 2-7): ``round_edges(shape, numbers,
+radius)``.
+
+For each edge (1-based MapShapes number, :mod:`symgeom.fillet.edges`):
+
+1. the edge must be a closed ring (no ends) between a plane and a cone or cylinder; anything else is refused with an
+   :class:`~symgeom.errors.InputError` naming the edge and the reason (or, with ``fallback="occt"``, rounded by
+   OCCT's numeric fillet, its measured error in the report);
+2. the two faces are read exactly (:func:`symgeom.fillet.faces.exact_face`), oriented by the solid; a convex edge
+   gets the ball inside the material (both orientations reversed), a concave one outside
+   (:func:`symgeom.fillet.faces.convexity`);
+3. the whole exact blend along the ring is built (:func:`symgeom.blends.whole.whole_blend`, as ``symgeom blend
+   --spec --whole``): the torus of the coaxial case, the (4, 2) closed form of a plane and a cone in general
+   position (Dahl 2014, Thms 2.6-2.9) -- there with the cone snapped to the canonical placement
+   (:func:`symgeom.fillet.canonical.snap_plane_cone`) when the data read need square roots of huge rationals;
+4. the solid is rebuilt (:mod:`symgeom.fillet.solid`: the faces trimmed at the exact contact curves, the blend
+   faces inserted, sewn, checked with ``BRepCheck_Analyzer``);
+5. measured: the rolling-ball error of the new faces on the output (:func:`symgeom.cad.measure.measure_faces`
+   against the two surfaces read), the volume, and the same for ``BRepFilletAPI_MakeFillet`` of the same edge.
+
+>>> from OCP.BRepPrimAPI import BRepPrimAPI_MakeBox
+>>> round_edges(BRepPrimAPI_MakeBox(1.0, 1.0, 1.0).Shape(), [1], "1/10")
+Traceback (most recent call last):
+...
+symgeom.errors.InputError: edge 1: the edge is open (its ends meet other faces); only closed edges are rounded \
+exactly so far
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+from fractions import Fraction
+from typing import Any
+
+import numpy as np
+
+from symgeom.errors import InputError, SymgeomError
+
+FALLBACKS = (None, "occt")
+SNAP_TOLERANCE = 1e-12
+"""The tolerance of the rationals read from the doubles and of the canonical snapping."""
+GRID = 21
+
+
+@dataclass
+class FilletResult:
+    """The rounded shape and the report (``{"radius", "edges": [one dict per edge], ...}``)."""
+
+    shape: Any
+    report: dict = field(default_factory=dict)
+
+
+def _radius(radius: Any) -> tuple[Any, float]:
+    from symgeom.exact.jsondata import number_from_json
+
+    if isinstance(radius, bool):
+        raise InputError(f"--radius: a positive number, got {radius!r}")
+    if isinstance(radius, float):
+        radius = str(Fraction(radius))
+    elif not isinstance(radius, str):
+        radius = str(radius)
+    try:
+        R = number_from_json(radius, "--radius")
+        Rf = float(R)
+    except (SymgeomError, TypeError, ValueError) as err:
+        raise InputError(f"--radius: {radius!r:.40} is not an exact number ({err})") from err
+    if not Rf > 0:
+        raise InputError(f"--radius: must be positive, got {radius!r:.40}")
+    return R, Rf
+
+
+def round_edges(shape: Any, numbers: list[int], radius: Any, *, fallback: str | None = None) -> FilletResult:
+    """Round the edges ``numbers`` (MapShapes numbers of ``shape``) with exact blends of ``radius`` (see the module
+    docstring); ``fallback="occt"`` rounds an edge symgeom cannot round exactly with OCCT's fillet instead."""
+    from symgeom.cad.require import require_ocp
+
+    require_ocp("fillet")
+    from symgeom.fillet.edges import edge_by_number
+    from symgeom.fillet.solid import count_solids, edge_signature, find_edge, is_valid, volume
+
+    if fallback not in FALLBACKS:
+        raise InputError(f"--fallback: {fallback!r:.40} is not one of: occt")
+    R, Rf = _radius(radius)
+    if not numbers:
+        raise InputError("--edges: give at least one edge number")
+    if len(set(numbers)) != len(numbers):
+        raise InputError("--edges: an edge is named twice")
+    edges = [(n, edge_by_number(shape, n)) for n in numbers]
+    signatures = [(n, edge_signature(e)) for n, e in edges]
+    before = volume(shape)
+    current = shape
+    rows = []
+    for k, (n, sig) in enumerate(signatures):
+        edge = edges[k][1] if k == 0 else find_edge(current, sig)
+        if edge is None:
+            raise InputError(f"edge {n}: not found after rounding the edges before it (they touch it)")
+        try:
+            current, row = round_one(current, n, edge, R, Rf)
+        except InputError as err:
+            if fallback != "occt":
+                msg = str(err)
+                raise InputError(msg if msg.startswith(f"edge {n}:") else f"edge {n}: {msg}") from err
+            current, row = occt_fallback(current, n, edge, Rf, str(err))
+        rows.append(row)
+    report = {
+        "radius": str(R),
+        "edges": rows,
+        "volume": {"before": before, "after": volume(current)},
+        "valid": is_valid(current),
+        "solids": count_solids(current),
+    }
+    return FilletResult(current, report)
+
+
+def _analytic(specs: list[dict]) -> list:
+    from symgeom.cad.measure import Analytic
+
+    return [Analytic.from_json(s) for s in specs]
+
+
+def _perturbation(face: Any, spec: dict) -> float:
+    """The largest distance from a grid of points of the face (as read) to the exact surface used."""
+    from OCP.BRepAdaptor import BRepAdaptor_Surface
+    from OCP.BRepTools import BRepTools
+
+    (S,) = _analytic([spec])
+    u0, u1, v0, v1 = BRepTools.UVBounds_s(face)
+    ad = BRepAdaptor_Surface(face)
+    pts = []
+    for u in np.linspace(u0, u1, 9):
+        for v in np.linspace(v0, v1, 9):
+            p = ad.Value(float(u), float(v))
+            pts.append((p.X(), p.Y(), p.Z()))
+    return float(np.max(S.distance(np.array(pts))))
+
+
+def exact_blend(plane_spec: dict, other_spec: dict, R: Any, number: int) -> tuple[Any, dict, dict, str]:
+    """The whole blend of the oriented plane and cone/cylinder specs: (WholeBlend, plane spec used, other spec used,
+    route); the spec of the cone may be snapped to the canonical placement."""
+    from symgeom.blends.whole import whole_blend
+    from symgeom.fillet.canonical import snap_plane_cone
+    from symgeom.laguerre.surfaces import quadric_from_json
+
+    try:
+        return whole_blend({"surfaces": [plane_spec, other_spec], "radius": str(R)}), plane_spec, other_spec, "read"
+    except SymgeomError as err:
+        first = err
+    try:
+        P, C = snap_plane_cone(quadric_from_json(plane_spec), quadric_from_json(other_spec), R, SNAP_TOLERANCE)
+        ps, cs = P.to_json(), C.to_json()
+        cs["type"] = "cone"
+        w = whole_blend({"surfaces": [ps, cs], "radius": str(R)})
+        return w, ps, cs, "snapped to the canonical placement"
+    except SymgeomError as err:
+        raise InputError(
+            f"edge {number}: no exact blend of this plane and {other_spec['type']} ({first}; snapped: {err})"
+        ) from err
+
+
+def round_one(shape: Any, number: int, edge: Any, R: Any, Rf: float) -> tuple[Any, dict]:
+    """Round one closed plane/cone or plane/cylinder edge exactly; (new shape, report row)."""
+    from symgeom.cad.exporting import build_shape
+    from symgeom.cad.measure import measure_faces
+    from symgeom.cad.shape import free_boundary
+    from symgeom.fillet.faces import convexity, exact_face, surface_kind
+    from symgeom.fillet.solid import (
+        assemble,
+        centroid,
+        count_solids,
+        curve_points,
+        edge_faces,
+        face_numbers,
+        is_closed_edge,
+        is_valid,
+        matching_faces,
+        max_tolerance,
+        points_inside_face,
+        trimmed_face,
+        volume,
+    )
+
+    t_start = time.perf_counter()
+    faces = edge_faces(shape, edge)
+    if len(faces) != 2:
+        raise InputError(f"edge {number}: the edge bounds {len(faces)} face(s), not two")
+    kinds = [surface_kind(f) for f in faces]
+    if not is_closed_edge(edge):
+        raise InputError(
+            f"edge {number}: the edge is open (its ends meet other faces); only closed edges are rounded exactly so far"
+        )
+    if "plane" not in kinds or not ({"cone", "cylinder"} & set(kinds)):
+        raise InputError(
+            f"edge {number}: a {'/'.join(kinds)} edge; only closed plane/cone and plane/cylinder edges are rounded "
+            "exactly so far"
+        )
+    ip = kinds.index("plane")
+    fp, fc = faces[ip], faces[1 - ip]
+    conv = convexity(edge, fp, fc)
+    if conv == "tangent":
+        raise InputError(f"edge {number}: the faces are tangent along the edge: nothing to round")
+    xp, xc = exact_face(fp, SNAP_TOLERANCE), exact_face(fc, SNAP_TOLERANCE)
+    # face-oriented specs put the ball outside the material: right for a concave edge, reversed for a convex one
+    ps, cs = (xp.spec, xc.spec) if conv == "concave" else (xp.reversed(), xc.reversed())
+    t0 = time.perf_counter()
+    w, ps_used, cs_used, route = exact_blend(ps, cs, R, number)
+    if not w.closed:
+        raise InputError(f"edge {number}: the blend is not a closed ring ({w.configuration})")
+    construct_s = time.perf_counter() - t0
+    perturbation = max(_perturbation(fp, ps_used), _perturbation(fc, cs_used))
+    blend_shell, export = build_shape(w.surface_set())
+    wires, info = free_boundary(blend_shell)
+    if len(wires) != 2 or not all(i["closed"] for i in info):
+        raise InputError(f"edge {number}: the blend's free boundary is not two closed contact curves ({info})")
+    surfaces = _analytic([xp.spec, xc.spec])
+    on_plane = [float(np.max(surfaces[0].distance(curve_points(wr, 5)))) for wr in wires]
+    kp = int(np.argmin(on_plane))
+    wp, wc = wires[kp], wires[1 - kp]
+    for f, wr, name in ((fp, wp, "plane"), (fc, wc, kinds[1 - ip])):
+        if not points_inside_face(f, curve_points(wr, 16)):
+            raise InputError(
+                f"edge {number}: the radius {R} is too large: the blend's contact curve leaves the {name} face "
+                f"(face {face_numbers(shape, [f])[0]})"
+            )
+    new_p = trimmed_face(fp, edge, wp, 1e-7)
+    new_c = trimmed_face(fc, edge, wc, 1e-7)
+    from symgeom.cad.measure import faces_of
+
+    blend_faces = faces_of(blend_shell)
+    try:
+        result = assemble(shape, [fp, fc], [new_p, new_c, *blend_faces])
+    except InputError as err:
+        raise InputError(f"edge {number}: the rounded solid could not be built ({err})") from err
+    centres = [centroid(f) for f in blend_faces]
+    new_faces = matching_faces(result, centres)
+    ours = measure_faces(new_faces, surfaces, Rf, GRID)
+    total_s = time.perf_counter() - t_start
+    occt = measure_occt(shape, edge, Rf, surfaces)
+    before, after = volume(shape), volume(result)
+    occt_after = occt.get("volume")
+    agreement = None
+    if occt_after is not None and before != occt_after:
+        agreement = abs(after - occt_after) / abs(before - occt_after)
+    first = w.patches[0]
+    row = {
+        "edge": number,
+        "faces": [{"face": n, "type": k} for n, k in zip(face_numbers(shape, [fp, fc]), [kinds[ip], kinds[1 - ip]])],
+        "convexity": conv,
+        "construction": w.configuration + (f" ({w.special_case.split(';')[0]})" if w.special_case else ""),
+        "surfaces": route,
+        "surface_perturbation": perturbation,
+        "bidegree": list(first.bidegree),
+        "patches": len(w.patches),
+        "exported_faces": len(blend_faces),
+        "new_faces": len(new_faces),
+        "rolling_ball_error": ours["max_error"],
+        "max_edge_tolerance": max_tolerance(result),
+        "seconds": {"construct": construct_s, "total": total_s},
+        "occt": occt,
+        "volume": {"before": before, "after": after, "occt_after": occt_after, "agreement": agreement},
+        "valid": is_valid(result),
+        "solids": count_solids(result),
+        "max_rounding_error": export.get("max_rounding_error"),
+    }
+    if not row["valid"] or row["solids"] != 1:
+        raise InputError(f"edge {number}: the rounded shape is not one valid solid (valid {row['valid']}, "
+                         f"{row['solids']} solids)")
+    return result, row
+
+
+def measure_occt(shape: Any, edge: Any, Rf: float, surfaces: list) -> dict:
+    """OCCT's fillet of the same edge: its rolling-ball error, seconds, volume and validity (or why it failed)."""
+    from symgeom.cad.measure import measure_faces
+    from symgeom.fillet.solid import count_solids, is_valid, occt_fillet, volume
+
+    try:
+        res, faces, seconds = occt_fillet(shape, edge, Rf)
+    except InputError as err:
+        return {"failed": str(err), "rolling_ball_error": None, "seconds": None, "volume": None, "valid": False}
+    m = measure_faces(faces, surfaces, Rf, GRID)
+    return {
+        "rolling_ball_error": m["max_error"],
+        "seconds": seconds,
+        "volume": volume(res),
+        "valid": is_valid(res) and count_solids(res) == 1,
+        "faces": m["types"],
+        "shape": None,
+    }
+
+
+def occt_fallback(shape: Any, number: int, edge: Any, Rf: float, reason: str) -> tuple[Any, dict]:
+    """OCCT's numeric fillet of one edge, with its measured rolling-ball error when the faces are read exactly."""
+    from symgeom.fillet.faces import convexity, exact_face
+    from symgeom.fillet.solid import count_solids, edge_faces, is_valid, occt_fillet, volume
+
+    try:
+        res, faces, seconds = occt_fillet(shape, edge, Rf)
+    except InputError as err:
+        raise InputError(f"edge {number}: {reason}; the OCCT fallback failed too ({err})") from err
+    error = None
+    fs = edge_faces(shape, edge)
+    try:
+        from symgeom.cad.measure import measure_faces
+
+        xs = [exact_face(f, SNAP_TOLERANCE) for f in fs]
+        error = measure_faces(faces, _analytic([x.spec for x in xs]), Rf, GRID)["max_error"]
+        conv = convexity(edge, fs[0], fs[1])
+    except (SymgeomError, IndexError, ValueError):
+        conv = None
+    return res, {
+        "edge": number,
+        "construction": "OCCT BRepFilletAPI_MakeFillet (numeric fallback)",
+        "fallback_reason": reason,
+        "convexity": conv,
+        "rolling_ball_error": error,
+        "seconds": seconds,
+        "volume": {"before": volume(shape), "after": volume(res)},
+        "valid": is_valid(res),
+        "solids": count_solids(res),
+    }
+
+
+__all__ = ["FALLBACKS", "FilletResult", "exact_blend", "measure_occt", "occt_fallback", "round_edges", "round_one"]

@@ -1,0 +1,334 @@
+"""The rounded solid in OCCT (issue 15, item 5): the two faces of a closed edge trimmed at the exact contact curves,
+the blend faces inserted, everything sewn into one closed solid and checked; and the measures of the report
+(volume, validity, OCCT's own fillet of the same edge).
+
+The route: the blend ring is exported as sewn faces with positive weights (:func:`symgeom.cad.exporting.
+build_shape`); its free boundary is two closed wires, the contact curves, as 3-D rational Bezier edges exactly on
+the patches' boundaries. Each of the two faces of the edge is rebuilt on its own surface (the one read, unchanged)
+from its wires without the rounded edge (and without its seam) plus the contact wire of its side; OCCT adds the
+pcurves (projection, :class:`ShapeFix_Face`; the tolerance reached is reported) and the seam of a cone. The new
+faces, the blend faces and the untouched faces are sewn (``BRepBuilderAPI_Sewing``), made a solid and fixed
+(``ShapeFix_Solid``), then checked with ``BRepCheck_Analyzer``. Trimming and sewing ourselves (rather than editing
+the result of ``BRepFilletAPI_MakeFillet``) works also where OCCT's fillet fails.
+
+>>> from OCP.BRepPrimAPI import BRepPrimAPI_MakeBox
+>>> round(volume(BRepPrimAPI_MakeBox(1.0, 2.0, 3.0).Shape()), 12), count_solids(BRepPrimAPI_MakeBox(1.0, 1.0, 1.0).Shape())
+(6.0, 1)
+"""
+
+from __future__ import annotations
+
+import time
+from typing import Any
+
+import numpy as np
+
+from symgeom.errors import InputError
+
+SEW_TOLERANCE = 1e-7
+"""The sewing tolerance of the rounded solid (OCCT's default confusion tolerance)."""
+
+
+def volume(shape: Any) -> float:
+    """The volume of a shape (``BRepGProp::VolumeProperties``)."""
+    from OCP.BRepGProp import BRepGProp
+    from OCP.GProp import GProp_GProps
+
+    g = GProp_GProps()
+    BRepGProp.VolumeProperties_s(shape, g)
+    return g.Mass()
+
+
+def count_solids(shape: Any) -> int:
+    from OCP.TopAbs import TopAbs_SOLID
+    from OCP.TopExp import TopExp_Explorer
+
+    n = 0
+    ex = TopExp_Explorer(shape, TopAbs_SOLID)
+    while ex.More():
+        n += 1
+        ex.Next()
+    return n
+
+
+def is_valid(shape: Any) -> bool:
+    from OCP.BRepCheck import BRepCheck_Analyzer
+
+    return bool(BRepCheck_Analyzer(shape).IsValid())
+
+
+def max_tolerance(shape: Any) -> float:
+    """The largest edge tolerance of the shape."""
+    from OCP.BRep import BRep_Tool
+    from OCP.TopAbs import TopAbs_EDGE
+    from OCP.TopExp import TopExp_Explorer
+    from OCP.TopoDS import TopoDS
+
+    t = 0.0
+    ex = TopExp_Explorer(shape, TopAbs_EDGE)
+    while ex.More():
+        t = max(t, BRep_Tool.Tolerance_s(TopoDS.Edge(ex.Current())))
+        ex.Next()
+    return t
+
+
+def edge_faces(shape: Any, edge: Any) -> list:
+    """The distinct faces of ``shape`` that contain ``edge``."""
+    from OCP.collections import IndexedDataMap_TopoDS_Shape_List_TopoDS_Shape_TopTools_ShapeMapHasher as Map
+    from OCP.TopAbs import TopAbs_EDGE, TopAbs_FACE
+    from OCP.TopExp import TopExp
+    from OCP.TopoDS import TopoDS
+
+    m = Map()
+    TopExp.MapShapesAndAncestors_s(shape, TopAbs_EDGE, TopAbs_FACE, m)
+    out: list = []
+    if not m.Contains(edge):
+        return out
+    for f in m.FindFromKey(edge):
+        if not any(f.IsSame(g) for g in out):
+            out.append(TopoDS.Face(f))
+    return out
+
+
+def face_numbers(shape: Any, faces: list) -> list[int]:
+    """The 1-based MapShapes numbers of faces."""
+    from OCP.collections import IndexedMap_TopoDS_Shape_TopTools_ShapeMapHasher as ShapeMap
+    from OCP.TopAbs import TopAbs_FACE
+    from OCP.TopExp import TopExp
+
+    m = ShapeMap()
+    TopExp.MapShapes_s(shape, TopAbs_FACE, m)
+    return [m.FindIndex(f) for f in faces]
+
+
+def all_faces(shape: Any) -> list:
+    from symgeom.cad.measure import faces_of
+
+    return faces_of(shape)
+
+
+def is_closed_edge(edge: Any) -> bool:
+    from OCP.BRep import BRep_Tool
+    from OCP.TopExp import TopExp
+
+    v0, v1 = TopExp.FirstVertex_s(edge), TopExp.LastVertex_s(edge)
+    return bool(BRep_Tool.IsClosed_s(edge) or (not v0.IsNull() and v0.IsSame(v1)))
+
+
+def edge_signature(edge: Any) -> tuple[np.ndarray, float]:
+    """The middle point and length of an edge (to find it again after another edge was rounded)."""
+    from OCP.BRepAdaptor import BRepAdaptor_Curve
+    from OCP.GCPnts import GCPnts_AbscissaPoint
+
+    c = BRepAdaptor_Curve(edge)
+    p = c.Value(0.5 * (c.FirstParameter() + c.LastParameter()))
+    return np.array([p.X(), p.Y(), p.Z()]), GCPnts_AbscissaPoint.Length_s(c)
+
+
+def find_edge(shape: Any, signature: tuple[np.ndarray, float], tol: float = 1e-6) -> Any | None:
+    from OCP.TopAbs import TopAbs_EDGE
+    from OCP.TopExp import TopExp_Explorer
+    from OCP.TopoDS import TopoDS
+
+    ex = TopExp_Explorer(shape, TopAbs_EDGE)
+    while ex.More():
+        e = TopoDS.Edge(ex.Current())
+        p, L = edge_signature(e)
+        if np.linalg.norm(p - signature[0]) < tol and abs(L - signature[1]) < tol:
+            return e
+        ex.Next()
+    return None
+
+
+def _edges_of(shape: Any) -> list:
+    from OCP.TopAbs import TopAbs_EDGE
+    from OCP.TopExp import TopExp_Explorer
+    from OCP.TopoDS import TopoDS
+
+    out = []
+    ex = TopExp_Explorer(shape, TopAbs_EDGE)
+    while ex.More():
+        out.append(TopoDS.Edge(ex.Current()))
+        ex.Next()
+    return out
+
+
+def _wires_of(face: Any) -> list:
+    from OCP.TopAbs import TopAbs_WIRE
+    from OCP.TopExp import TopExp_Explorer
+    from OCP.TopoDS import TopoDS
+
+    out = []
+    ex = TopExp_Explorer(face, TopAbs_WIRE)
+    while ex.More():
+        out.append(TopoDS.Wire(ex.Current()))
+        ex.Next()
+    return out
+
+
+def curve_points(wire: Any, n: int = 24) -> np.ndarray:
+    """Points along the edges of a wire (n per edge)."""
+    from OCP.BRepAdaptor import BRepAdaptor_Curve
+
+    pts = []
+    for e in _edges_of(wire):
+        c = BRepAdaptor_Curve(e)
+        for t in np.linspace(c.FirstParameter(), c.LastParameter(), n):
+            p = c.Value(float(t))
+            pts.append((p.X(), p.Y(), p.Z()))
+    return np.array(pts)
+
+
+def points_inside_face(face: Any, pts: np.ndarray, tol: float = 1e-7) -> bool:
+    """Do the points (on the face's surface) all lie inside the face's boundary (``BRepClass_FaceClassifier``)?"""
+    from OCP.BRepClass import BRepClass_FaceClassifier
+    from OCP.gp import gp_Pnt
+    from OCP.TopAbs import TopAbs_OUT
+
+    for p in pts:
+        cls = BRepClass_FaceClassifier(face, gp_Pnt(*(float(x) for x in p)), tol)
+        if cls.State() == TopAbs_OUT:
+            return False
+    return True
+
+
+def trimmed_face(face: Any, edge: Any, contact: Any, tol: float) -> Any:
+    """``face`` rebuilt on its own surface with the wire of ``edge`` replaced by the wire ``contact``: its other
+    wires kept, the edge and the face's seam edges dropped, the remaining edges of the edge's wire joined into
+    wires again; pcurves, wire orientation and a missing seam fixed by ``ShapeFix_Face``."""
+    from OCP.BRep import BRep_Tool
+    from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeFace
+    from OCP.collections import HSequence_TopoDS_Shape
+    from OCP.ShapeAnalysis import ShapeAnalysis_FreeBounds
+    from OCP.ShapeFix import ShapeFix_Face
+    from OCP.TopAbs import TopAbs_REVERSED
+    from OCP.TopoDS import TopoDS
+
+    surface = BRep_Tool.Surface_s(face)
+    keep: list = []
+    loose = HSequence_TopoDS_Shape()
+    for w in _wires_of(face):
+        es = _edges_of(w)
+        if not any(e.IsSame(edge) for e in es):
+            keep.append(w)
+            continue
+        for e in es:
+            if e.IsSame(edge) or BRep_Tool.IsClosed_s(e, face) or BRep_Tool.Degenerated_s(e):
+                continue
+            loose.Append(e)
+    if loose.Length():
+        seq = ShapeAnalysis_FreeBounds.ConnectEdgesToWires_s(loose, tol, True)
+        keep += [TopoDS.Wire(seq.Value(i)) for i in range(1, seq.Length() + 1)]
+    mk = BRepBuilderAPI_MakeFace(surface, TopoDS.Wire(contact), True)
+    if not mk.IsDone():
+        raise InputError(f"OCCT could not make a face of the contact curve (error {mk.Error()})")
+    for w in keep:
+        mk.Add(w)
+    fix = ShapeFix_Face(mk.Face())
+    fix.SetPrecision(tol)
+    fix.SetMaxTolerance(1e-6)
+    fix.Perform()
+    out = TopoDS.Face(fix.Face())
+    if face.Orientation() == TopAbs_REVERSED:
+        out = TopoDS.Face(out.Reversed())
+    return out
+
+
+def assemble(shape: Any, replaced: list, new_faces: list, tol: float = SEW_TOLERANCE) -> Any:
+    """Sew the faces of ``shape`` except ``replaced``, with ``new_faces``, into one solid, fixed by
+    ``ShapeFix_Solid``; an :class:`InputError` (with what went wrong) unless the result is one closed solid."""
+    from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeSolid, BRepBuilderAPI_Sewing
+    from OCP.ShapeFix import ShapeFix_Solid
+    from OCP.TopAbs import TopAbs_SHELL
+    from OCP.TopExp import TopExp_Explorer
+    from OCP.TopoDS import TopoDS
+
+    sew = BRepBuilderAPI_Sewing(tol)
+    for f in all_faces(shape):
+        if not any(f.IsSame(g) for g in replaced):
+            sew.Add(f)
+    for f in new_faces:
+        sew.Add(f)
+    sew.Perform()
+    sewn = sew.SewedShape()
+    shells = []
+    ex = TopExp_Explorer(sewn, TopAbs_SHELL)
+    while ex.More():
+        shells.append(TopoDS.Shell(ex.Current()))
+        ex.Next()
+    if len(shells) != 1:
+        raise InputError(f"sewing gave {len(shells)} shells, not one")
+    from symgeom.cad.shape import free_edges
+
+    if free_edges(shells[0]):
+        raise InputError(f"the sewn shell is open ({len(free_edges(shells[0]))} free edges)")
+    mk = BRepBuilderAPI_MakeSolid(shells[0])
+    if not mk.IsDone():
+        raise InputError("OCCT could not make a solid of the sewn shell")
+    fix = ShapeFix_Solid(mk.Solid())
+    fix.Perform()
+    return fix.Solid()
+
+
+def occt_fillet(shape: Any, edge: Any, R: float) -> tuple[Any, list, float]:
+    """``BRepFilletAPI_MakeFillet`` of one edge at radius R (default settings): the result, its new faces (as they
+    are oriented in the result) and the seconds it took."""
+    from OCP.BRepFilletAPI import BRepFilletAPI_MakeFillet
+    from OCP.TopoDS import TopoDS
+
+    t0 = time.perf_counter()
+    mk = BRepFilletAPI_MakeFillet(shape)
+    mk.Add(R, edge)
+    mk.Build()
+    if not mk.IsDone():
+        raise InputError(f"OCCT's BRepFilletAPI_MakeFillet failed ({mk.NbFaultyContours()} faulty contours)")
+    result = mk.Shape()
+    seconds = time.perf_counter() - t0
+    new = []
+    for i in range(1, mk.NbContours() + 1):
+        for f in mk.NewFaces(i):
+            new.append(TopoDS.Face(f))
+    faces = [f for f in all_faces(result) if any(f.IsSame(g) for g in new)]
+    return result, faces, seconds
+
+
+def centroid(face: Any) -> np.ndarray:
+    from OCP.BRepGProp import BRepGProp
+    from OCP.GProp import GProp_GProps
+
+    g = GProp_GProps()
+    BRepGProp.SurfaceProperties_s(face, g)
+    c = g.CentreOfMass()
+    return np.array([c.X(), c.Y(), c.Z()])
+
+
+def matching_faces(shape: Any, centres: list[np.ndarray], tol: float = 1e-6) -> list:
+    """The faces of ``shape`` whose centroids are among ``centres`` (the blend faces, found again after sewing or
+    a file round trip)."""
+    out = []
+    for f in all_faces(shape):
+        c = centroid(f)
+        if any(np.linalg.norm(c - x) < tol for x in centres):
+            out.append(f)
+    return out
+
+
+__all__ = [
+    "SEW_TOLERANCE",
+    "assemble",
+    "centroid",
+    "count_solids",
+    "curve_points",
+    "edge_faces",
+    "edge_signature",
+    "face_numbers",
+    "find_edge",
+    "is_closed_edge",
+    "is_valid",
+    "matching_faces",
+    "max_tolerance",
+    "occt_fillet",
+    "points_inside_face",
+    "trimmed_face",
+    "volume",
+]
