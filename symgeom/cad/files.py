@@ -167,7 +167,11 @@ def write_shape(shape: Any, path: Any, fmt: str, units: str = "mm", schema: str 
 def read_shape(path: Any, fmt: str | None = None, units: str = "mm") -> Any:
     """Read a STEP, IGES or BREP file into one ``TopoDS_Shape`` (coordinates converted to ``units``)."""
     p = Path(str(path))
-    if not p.is_file():
+    try:
+        is_file = p.is_file()
+    except OSError as err:  # e.g. a name too long for the file system
+        raise InputError(f"--input {str(path)!r:.60}: {err.strerror or err}") from None
+    if not is_file:
         raise InputError(f"--input {path}: no such file")
     fmt = format_of(p, fmt, "--input", SHAPE_FORMATS)
     with quiet():

@@ -133,11 +133,14 @@ def check_output(output: Any, inputs: Iterable[Any], option: str = "-o") -> Path
                 raise InputError(f"{option} {output}: contains the input file {i}; choose another output")
         except OSError:
             pass
-    if out.exists() and out.is_dir():
-        raise InputError(f"{option} {output}: is a folder; give a file name")
-    parent = out.parent if str(out.parent) else Path(".")
-    if not parent.is_dir():
-        raise InputError(f"{option} {output}: the folder {parent} does not exist")
+    try:
+        if out.exists() and out.is_dir():
+            raise InputError(f"{option} {output}: is a folder; give a file name")
+        parent = out.parent if str(out.parent) else Path(".")
+        if not parent.is_dir():
+            raise InputError(f"{option} {output}: the folder {parent} does not exist")
+    except OSError as err:  # e.g. a name too long for the file system
+        raise InputError(f"{option} {output!r:.60}: {err.strerror or err}") from None
     return out
 
 

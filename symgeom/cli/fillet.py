@@ -24,8 +24,8 @@ rounding, or rounded by OCCT's numeric fillet with ``--fallback occt``. Needs th
 'step'
 >>> main(["fillet", "--input", str(d / "box.step"), "--list-edges"])  # doctest: +ELLIPSIS
 box.step: 12 edges (numbered as OCCT's TopExp::MapShapes, FreeCAD's Edge1, Edge2, ...; units mm)
-edge  faces          convexity    length  point (x, y, z)            closed  exact
-   1  plane/plane    convex            3  (0, 0, 1.5)                no      yes
+edge  faces            convexity    length  point (x, y, z)              closed  exact
+   1  plane/plane      convex            3  (0, 0, 1.5)                  no      no: open edge (its ends meet ...
 ...
 0
 """
@@ -67,8 +67,9 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--json", action="store_true", help="print the table or the report as JSON")
 
 
-def edge_numbers(text: Any, count: int) -> list[int]:
-    """The edge numbers of ``--edges``: a comma list of distinct whole numbers from 1 to ``count``.
+def edge_numbers(text: Any, count: int | None = None) -> list[int]:
+    """The edge numbers of ``--edges``: a comma list of distinct whole numbers from 1 to ``count`` (without
+    ``count``: only the syntax is checked, before the file is read).
 
     >>> edge_numbers("3, 7", 12)
     [3, 7]
@@ -78,12 +79,14 @@ def edge_numbers(text: Any, count: int) -> list[int]:
     symgeom.errors.InputError: --edges: edge 13 does not exist; the shape has 12 edges (numbered 1 to 12)
     """
     items = list_option(text, "--edges", MAX_EDGES)
-    numbers = []
+    numbers: list[int] = []
     for item in items:
         if not (item.isascii() and item.isdigit()) or len(item) > 12:
-            raise InputError(f"--edges: {item!r:.40} is not an edge number (a whole number from 1 to {count})")
+            raise InputError(f"--edges: {item!r:.40} is not an edge number (a whole number from 1)")
         n = int(item)
-        if not 1 <= n <= count:
+        if n < 1:
+            raise InputError(f"--edges: edge {n} does not exist; edges are numbered from 1 (see --list-edges)")
+        if count is not None and n > count:
             raise InputError(f"--edges: edge {n} does not exist; the shape has {count} edges (numbered 1 to {count})")
         if n in numbers:
             raise InputError(f"--edges: edge {n} is given twice")
@@ -107,13 +110,13 @@ def table_text(table: list, name: str, units: str | None) -> str:
     unit = f"; units {units}" if units else ""
     lines = [
         f"{name}: {len(table)} edges (numbered as OCCT's TopExp::MapShapes, FreeCAD's Edge1, Edge2, ...{unit})",
-        f"{'edge':>4}  {'faces':<14} {'convexity':<10} {'length':>8}  {'point (x, y, z)':<26} {'closed':<7} exact",
+        f"{'edge':>4}  {'faces':<16} {'convexity':<10} {'length':>8}  {'point (x, y, z)':<28} {'closed':<7} exact",
     ]
     for e in table:
         exact = "yes" if e.exact else f"no: {e.reason}"
         lines.append(
-            f"{e.number:>4}  {'/'.join(e.face_types) or '-':<14} {e.convexity:<10} {_number(e.length):>8}  "
-            f"{_point(e.point):<26} {'yes' if e.closed else 'no':<7} {exact}"
+            f"{e.number:>4}  {'/'.join(e.face_types) or '-':<16} {e.convexity:<10} {_number(e.length):>8}  "
+            f"{_point(e.point):<28} {'yes' if e.closed else 'no':<7} {exact}"
         )
     return "\n".join(lines)
 
@@ -143,6 +146,14 @@ def _radius(text: str) -> Any:
     return q
 
 
+def _output(output: str, source: str) -> Path:
+    """``-o`` checked by :func:`check_output`, with the file system's refusal (a name too long) as a user error."""
+    try:
+        return check_output(output, [source])
+    except OSError as err:
+        raise InputError(f"-o {output!r:.60}: {err.strerror or err}") from None
+
+
 def _check_edges(table: list, numbers: list[int]) -> None:
     for n in numbers:
         e = table[n - 1]
@@ -150,23 +161,44 @@ def _check_edges(table: list, numbers: list[int]) -> None:
             raise InputError(f"--edges: edge {n} cannot be rounded: {e.reason}")
 
 
+def _g(x: Any, spec: str = ".3g") -> str:
+    return format(x, spec) if isinstance(x, (int, float)) else "-"
+
+
 def _report_text(report: dict, output: str) -> str:
-    """The rounding report as text: one line per edge, then the solid."""
+    """The rounding report (:func:`symgeom.fillet.rounding.round_edges`) as text: one line per edge (construction,
+    bidegree, patches, the rolling-ball error measured on the output, OCCT's fillet of the same edge), then the
+    solid's volume and validity."""
     lines = []
     for e in report.get("edges", []):
-        parts = [f"edge {e.get('edge', e.get('number', '?'))}: {e.get('construction', '?')}"]
+        parts = [f"edge {e.get('edge', '?')}: {e.get('construction', '?')}"]
         if e.get("bidegree") is not None:
-            parts.append(f"bidegree {tuple(e['bidegree'])}")
+            parts.append(f"bidegree ({', '.join(map(str, e['bidegree']))})")
         if e.get("patches") is not None:
             parts.append(f"{e['patches']} patch(es)")
-        if e.get("rolling_ball_error") is not None:
-            parts.append(f"rolling-ball error {e['rolling_ball_error']:.3g}")
-        if e.get("occt_error") is not None:
-            parts.append(f"OCCT's fillet {e['occt_error']:.3g}")
+        parts.append(f"rolling-ball error {_g(e.get('rolling_ball_error'))}")
+        back = e.get("output_file")
+        if isinstance(back, dict) and back.get("rolling_ball_error") is not None:
+            parts.append(f"in the written file {_g(back['rolling_ball_error'])}")
+        occt = e.get("occt")
+        if isinstance(occt, dict):
+            if occt.get("failed"):
+                parts.append(f"OCCT's fillet failed: {occt['failed']}")
+            else:
+                parts.append(f"OCCT's fillet {_g(occt.get('rolling_ball_error'))} in {_g(occt.get('seconds'))} s")
+        vol = e.get("volume")
+        if isinstance(vol, dict) and vol.get("occt_after") is not None:
+            parts.append(f"volume {_g(vol.get('after'), '.9g')} (OCCT {_g(vol.get('occt_after'), '.9g')})")
         lines.append(", ".join(parts))
-    vol = [report.get(k) for k in ("volume_before", "volume_after", "occt_volume")]
-    if any(v is not None for v in vol):
-        lines.append("volume: " + ", ".join(f"{k} {v:.9g}" for k, v in zip(("before", "after", "OCCT"), vol) if v))
+    vol = report.get("volume")
+    if isinstance(vol, dict):
+        lines.append(f"volume {_g(vol.get('before'), '.9g')} -> {_g(vol.get('after'), '.9g')}")
+    if "valid" in report:
+        lines.append(f"valid solid: {'yes' if report['valid'] else 'NO'} ({report.get('solids', '?')} solid(s))")
+    back = report.get("output_file")
+    if isinstance(back, dict):
+        ok = "yes" if back.get("valid") else "NO"
+        lines.append(f"read back: valid {ok}, {back.get('solids')} solid(s), volume {_g(back.get('volume'), '.9g')}")
     lines.append(f"-> {output}")
     return "\n".join(lines)
 
@@ -183,10 +215,14 @@ def run(args: argparse.Namespace) -> int:
     units = unit_of(args.units)
     out = fmt_out = radius = None
     if args.edges is not None:
-        out = check_output(args.output, [args.input])
+        out = _output(args.output, args.input)
         fmt_out = format_of(out, None, "-o", SHAPE_FORMATS)
         radius = _radius(args.radius)
-    shape = read_shape(args.input, fmt_in, units)
+        edge_numbers(args.edges)  # the syntax, before the file is read
+    try:
+        shape = read_shape(args.input, fmt_in, units)
+    except OSError as err:  # the file system refuses the name (too long) or the file (a permission)
+        raise InputError(f"--input {args.input!r:.60}: {err.strerror or err}") from None
     table = edge_table(shape)
     shown_units = units if fmt_in != "brep" else None
     if args.list_edges:
@@ -202,9 +238,10 @@ def run(args: argparse.Namespace) -> int:
     from symgeom.fillet.rounding import round_edges
 
     result = round_edges(shape, numbers, radius, fallback=args.fallback)
-    out = check_output(args.output, [args.input])  # again: nothing may have replaced it by the input meanwhile
+    out = _output(args.output, args.input)  # again: nothing may have replaced it by the input meanwhile
     write_shape(result.shape, out, fmt_out, units)
     report = dict(result.report)
+    report["output_file"] = _read_back(out, fmt_out, units, report)
     report.update({"input": str(args.input), "output": str(out), "format": fmt_out, "units": shown_units})
     report.setdefault("radius", str(radius))
     if args.json:
@@ -212,6 +249,21 @@ def run(args: argparse.Namespace) -> int:
     else:
         print(_report_text(report, str(out)))
     return 0
+
+
+def _read_back(out: Path, fmt: str, units: str, report: dict) -> dict:
+    """The written file read back with OCCT: validity, solids, volume, and each rounded edge's new faces found
+    again and measured (the rolling-ball error on the output file, :func:`symgeom.fillet.rounding.remeasure`)."""
+    from symgeom.cad.files import read_shape
+    from symgeom.fillet.solid import count_solids, is_valid, volume
+
+    back = read_shape(out, fmt, units)
+    for row in report.get("edges", []):
+        if row.get("new_face_centroids"):
+            from symgeom.fillet.rounding import remeasure
+
+            row["output_file"] = remeasure(back, row)
+    return {"valid": bool(is_valid(back)), "solids": count_solids(back), "volume": volume(back)}
 
 
 __all__ = ["add_parser", "edge_numbers", "run", "table_text"]

@@ -1018,6 +1018,9 @@ def _numeric_sqrt(q: fmpq) -> tuple[fmpq, list[int], bool]:
     imag = q < 0
     q = -q if imag else q
     p, r = int(q.p), int(q.q)
+    sp, sr = math.isqrt(p), math.isqrt(r)
+    if sp * sp == p and sr * sr == r:  # a rational square: no factoring (its size may be past the factoring limit)
+        return fmpq(sp, sr), [], imag
     n = p * r  # sqrt(p/r) = sqrt(p*r)/r
     c = fmpq(1, r)
     primes = []

@@ -5,7 +5,12 @@ Modules (each imports OCP only inside its functions; importing this package does
 
 * :mod:`~symgeom.fillet.edges`: the edge table (OCCT's ``TopExp::MapShapes`` numbering, FreeCAD's ``EdgeN``):
   face types, convex or concave, length, a point, seam and degenerate edges, whether symgeom rounds it exactly;
-* :mod:`~symgeom.fillet.rounding`: the rounding of chosen edges with exact blends, and its report.
+* :mod:`~symgeom.fillet.rounding`: the rounding of chosen edges with exact blends, and its report;
+* :mod:`~symgeom.fillet.faces`: the two faces of an edge read as exact Laguerre data (rational unit vectors,
+  Pythagorean half-angles), and the edge's convexity;
+* :mod:`~symgeom.fillet.canonical`: a plane and a cone moved (by at most 1e-9, reported) into the exact canonical
+  placement of the plane/cone closed form, or a coaxial ring into a rational local frame;
+* :mod:`~symgeom.fillet.solid`: trimming the faces at the contact curves, sewing, validity, volume, OCCT's fillet.
 
 >>> import symgeom.fillet as fillet
 >>> "edge_table" in dir(fillet)
@@ -20,6 +25,7 @@ __getattr__, __dir__, __all__ = lazy_names(
     globals(),
     {
         "edges": ["EdgeInfo", "edge_by_number", "edge_table"],
-        "rounding": ["FilletResult", "round_edges"],
+        "rounding": ["FilletResult", "remeasure", "round_edges"],
     },
+    submodules=True,
 )

@@ -13,9 +13,10 @@ cone becomes the member of the canonical family with these data, moved back exac
 of a few dozen digits, is left under a square root.
 
 >>> from symgeom.laguerre.surfaces import Cone, OrientedPlane
->>> P, C = snap_plane_cone(OrientedPlane((0, 0, 1), 0), Cone((0, 3, 5, -12), (0, 3, 6, -11)), 1, 1e-12)
->>> P.to_json()["normal"], C.p0.radius.__class__.__name__
-(['0', '0', '1'], 'fmpq')
+>>> cone = Cone((0, "-39/5", "-12/5", -5), (0, "-78/5", "-64/5", -10))  # apex (0, 0, 8), sin a = 5/13, tilted
+>>> P, C = snap_plane_cone(OrientedPlane((0, 0, 1), 0), cone, 1, 1e-12)
+>>> C.same_surface(cone), P.to_json()["normal"]
+(True, ['0', '0', '1'])
 """
 
 from __future__ import annotations
@@ -47,6 +48,15 @@ def _householder(n: list) -> list[list]:
     H = [[fmpq(int(i == j)) - 2 * v[i] * v[j] / vv for j in range(3)] for i in range(3)]  # H e3 = n, det -1
     # compose with the reflection x -> -x of the first coordinate (fixes e3): det +1
     return [[-H[i][0], H[i][1], H[i][2]] for i in range(3)]
+
+
+def _rational_sqrt(q: Any) -> Any:
+    """The rational square root of q >= 0, or None."""
+    q = fmpq(q)
+    if q < 0:
+        return None
+    a, b = math.isqrt(int(q.p)), math.isqrt(int(q.q))
+    return fmpq(a, b) if a * a == int(q.p) and b * b == int(q.q) else None
 
 
 def _column(M: list[list], j: int) -> list:
@@ -110,4 +120,47 @@ def _canonical(a: Any, c: Any, R: Any, v0: Any) -> tuple[Any, Any]:
     return OrientedPlane([0, 0, 1], -R), Cone([c, 0, v0, R - v0], [-c, 0, -k, R - k])
 
 
-__all__ = ["snap_plane_cone"]
+def coaxial_local(plane: Any, cone: Any, R: Any, tolerance: float) -> tuple[Any, Any, list, list]:
+    """A plane and a cone (or cylinder) whose axis is the plane's normal up to ``tolerance`` (the torus case read
+    from doubles), placed in a local frame where the data are small rationals: (local plane z = 0, local cone with
+    its axis the z axis, rotation Mt, translation T) with x = Mt x_local + T an exact rigid motion (Mt rational,
+    Mt e3 = n; T the axis point on the plane, exactly on it). The local cone's inscribed sphere at the origin has
+    the simplest rational radius within ``tolerance`` of the one read, and the radius change per unit length is
+    kept exactly as read, and the cone's inscribed sphere at the spine's height R is chosen so that the spine
+    circle has the simplest rational radius within ``tolerance`` of the true one (rational when cos a is): then no
+    large square root is needed. The blend is built there and moved back exactly."""
+    from symgeom.laguerre.minkowski import OrientedSphere
+    from symgeom.laguerre.surfaces import Cone, OrientedPlane
+
+    n = list(plane.normal)
+    p0, p1 = cone.p0, cone.p1
+    d = sub(p1.center, p0.center)
+    L2 = dot3(d, d)
+    L = math.sqrt(_f(L2))
+    e = [_f(x) / L for x in d]
+    dot = sum(x * _f(y) for x, y in zip(e, n))
+    if abs(abs(dot) - 1) > 1e-9:
+        raise DegenerateConfigurationError("the cone's axis is not the plane's normal: not the coaxial case")
+    sg = 1 if dot > 0 else -1
+    dr = shrink(p1.radius - p0.radius)
+    k = dr if L2 == 1 else simplest_rational(_f(dr) / L, tolerance)  # the radius change along e
+    c0 = [_f(x) for x in p0.center]
+    s_ = (_f(plane.h) - sum(a * _f(b) for a, b in zip(c0, n))) / dot  # the axis meets the plane at c0 + s_ e
+    T = [simplest_rational(a + s_ * b, tolerance) for a, b in zip(c0, e)]
+    off = shrink(plane.h - dot3(n, T))
+    T = [shrink(x + off * y) for x, y in zip(T, n)]
+    # the cone's oriented radius at the spine's height R above the plane (the axial point T + R n)
+    Rf = _f(R)
+    r_spine = _f(p0.radius) + _f(dr) * (s_ + Rf * dot) / L
+    cos = _rational_sqrt(shrink(1 - k * k))
+    if cos is None:
+        raise DegenerateConfigurationError("the cone's half-angle has no rational cosine")
+    # a ball (rho, 0, R; R) touches the cone iff rho cos = |R - r_spine| (Laguerre contact, Dahl 2014, Lemma 2.4)
+    D = Rf - r_spine
+    rho = simplest_rational(abs(D) / _f(cos), tolerance)
+    rs = shrink(exact(R) - (1 if D > 0 else -1) * rho * cos)
+    local_cone = Cone(OrientedSphere([0, 0, R], rs), OrientedSphere([0, 0, shrink(exact(R) + sg)], shrink(rs + k)))
+    return OrientedPlane([0, 0, 1], 0), local_cone, _householder(n), T
+
+
+__all__ = ["coaxial_local", "snap_plane_cone"]

@@ -19,17 +19,20 @@ and normals parallel to within :data:`TANGENT_SINE` mean a smooth (*tangent*) ed
 taken at the middle point and checked at 1/4 and 3/4 of the parameter range: an edge whose sign changes is not
 rounded.
 
-``exact`` says whether the pair of face types is one symgeom's exact blends handle: a plane with a plane,
-sphere, cylinder or cone (Dahl 2014, sec. 1.1.1: rationally stable for every radius), two spheres; two of
-sphere, cylinder, cone only in the positions :func:`symgeom.blends.classify.classify` finds rational (touching
-spheres, Thm 2.15), decided on the faces read as exact rationals (:mod:`symgeom.cad.reading`). Tori and
-B-spline faces are not (yet) handled. Nothing heavy is measured: the table of a part of a few hundred edges
+``blend`` says whether the pair of faces is one symgeom's exact blends handle: a plane with a plane, sphere,
+cylinder or cone (Dahl 2014, sec. 1.1.1: rationally stable for every radius), two spheres; two of sphere,
+cylinder, cone only in the positions :func:`symgeom.blends.classify.classify` finds rational (touching spheres,
+Thm 2.15), decided on the faces read as exact rationals (:mod:`symgeom.cad.reading`). Tori and B-spline faces are
+not (yet) handled. ``exact`` says whether ``symgeom fillet`` rounds the edge exactly today
+(:mod:`symgeom.fillet.rounding`): a closed edge (a ring, no ends) between a plane and a cone or a cylinder;
+``reason`` says why not otherwise (an open edge of a blendable pair says so, "open edge ...").
+Nothing heavy is measured: the table of a part of a few hundred edges
 takes well under a second.
 
 >>> from OCP.BRepPrimAPI import BRepPrimAPI_MakeBox
 >>> table = edge_table(BRepPrimAPI_MakeBox(1.0, 2.0, 3.0).Shape())
->>> len(table), table[0].face_types, table[0].convexity, table[0].length, table[0].exact
-(12, ('plane', 'plane'), 'convex', 3.0, True)
+>>> len(table), table[0].face_types, table[0].convexity, table[0].length, table[0].blend, table[0].exact
+(12, ('plane', 'plane'), 'convex', 3.0, True, False)
 """
 
 from __future__ import annotations
@@ -77,6 +80,7 @@ class EdgeInfo:
     degenerate: bool
     exact: bool
     reason: str
+    blend: bool = False
 
     def as_dict(self) -> dict:
         """The row as JSON data (``symgeom fillet --list-edges --json``)."""
@@ -261,8 +265,8 @@ def _row(n: int, edge: Any, faces: list) -> EdgeInfo:
         length = math.nan
     closed = bool(BRep_Tool.IsClosed_s(edge) or same_ends)
 
-    def row(convexity: str, exact: bool, reason: str) -> EdgeInfo:
-        return EdgeInfo(n, types, convexity, length, point, closed, seam, False, exact, reason)
+    def row(convexity: str, exact: bool, reason: str, blend: bool = False) -> EdgeInfo:
+        return EdgeInfo(n, types, convexity, length, point, closed, seam, False, exact, reason, blend)
 
     if seam:
         return row("seam", False, f"the seam of a {types[0]} face (the same edge twice in one face)")
@@ -284,8 +288,21 @@ def _row(n: int, edge: Any, faces: list) -> EdgeInfo:
         return row(convexity, False, "the faces meet at a cusp (opposite normals): no ball rolls between them")
     if any(s is not None and s != sides[0] for s in sides[1:]):
         return row(convexity, False, "the edge changes from convex to concave (or turns tangent) along its length")
-    exact, reason = _exact_pair(types, f1, f2)
-    return row(convexity, exact, reason)
+    blend, reason = _exact_pair(types, f1, f2)
+    if not blend:
+        return row(convexity, False, reason)
+    why = _not_rounded_yet(types, closed)
+    return row(convexity, not why, why, True)
+
+
+def _not_rounded_yet(types: tuple[str, ...], closed: bool) -> str:
+    """Why :func:`symgeom.fillet.rounding.round_edges` does not round an edge between faces that have an exact
+    blend ("" when it does): the same limits it enforces."""
+    if not closed:
+        return "open edge (its ends meet other faces): only closed edges are rounded exactly so far"
+    if sorted(types) not in (["cone", "plane"], ["cylinder", "plane"]):
+        return f"{'/'.join(sorted(types))}: only closed plane/cone and plane/cylinder edges are rounded exactly so far"
+    return ""
 
 
 def edge_table(shape: Any) -> list[EdgeInfo]:

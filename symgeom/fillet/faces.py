@@ -182,7 +182,7 @@ def convexity(edge: Any, face1: Any, face2: Any) -> str:
         n = pr.Normal()
         s = -1.0 if f.Orientation() == TopAbs_REVERSED else 1.0
         normals.append(s * np.array([n.X(), n.Y(), n.Z()]))
-    p, v = ad.Value(t), ad.DN(t, 1)
+    v = ad.DN(t, 1)
     tan = np.array([v.X(), v.Y(), v.Z()])
     # the edge's direction as face 1 uses it: OCCT's faces lie to the left of their oriented edges seen from the
     # outward normal
@@ -190,7 +190,6 @@ def convexity(edge: Any, face1: Any, face2: Any) -> str:
     b1 = np.cross(normals[0], sign1 * tan)
     b1 /= np.linalg.norm(b1)
     x = float(b1 @ normals[1])
-    del p
     if abs(x) < 1e-9:
         return "tangent"
     return "convex" if x < 0 else "concave"

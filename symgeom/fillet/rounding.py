@@ -41,6 +41,13 @@ FALLBACKS = (None, "occt")
 SNAP_TOLERANCE = 1e-12
 """The tolerance of the rationals read from the doubles and of the canonical snapping."""
 GRID = 21
+MAX_PERTURBATION = 1e-9
+"""The largest distance allowed between the faces read and the exact surfaces the blend is built on."""
+CONTACT_TOLERANCE = 1e-9
+"""The tolerance asked for the contact edges once their curves on the plane and the cone are refined (issue 15:
+pcurves within 1e-9; OCCT 8 stores at least 1e-7, the measured distance is reported)."""
+PCURVE_PRECISION = 1e-10
+"""The precision asked of OCCT's projection of the contact curves onto the plane and the cone (``ShapeFix_Face``)."""
 
 
 @dataclass
@@ -135,27 +142,50 @@ def _perturbation(face: Any, spec: dict) -> float:
     return float(np.max(S.distance(np.array(pts))))
 
 
-def exact_blend(plane_spec: dict, other_spec: dict, R: Any, number: int) -> tuple[Any, dict, dict, str]:
-    """The whole blend of the oriented plane and cone/cylinder specs: (WholeBlend, plane spec used, other spec used,
-    route); the spec of the cone may be snapped to the canonical placement."""
+def _moved(w: Any, Mt: list, T: list) -> Any:
+    """The whole blend's surface set moved exactly by x -> Mt x + T (the seams are the same)."""
+    from symgeom.patchset import SurfaceSet
+
+    ss = w.surface_set()
+    return SurfaceSet([p.transform(Mt, T) for p in ss.patches], list(ss.seams), dict(ss.meta))
+
+
+def exact_blend(plane_spec: dict, other_spec: dict, R: Any, number: int) -> tuple[Any, Any, dict, dict, str]:
+    """The whole blend of the oriented plane and cone/cylinder specs: (WholeBlend, its surface set in place, plane
+    spec used, other spec used, route). The data read are used as they are when the exact construction takes them;
+    else the coaxial case is built in a local frame of small rationals and moved back exactly
+    (:func:`~symgeom.fillet.canonical.coaxial_local`), and the general position with the cone snapped to the
+    canonical placement (:func:`~symgeom.fillet.canonical.snap_plane_cone`)."""
     from symgeom.blends.whole import whole_blend
-    from symgeom.fillet.canonical import snap_plane_cone
+    from symgeom.fillet.canonical import coaxial_local, snap_plane_cone
     from symgeom.laguerre.surfaces import quadric_from_json
 
+    def spec(P: Any, C: Any) -> dict:
+        return {"surfaces": [P.to_json(), {**C.to_json(), "type": "cone"}], "radius": str(R)}
+
     try:
-        return whole_blend({"surfaces": [plane_spec, other_spec], "radius": str(R)}), plane_spec, other_spec, "read"
+        w = whole_blend({"surfaces": [plane_spec, other_spec], "radius": str(R)})
+        return w, w.surface_set(), plane_spec, other_spec, "read"
     except SymgeomError as err:
         first = err
+    P0, C0 = quadric_from_json(plane_spec), quadric_from_json(other_spec)
+    tried = []
     try:
-        P, C = snap_plane_cone(quadric_from_json(plane_spec), quadric_from_json(other_spec), R, SNAP_TOLERANCE)
-        ps, cs = P.to_json(), C.to_json()
-        cs["type"] = "cone"
-        w = whole_blend({"surfaces": [ps, cs], "radius": str(R)})
-        return w, ps, cs, "snapped to the canonical placement"
+        Pl, Cl, Mt, T = coaxial_local(P0, C0, R, SNAP_TOLERANCE)
+        w = whole_blend(spec(Pl, Cl))
+        C = Cl.transform(Mt, T)
+        return w, _moved(w, Mt, T), plane_spec, {**C.to_json(), "type": "cone"}, "coaxial, in a local frame"
     except SymgeomError as err:
-        raise InputError(
-            f"edge {number}: no exact blend of this plane and {other_spec['type']} ({first}; snapped: {err})"
-        ) from err
+        tried.append(f"coaxial: {err}")
+    try:
+        P, C = snap_plane_cone(P0, C0, R, SNAP_TOLERANCE)
+        w = whole_blend(spec(P, C))
+        return w, w.surface_set(), P.to_json(), {**C.to_json(), "type": "cone"}, "snapped to the canonical placement"
+    except SymgeomError as err:
+        tried.append(f"canonical placement: {err}")
+    raise InputError(
+        f"edge {number}: no exact blend of this plane and {other_spec['type']} ({first}; " + "; ".join(tried) + ")"
+    )
 
 
 def round_one(shape: Any, number: int, edge: Any, R: Any, Rf: float) -> tuple[Any, dict]:
@@ -165,17 +195,22 @@ def round_one(shape: Any, number: int, edge: Any, R: Any, Rf: float) -> tuple[An
     from symgeom.cad.shape import free_boundary
     from symgeom.fillet.faces import convexity, exact_face, surface_kind
     from symgeom.fillet.solid import (
-        assemble,
         centroid,
         count_solids,
         curve_points,
         edge_faces,
+        edges_of_faces,
         face_numbers,
         is_closed_edge,
         is_valid,
         matching_faces,
         max_tolerance,
+        pcurve_deviation,
         points_inside_face,
+        rebuild,
+        refine_pcurves,
+        seam_edges,
+        tighten_tolerances,
         trimmed_face,
         volume,
     )
@@ -203,12 +238,17 @@ def round_one(shape: Any, number: int, edge: Any, R: Any, Rf: float) -> tuple[An
     # face-oriented specs put the ball outside the material: right for a concave edge, reversed for a convex one
     ps, cs = (xp.spec, xc.spec) if conv == "concave" else (xp.reversed(), xc.reversed())
     t0 = time.perf_counter()
-    w, ps_used, cs_used, route = exact_blend(ps, cs, R, number)
+    w, blend_set, ps_used, cs_used, route = exact_blend(ps, cs, R, number)
     if not w.closed:
         raise InputError(f"edge {number}: the blend is not a closed ring ({w.configuration})")
     construct_s = time.perf_counter() - t0
     perturbation = max(_perturbation(fp, ps_used), _perturbation(fc, cs_used))
-    blend_shell, export = build_shape(w.surface_set())
+    if not perturbation <= MAX_PERTURBATION:
+        raise InputError(
+            f"edge {number}: the exact surfaces found are {perturbation:.3g} away from the faces read (more than "
+            f"{MAX_PERTURBATION:g}); not rounded"
+        )
+    blend_shell, export = build_shape(blend_set)
     wires, info = free_boundary(blend_shell)
     if len(wires) != 2 or not all(i["closed"] for i in info):
         raise InputError(f"edge {number}: the blend's free boundary is not two closed contact curves ({info})")
@@ -222,17 +262,21 @@ def round_one(shape: Any, number: int, edge: Any, R: Any, Rf: float) -> tuple[An
                 f"edge {number}: the radius {R} is too large: the blend's contact curve leaves the {name} face "
                 f"(face {face_numbers(shape, [f])[0]})"
             )
-    new_p = trimmed_face(fp, edge, wp, 1e-7)
-    new_c = trimmed_face(fc, edge, wc, 1e-7)
+    new_p = trimmed_face(fp, edge, wp, PCURVE_PRECISION)
+    new_c = trimmed_face(fc, edge, wc, PCURVE_PRECISION)
     from symgeom.cad.measure import faces_of
 
     blend_faces = faces_of(blend_shell)
     try:
-        result = assemble(shape, [fp, fc], [new_p, new_c, *blend_faces])
+        result = rebuild(shape, [fp, fc], [new_p, new_c, *blend_faces])
     except InputError as err:
         raise InputError(f"edge {number}: the rounded solid could not be built ({err})") from err
     centres = [centroid(f) for f in blend_faces]
     new_faces = matching_faces(result, centres)
+    contact = edges_of_faces(new_faces)
+    refine_pcurves(result, contact)
+    contact_deviation = tighten_tolerances(result, contact, CONTACT_TOLERANCE)
+    tighten_tolerances(result, seam_edges(result), 1e-7)
     ours = measure_faces(new_faces, surfaces, Rf, GRID)
     total_s = time.perf_counter() - t_start
     occt = measure_occt(shape, edge, Rf, surfaces)
@@ -244,6 +288,7 @@ def round_one(shape: Any, number: int, edge: Any, R: Any, Rf: float) -> tuple[An
     first = w.patches[0]
     row = {
         "edge": number,
+        "radius": str(R),
         "faces": [{"face": n, "type": k} for n, k in zip(face_numbers(shape, [fp, fc]), [kinds[ip], kinds[1 - ip]])],
         "convexity": conv,
         "construction": w.configuration + (f" ({w.special_case.split(';')[0]})" if w.special_case else ""),
@@ -254,18 +299,42 @@ def round_one(shape: Any, number: int, edge: Any, R: Any, Rf: float) -> tuple[An
         "exported_faces": len(blend_faces),
         "new_faces": len(new_faces),
         "rolling_ball_error": ours["max_error"],
+        "contact_pcurve_deviation": contact_deviation,
         "max_edge_tolerance": max_tolerance(result),
+        "max_pcurve_deviation": pcurve_deviation(result),
         "seconds": {"construct": construct_s, "total": total_s},
         "occt": occt,
         "volume": {"before": before, "after": after, "occt_after": occt_after, "agreement": agreement},
         "valid": is_valid(result),
         "solids": count_solids(result),
         "max_rounding_error": export.get("max_rounding_error"),
+        "surfaces_read": [xp.spec, xc.spec],
+        "new_face_centroids": [[float(x) for x in c] for c in centres],
     }
-    if not row["valid"] or row["solids"] != 1:
-        raise InputError(f"edge {number}: the rounded shape is not one valid solid (valid {row['valid']}, "
-                         f"{row['solids']} solids)")
+    if not row["valid"] or row["solids"] != count_solids(shape):
+        raise InputError(
+            f"edge {number}: the rounded shape is not valid or lost a solid (valid {row['valid']}, {row['solids']} "
+            f"solids, {count_solids(shape)} before)"
+        )
     return result, row
+
+
+def remeasure(shape: Any, row: dict) -> dict:
+    """The rolling-ball error of an edge's new faces found again in ``shape`` (e.g. the output file read back) by
+    their centroids, against the two surfaces read: ``{"faces": how many found, "rolling_ball_error"}``.
+
+    >>> remeasure(None, {"new_face_centroids": [], "surfaces_read": []})
+    {'faces': 0, 'rolling_ball_error': None}
+    """
+    from symgeom.cad.measure import measure_faces
+    from symgeom.fillet.solid import matching_faces
+
+    if not row["new_face_centroids"]:
+        return {"faces": 0, "rolling_ball_error": None}
+    faces = matching_faces(shape, [np.array(c) for c in row["new_face_centroids"]])
+    R = float(Fraction(row["radius"]))
+    m = measure_faces(faces, _analytic(row["surfaces_read"]), R, GRID)
+    return {"faces": len(faces), "rolling_ball_error": m["max_error"]}
 
 
 def measure_occt(shape: Any, edge: Any, Rf: float, surfaces: list) -> dict:
@@ -284,7 +353,6 @@ def measure_occt(shape: Any, edge: Any, Rf: float, surfaces: list) -> dict:
         "volume": volume(res),
         "valid": is_valid(res) and count_solids(res) == 1,
         "faces": m["types"],
-        "shape": None,
     }
 
 
@@ -320,4 +388,13 @@ def occt_fallback(shape: Any, number: int, edge: Any, Rf: float, reason: str) ->
     }
 
 
-__all__ = ["FALLBACKS", "FilletResult", "exact_blend", "measure_occt", "occt_fallback", "round_edges", "round_one"]
+__all__ = [
+    "FALLBACKS",
+    "FilletResult",
+    "exact_blend",
+    "measure_occt",
+    "occt_fallback",
+    "remeasure",
+    "round_edges",
+    "round_one",
+]

@@ -12,8 +12,9 @@ faces, the blend faces and the untouched faces are sewn (``BRepBuilderAPI_Sewing
 the result of ``BRepFilletAPI_MakeFillet``) works also where OCCT's fillet fails.
 
 >>> from OCP.BRepPrimAPI import BRepPrimAPI_MakeBox
->>> round(volume(BRepPrimAPI_MakeBox(1.0, 2.0, 3.0).Shape()), 12), count_solids(BRepPrimAPI_MakeBox(1.0, 1.0, 1.0).Shape())
-(6.0, 1)
+>>> box = BRepPrimAPI_MakeBox(1.0, 2.0, 3.0).Shape()
+>>> round(volume(box), 12), count_solids(box), is_valid(box)
+(6.0, 1, True)
 """
 
 from __future__ import annotations
@@ -70,6 +71,124 @@ def max_tolerance(shape: Any) -> float:
         t = max(t, BRep_Tool.Tolerance_s(TopoDS.Edge(ex.Current())))
         ex.Next()
     return t
+
+
+def pcurve_deviation(shape: Any, samples: int = 33) -> float:
+    """The largest distance between an edge's 3-D curve and its curves on its faces (evaluated on the faces'
+    surfaces), over ``samples`` points of every edge of every face: what the edge tolerances must cover."""
+    from OCP.BRep import BRep_Tool
+    from OCP.BRepAdaptor import BRepAdaptor_Curve, BRepAdaptor_Curve2d, BRepAdaptor_Surface
+
+    worst = 0.0
+    for f in all_faces(shape):
+        surf = BRepAdaptor_Surface(f, False)
+        for e in _edges_of(f):
+            if BRep_Tool.Degenerated_s(e):
+                continue
+            c3, c2 = BRepAdaptor_Curve(e), BRepAdaptor_Curve2d(e, f)
+            for t in np.linspace(c3.FirstParameter(), c3.LastParameter(), samples):
+                uv = c2.Value(float(t))
+                worst = max(worst, c3.Value(float(t)).Distance(surf.Value(uv.X(), uv.Y())))
+    return worst
+
+
+def _deviation(edge: Any, face: Any, samples: int) -> float:
+    from OCP.BRepAdaptor import BRepAdaptor_Curve, BRepAdaptor_Curve2d, BRepAdaptor_Surface
+
+    c3, c2, surf = BRepAdaptor_Curve(edge), BRepAdaptor_Curve2d(edge, face), BRepAdaptor_Surface(face, False)
+    worst = 0.0
+    for t in np.linspace(c3.FirstParameter(), c3.LastParameter(), samples):
+        uv = c2.Value(float(t))
+        worst = max(worst, c3.Value(float(t)).Distance(surf.Value(uv.X(), uv.Y())))
+    return worst
+
+
+def refine_pcurves(shape: Any, edges: list, samples: int = 200) -> int:
+    """Replace the curves on the faces (planes, cones, cylinders, the blend's patches) of the given edges (the
+    contact curves and the blend's seams) by
+    interpolating cubic B-splines (``Geom2dAPI_Interpolate``) through the exact projections
+    (``ShapeAnalysis_Surface::ValueOfUV``) of ``samples`` points of the 3-D curve, at the 3-D curve's own
+    parameters (same parameter), the angle unwrapped next to the curve OCCT projected first; returns how many
+    were replaced. OCCT's projection leaves about 1e-6 on a cone (and sewing may split an edge without keeping the
+    same parameter on the other face); this leaves the distance between the 3-D curve and the surface read (about
+    1e-11)."""
+    import math
+
+    from OCP.BRep import BRep_Builder, BRep_Tool
+    from OCP.BRepAdaptor import BRepAdaptor_Curve, BRepAdaptor_Curve2d
+    from OCP.Geom2dAPI import Geom2dAPI_Interpolate
+    from OCP.gp import gp_Pnt2d
+    from OCP.OCP.collections import HArray1_double, HArray1_gp_Pnt2d
+    from OCP.ShapeAnalysis import ShapeAnalysis_Surface
+
+    from symgeom.fillet.faces import surface_kind
+
+    builder = BRep_Builder()
+    done = 0
+    for f in all_faces(shape):
+        kind = surface_kind(f)
+        if kind not in ("plane", "cone", "cylinder", "bezier", "bspline"):
+            continue
+        period = 2 * math.pi if kind in ("cone", "cylinder") else 0.0
+        sas = ShapeAnalysis_Surface(BRep_Tool.Surface_s(f))
+        for e in _edges_of(f):
+            if not any(e.IsSame(g) for g in edges) or BRep_Tool.IsClosed_s(e, f):
+                continue
+            c3, c2 = BRepAdaptor_Curve(e), BRepAdaptor_Curve2d(e, f)
+            pts, prm = HArray1_gp_Pnt2d(1, samples), HArray1_double(1, samples)
+            for i, t in enumerate(np.linspace(c3.FirstParameter(), c3.LastParameter(), samples)):
+                uv = sas.ValueOfUV(c3.Value(float(t)), 1e-12)
+                ref = c2.Value(float(t))
+                u = uv.X() + (period * round((ref.X() - uv.X()) / period) if period else 0.0)
+                pts.SetValue(i + 1, gp_Pnt2d(u, uv.Y()))
+                prm.SetValue(i + 1, float(t))
+            it = Geom2dAPI_Interpolate(pts, prm, False, 1e-12)
+            it.Perform()
+            if it.IsDone():
+                builder.UpdateEdge(e, it.Curve(), f, 0.0)
+                done += 1
+    return done
+
+
+def tighten_tolerances(shape: Any, edges: list, floor: float, samples: int = 101) -> float:
+    """Set the tolerance of each of ``edges`` to max(floor, 2 x its measured distance to its curves on its faces)
+    when that is below the tolerance it has (OCCT's projection set it from its own, cruder estimate; OCCT 8 reports
+    no edge tolerance below its confusion value 1e-7); returns the largest distance measured."""
+    from OCP.BRep import BRep_Tool
+    from OCP.ShapeFix import ShapeFix_ShapeTolerance
+    from OCP.TopAbs import TopAbs_EDGE
+
+    fix = ShapeFix_ShapeTolerance()
+    worst = 0.0
+    for e in edges:
+        dev = max((_deviation(e, f, samples) for f in edge_faces(shape, e)), default=0.0)
+        tol = max(floor, 2 * dev)
+        if tol < BRep_Tool.Tolerance_s(e):
+            fix.SetTolerance(e, tol, TopAbs_EDGE)
+        worst = max(worst, dev)
+    return worst
+
+
+def edges_of_faces(faces: list) -> list:
+    """The distinct edges of the faces."""
+    out: list = []
+    for f in faces:
+        for e in _edges_of(f):
+            if not any(e.IsSame(g) for g in out):
+                out.append(e)
+    return out
+
+
+def seam_edges(shape: Any) -> list:
+    """The seam edges of the shape's faces."""
+    from OCP.BRep import BRep_Tool
+
+    out: list = []
+    for f in all_faces(shape):
+        for e in _edges_of(f):
+            if BRep_Tool.IsClosed_s(e, f) and not any(e.IsSame(g) for g in out):
+                out.append(e)
+    return out
 
 
 def edge_faces(shape: Any, edge: Any) -> list:
@@ -270,6 +389,47 @@ def assemble(shape: Any, replaced: list, new_faces: list, tol: float = SEW_TOLER
     return fix.Solid()
 
 
+def solids_of(shape: Any) -> list:
+    from OCP.TopAbs import TopAbs_SOLID
+    from OCP.TopExp import TopExp_Explorer
+    from OCP.TopoDS import TopoDS
+
+    out = []
+    ex = TopExp_Explorer(shape, TopAbs_SOLID)
+    while ex.More():
+        out.append(TopoDS.Solid(ex.Current()))
+        ex.Next()
+    return out
+
+
+def rebuild(shape: Any, replaced: list, new_faces: list, tol: float = SEW_TOLERANCE) -> Any:
+    """:func:`assemble` on the solid of ``shape`` that holds the replaced faces; with several solids (a compound
+    or multi-solid file) the others are kept as they are, in a compound in their order."""
+    from OCP.BRep import BRep_Builder
+    from OCP.TopAbs import TopAbs_FACE
+    from OCP.TopExp import TopExp_Explorer
+    from OCP.TopoDS import TopoDS_Compound
+
+    solids = solids_of(shape)
+    if len(solids) <= 1:
+        return assemble(shape, replaced, new_faces, tol)
+
+    def holds(solid: Any) -> bool:
+        ex = TopExp_Explorer(solid, TopAbs_FACE)
+        while ex.More():
+            if ex.Current().IsSame(replaced[0]):
+                return True
+            ex.Next()
+        return False
+
+    comp = TopoDS_Compound()
+    b = BRep_Builder()
+    b.MakeCompound(comp)
+    for s in solids:
+        b.Add(comp, assemble(s, replaced, new_faces, tol) if holds(s) else s)
+    return comp
+
+
 def occt_fillet(shape: Any, edge: Any, R: float) -> tuple[Any, list, float]:
     """``BRepFilletAPI_MakeFillet`` of one edge at radius R (default settings): the result, its new faces (as they
     are oriented in the result) and the seconds it took."""
@@ -321,6 +481,7 @@ __all__ = [
     "curve_points",
     "edge_faces",
     "edge_signature",
+    "edges_of_faces",
     "face_numbers",
     "find_edge",
     "is_closed_edge",
@@ -328,7 +489,13 @@ __all__ = [
     "matching_faces",
     "max_tolerance",
     "occt_fillet",
+    "pcurve_deviation",
     "points_inside_face",
+    "rebuild",
+    "refine_pcurves",
+    "seam_edges",
+    "solids_of",
+    "tighten_tolerances",
     "trimmed_face",
     "volume",
 ]

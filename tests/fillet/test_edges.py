@@ -41,7 +41,7 @@ def test_a_box_has_twelve_convex_exact_plane_plane_edges():
     table = edge_table(solids.box())
     assert [e.number for e in table] == list(range(1, 13))
     assert all(e.face_types == ("plane", "plane") and e.convexity == "convex" for e in table)
-    assert all(e.exact and e.reason == "" and not e.closed and not e.seam for e in table)
+    assert all(e.blend and not e.exact and "open edge" in e.reason and not e.closed and not e.seam for e in table)
     assert sorted(e.length for e in table) == [5.0] * 4 + [10.0] * 8
 
 
@@ -191,7 +191,19 @@ def test_list_edges_json(files, capfd):
     assert main(["fillet", "--input", str(paths["boss"]), "--list-edges", "--json", "--units", "m"]) == 0
     doc = json.loads(capfd.readouterr().out)
     assert doc["format"] == "step" and doc["units"] == "m" and len(doc["edges"]) == 15
-    keys = {"number", "face_types", "convexity", "length", "point", "closed", "seam", "degenerate", "exact", "reason"}
+    keys = {
+        "number",
+        "face_types",
+        "convexity",
+        "length",
+        "point",
+        "closed",
+        "seam",
+        "degenerate",
+        "exact",
+        "reason",
+        "blend",
+    }
     assert all(set(e) == keys for e in doc["edges"])
     concave = [e for e in doc["edges"] if e["convexity"] == "concave"]
     assert len(concave) == 1 and sorted(concave[0]["face_types"]) == ["cylinder", "plane"]
@@ -205,7 +217,10 @@ def test_edges_go_to_the_rounding_and_the_result_is_written(files, capfd, monkey
 
     def round_edges(shape, numbers, radius, *, fallback=None):
         calls.append((numbers, radius, fallback))
-        report = {"edges": [{"edge": n, "construction": "test", "bidegree": [2, 2], "patches": 1} for n in numbers]}
+        rows = [{"edge": n, "construction": "test", "bidegree": [2, 2], "patches": 1} for n in numbers]
+        rows[0]["rolling_ball_error"] = 1.5e-15
+        rows[0]["occt"] = {"rolling_ball_error": 6.3e-4, "seconds": 0.02}
+        report = {"edges": rows, "volume": {"before": 500.0, "after": 499.5}, "valid": True, "solids": 1}
         return types.SimpleNamespace(shape=shape, report=report)
 
     fake = types.ModuleType("symgeom.fillet.rounding")
@@ -217,7 +232,9 @@ def test_edges_go_to_the_rounding_and_the_result_is_written(files, capfd, monkey
     argv = ["fillet", "--input", str(paths["cone-tilted"]), "--edges", f"{ring}, 1", "--radius", "1/3"]
     assert main([*argv, "-o", str(out), "--fallback", "occt"]) == 0
     text = capfd.readouterr().out
-    assert f"edge {ring}: test, bidegree (2, 2), 1 patch(es)" in text and str(out) in text
+    assert f"edge {ring}: test, bidegree (2, 2), 1 patch(es), rolling-ball error 1.5e-15, OCCT's fillet " in text
+    assert "OCCT's fillet 0.00063 in 0.02 s" in text and "edge 1: test, bidegree (2, 2), 1 patch(es), " in text
+    assert "volume 500 -> 499.5" in text and "valid solid: yes (1 solid(s))" in text and str(out) in text
     (numbers, radius, fallback), *_ = calls
     assert numbers == [ring, 1] and str(radius) == "1/3" and fallback == "occt"
     assert len(edge_table(read_shape(out, "brep"))) == 15
@@ -238,9 +255,10 @@ def _one_error(capfd, argv, match):
 
 ROUND = ["--radius", "1/3", "-o", "{d}/x.step"]
 CASES = [
-    (["--edges", "0", *ROUND], "--edges: edge 0 does not exist"),
+    (["--edges", "0", *ROUND], "--edges: edge 0 does not exist; edges are numbered from 1"),
     (["--edges", "16", *ROUND], "--edges: edge 16 does not exist; the shape has 15 edges"),
-    (["--edges", "99999999999999999999999", *ROUND], "--edges"),
+    (["--edges", "99999999999999999999999", *ROUND], "--edges: '99999999999999999999999' is not an edge number"),
+    (["--edges", "999999999999", *ROUND], "--edges: edge 999999999999 does not exist; the shape has 15 edges"),
     (["--edges", "abc", *ROUND], "--edges: 'abc' is not an edge number"),
     (["--edges", "-3", *ROUND], "--edges: '-3' is not an edge number"),
     (["--edges", "1.5", *ROUND], "--edges: '1.5' is not an edge number"),
@@ -263,6 +281,7 @@ CASES = [
     (["--edges", "1", "--radius", "1/3", "-o", "{input}"], "never writes over its input"),
     (["--edges", "1", "--radius", "1/3", "-o", "{d}/x.stl"], "-o {d}/x.stl: cannot tell the format"),
     (["--edges", "1", "--radius", "1/3", "-o", "{d}/folder"], "is a folder"),
+    (["--edges", "1", "--radius", "1/3", "-o", "{d}/" + "n" * 300 + ".step"], "File name too long"),
     (["--edges", "1", "--radius", "1/3", "-o", "{d}/nofolder/x.step"], "does not exist"),
     (["--edges", "1", *ROUND, "--fallback", "cgal"], "--fallback: 'cgal' is not a fallback"),
     (["--edges", "1", *ROUND, "--units", "furlong"], "--units"),
@@ -288,6 +307,7 @@ def test_fillet_mistakes(files, capfd, argv, match):
         ("{d}/missing.step", "--input {d}/missing.step: no such file"),
         ("{d}/junk.step", "could not read it"),
         ("{d}/part.json", "cannot tell the format"),
+        ("{d}/" + "n" * 300 + ".step", "--input"),
     ],
 )
 def test_fillet_bad_inputs(files, capfd, source, match):
@@ -350,3 +370,29 @@ def test_the_shipped_examples_are_what_their_script_writes(tmp_path):
     }
     boss = _rings(edge_table(read_shape(ROOT / "examples" / "fillet-boss.step", "step")))
     assert boss[5.0].convexity == "concave" and boss[8.0].convexity == "convex"
+
+
+HOSTILE = [
+    "__import__('os').system('touch symgeom-pwned')",
+    "9**9**9**9",
+    "1e999999999",
+    "(" * 600 + "1" + ")" * 600,
+    "1\n2",
+    "a\x00b",
+]
+HOSTILE_OPTIONS = [
+    (["--edges=X", *ROUND], "--edges"),
+    (["--edges", "1", "--radius=X", "-o", "{d}/x.step"], "--radius"),
+    (["--edges", "1", "--radius", "1/3", "-o", "{d}/x.step", "--fallback=X"], "--fallback"),
+    (["--edges", "1", "--radius", "1/3", "-o=X"], "-o"),
+    (["--list-edges", "--units=X"], "--units"),
+]
+
+
+@pytest.mark.parametrize(("template", "name"), HOSTILE_OPTIONS)
+@pytest.mark.parametrize("payload", HOSTILE)
+def test_hostile_text_in_every_option(files, capfd, template, name, payload):
+    d, paths = files
+    argv = [a.replace("X", payload) if a.endswith("=X") else a.format(d=d) for a in template]
+    _one_error(capfd, ["fillet", "--input", str(paths["cone-tilted"]), *argv], name)
+    assert not (d / "x.step").exists() and not (ROOT / "symgeom-pwned").exists()
