@@ -90,7 +90,9 @@ def quiet() -> Iterator[None]:
             os.close(fd)
 
 
-def _step_statics(units: str, schema: str | None = None) -> None:
+def step_statics(units: str, schema: str | None = None) -> None:
+    """OCCT's STEP translator set up for ``units`` (and ``schema`` when writing): the statics every STEP reader and
+    writer of symgeom uses (:func:`read_shape`, :func:`write_shape`, the XDE documents of ``symgeom fillet``)."""
     from OCP.Interface import Interface_Static
     from OCP.STEPControl import STEPControl_Controller
 
@@ -106,7 +108,18 @@ def _step_statics(units: str, schema: str | None = None) -> None:
         Interface_Static.SetCVal_s("write.step.schema", SCHEMAS[schema])
 
 
-def _print_to(writer: Any, tmp: Path, path: Any) -> None:
+def iges_statics(units: str) -> None:
+    """OCCT's IGES translator set up for ``units`` (reading and writing)."""
+    from OCP.IGESControl import IGESControl_Controller
+    from OCP.Interface import Interface_Static
+
+    IGESControl_Controller.Init_s()
+    Interface_Static.SetCVal_s("xstep.cascade.unit", UNITS[unit_of(units)][0])
+    Interface_Static.SetCVal_s("write.iges.unit", UNITS[unit_of(units)][1])
+
+
+def print_to(writer: Any, tmp: Path, path: Any) -> None:
+    """Print an OCCT STEP or IGES writer (``StepData_StepWriter``, ``IGESData_IGESWriter``) into ``tmp``."""
     import io
 
     buf = io.BytesIO()
@@ -126,23 +139,20 @@ def write_shape(shape: Any, path: Any, fmt: str, units: str = "mm", schema: str 
             from OCP.STEPControl import STEPControl_AsIs, STEPControl_Writer
             from OCP.StepData import StepData_StepWriter
 
-            _step_statics(units, schema)
+            step_statics(units, schema)
             w = STEPControl_Writer()
             if w.Transfer(shape, STEPControl_AsIs) != IFSelect_RetDone:
                 raise InputError(f"{path}: OCCT could not translate the shape to STEP")
             sw = StepData_StepWriter(w.Model())
             sw.FloatWriter().SetFormat(REAL_FORMAT)
             sw.SendModel(w.WS().Protocol())
-            _print_to(sw, tmp, path)
+            print_to(sw, tmp, path)
         elif fmt == "iges":
-            from OCP.IGESControl import IGESControl_Controller, IGESControl_Writer
+            from OCP.IGESControl import IGESControl_Writer
             from OCP.IGESData import IGESData_IGESWriter
             from OCP.IGESSelect import IGESSelect_WorkLibrary
-            from OCP.Interface import Interface_Static
 
-            IGESControl_Controller.Init_s()
-            Interface_Static.SetCVal_s("xstep.cascade.unit", UNITS[unit_of(units)][0])
-            Interface_Static.SetCVal_s("write.iges.unit", UNITS[unit_of(units)][1])
+            iges_statics(units)
             w = IGESControl_Writer(UNITS[unit_of(units)][1], 1)
             gs = w.Model().GlobalSection()
             gs.SetCascadeUnit(UNITS[units][2] * 1000.0)  # the shape's unit, in mm: numbers are written as given
@@ -153,7 +163,7 @@ def write_shape(shape: Any, path: Any, fmt: str, units: str = "mm", schema: str 
             iw = IGESData_IGESWriter(w.Model())
             iw.FloatWriter().SetFormat(REAL_FORMAT)
             iw.SendModel(IGESSelect_WorkLibrary.DefineProtocol_s())
-            _print_to(iw, tmp, path)
+            print_to(iw, tmp, path)
         elif fmt == "brep":
             from OCP.BRepTools import BRepTools
 
@@ -188,14 +198,12 @@ def read_shape(path: Any, fmt: str | None = None, units: str = "mm") -> Any:
             if fmt == "step":
                 from OCP.STEPControl import STEPControl_Reader
 
-                _step_statics(units)
+                step_statics(units)
                 reader = STEPControl_Reader()
             else:
-                from OCP.IGESControl import IGESControl_Controller, IGESControl_Reader
-                from OCP.Interface import Interface_Static
+                from OCP.IGESControl import IGESControl_Reader
 
-                IGESControl_Controller.Init_s()
-                Interface_Static.SetCVal_s("xstep.cascade.unit", UNITS[unit_of(units)][0])
+                iges_statics(units)
                 reader = IGESControl_Reader()
             ok = reader.ReadFile(str(p)) == IFSelect_RetDone
             if ok:
@@ -213,8 +221,11 @@ __all__ = [
     "SHAPE_FORMATS",
     "UNITS",
     "format_of",
+    "iges_statics",
+    "print_to",
     "quiet",
     "read_shape",
+    "step_statics",
     "unit_of",
     "write_shape",
 ]

@@ -161,16 +161,10 @@ def ball_centre_error(face: Any, surfaces: list[Analytic], R: float, grid: int =
 
 
 def faces_of(shape: Any) -> list:
-    from OCP.TopAbs import TopAbs_FACE
-    from OCP.TopExp import TopExp_Explorer
-    from OCP.TopoDS import TopoDS
+    """The faces of a shape (:func:`symgeom.cad.shape.subshapes`)."""
+    from symgeom.cad.shape import subshapes
 
-    out = []
-    ex = TopExp_Explorer(shape, TopAbs_FACE)
-    while ex.More():
-        out.append(TopoDS.Face(ex.Current()))
-        ex.Next()
-    return out
+    return subshapes(shape, "face")
 
 
 def centres_inside(solid: Any, centres: np.ndarray, every: int = 4) -> tuple[int, int]:

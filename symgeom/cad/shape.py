@@ -34,13 +34,23 @@ def make_face(surface: Any, tolerance: float = SEWING_TOLERANCE, name: str = "pa
     return mk.Face()
 
 
-def _shapes(shape: Any, kind: Any) -> list:
-    from OCP.TopExp import TopExp_Explorer
+_KINDS = ("solid", "shell", "face", "wire", "edge", "vertex")
 
+
+def subshapes(shape: Any, kind: str) -> list:
+    """The sub-shapes of one kind (``"solid"``, ``"shell"``, ``"face"``, ``"wire"``, ``"edge"``, ``"vertex"``) in
+    ``TopExp_Explorer`` order (a shared sub-shape once per occurrence), as their own types (``TopoDS.Face``...)."""
+    from OCP import TopAbs
+    from OCP.TopExp import TopExp_Explorer
+    from OCP.TopoDS import TopoDS
+
+    if kind not in _KINDS:
+        raise ValueError(f"kind must be one of {', '.join(_KINDS)}, got {kind!r}")
+    cast = getattr(TopoDS, kind.capitalize())
     out = []
-    ex = TopExp_Explorer(shape, kind)
+    ex = TopExp_Explorer(shape, getattr(TopAbs, f"TopAbs_{kind.upper()}"))
     while ex.More():
-        out.append(ex.Current())
+        out.append(cast(ex.Current()))
         ex.Next()
     return out
 
@@ -58,7 +68,6 @@ def _wire_info(wire: Any) -> dict:
     from OCP.BRep import BRep_Tool
     from OCP.BRepGProp import BRepGProp
     from OCP.GProp import GProp_GProps
-    from OCP.TopAbs import TopAbs_EDGE
     from OCP.TopExp import TopExp
     from OCP.TopoDS import TopoDS, TopoDS_Vertex
 
@@ -70,7 +79,7 @@ def _wire_info(wire: Any) -> dict:
         closed = True
     else:
         closed = v1.IsSame(v2) or BRep_Tool.Pnt_s(v1).Distance(BRep_Tool.Pnt_s(v2)) <= SEWING_TOLERANCE
-    edges = [e for e in _shapes(wire, TopAbs_EDGE) if not BRep_Tool.Degenerated_s(TopoDS.Edge(e))]
+    edges = [e for e in subshapes(wire, "edge") if not BRep_Tool.Degenerated_s(e)]
     return {"edges": len(edges), "closed": bool(closed), "length": props.Mass()}
 
 
@@ -135,4 +144,4 @@ def sew_faces(faces: list[Any], tolerance: float = SEWING_TOLERANCE) -> tuple[An
     return shape, report
 
 
-__all__ = ["SEWING_TOLERANCE", "free_boundary", "free_edges", "make_face", "sew_faces"]
+__all__ = ["SEWING_TOLERANCE", "free_boundary", "free_edges", "make_face", "sew_faces", "subshapes"]

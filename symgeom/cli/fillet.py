@@ -12,7 +12,10 @@ rational, in the model's units after OCCT's reader: millimetres unless ``--units
 :func:`symgeom.fillet.rounding.round_edges`, writes the solid to ``-o`` (format from its extension; never over
 the input) and prints the report (``--json``: as JSON). A number out of range, a seam, a degenerate or a tangent
 edge is refused before any work, naming ``--edges``; an edge symgeom cannot round exactly is refused by the
-rounding, or rounded by OCCT's numeric fillet with ``--fallback occt``. Needs the optional extra
+rounding, or rounded by OCCT's numeric fillet with ``--fallback occt``. STEP or IGES in and out go through an XDE
+document (:mod:`symgeom.fillet.document`): names, colours, layers and the assembly tree are kept, and an edge of a
+part used several times rounds every instance (the edge belongs to the part); BREP, or an XDE step that fails,
+takes the plain path and the report says so (``"document": "plain: <why>"``). Needs the optional extra
 ``pip install "symgeom[cad]"``.
 
 >>> import pathlib, tempfile
@@ -193,6 +196,19 @@ def _report_text(report: dict, output: str) -> str:
     vol = report.get("volume")
     if isinstance(vol, dict):
         lines.append(f"volume {_g(vol.get('before'), '.9g')} -> {_g(vol.get('after'), '.9g')}")
+    doc = report.get("document")
+    if isinstance(doc, dict):
+        for part in doc.get("parts", []):
+            n = part.get("instances")
+            shared = f"its {n} instances all rounded (an edge belongs to the part)" if n != 1 else "rounded"
+            lines.append(
+                f"part {part.get('part')!r}: {shared} (XDE: names, colours, layers and assembly kept; "
+                f"{part.get('faces_kept')} of {part.get('face_labels')} coloured or named faces carried over)"
+            )
+        for dup in doc.get("duplicates", []):
+            lines.append(f"edge {dup.get('edge')}: the same edge of the part as edge {dup.get('same_part_edge_as')}")
+    elif isinstance(doc, str):
+        lines.append(f"document: {doc}")
     if "valid" in report:
         lines.append(f"valid solid: {'yes' if report['valid'] else 'NO'} ({report.get('solids', '?')} solid(s))")
     back = report.get("output_file")
@@ -235,12 +251,24 @@ def run(args: argparse.Namespace) -> int:
         return 0
     numbers = edge_numbers(args.edges, len(table))
     _check_edges(table, numbers)
-    from symgeom.fillet.rounding import round_edges
+    document, rounded, report, mode = _round_in_document(args, shape, fmt_in, fmt_out, numbers, radius, units)
+    if document is None:
+        from symgeom.fillet.rounding import round_edges
 
-    result = round_edges(shape, numbers, radius, fallback=args.fallback)
+        result = round_edges(shape, numbers, radius, fallback=args.fallback)
+        rounded, report = result.shape, dict(result.report)
+        report["document"] = mode
     out = _output(args.output, args.input)  # again: nothing may have replaced it by the input meanwhile
-    write_shape(result.shape, out, fmt_out, units)
-    report = dict(result.report)
+    if document is not None:
+        from symgeom.fillet.document import DocumentError, write_document
+
+        try:
+            write_document(document, out, fmt_out, units)
+        except (DocumentError, _occt_failure()) as err:
+            write_shape(rounded, out, fmt_out, units)
+            report["document"] = f"plain: the XDE writer failed ({err}); names, colours and assembly not kept"
+    else:
+        write_shape(rounded, out, fmt_out, units)
     report["output_file"] = _read_back(out, fmt_out, units, report)
     report.update({"input": str(args.input), "output": str(out), "format": fmt_out, "units": shown_units})
     report.setdefault("radius", str(radius))
@@ -251,6 +279,32 @@ def run(args: argparse.Namespace) -> int:
     return 0
 
 
+def _occt_failure() -> type:
+    """OCCT's exception class (``Standard_Failure``), raised through OCP by a failed XDE step."""
+    from OCP.Standard import Standard_Failure
+
+    return Standard_Failure
+
+
+def _round_in_document(
+    args: argparse.Namespace, shape: Any, fmt_in: str, fmt_out: str, numbers: list[int], radius: Any, units: str
+) -> tuple[Any, Any, dict, Any]:
+    """Round through an XDE document (:mod:`symgeom.fillet.document`: names, colours, layers and assembly kept)
+    when both files are STEP or IGES: (document, rounded whole shape, report, "xde"); else, or when an XDE step
+    fails, (None, None, {}, "plain: <why>") and the caller rounds the plain shape."""
+    from symgeom.fillet.document import DOCUMENT_FORMATS, DocumentError, read_document, round_in_document
+
+    for fmt, side in ((fmt_in, "input"), (fmt_out, "output")):
+        if fmt not in DOCUMENT_FORMATS:
+            return None, None, {}, f"plain: {fmt.upper()} {side} has no names, colours or assembly structure"
+    try:
+        document = read_document(args.input, fmt_in, units)
+        rounded, report = round_in_document(document, shape, numbers, radius, fallback=args.fallback)
+    except (DocumentError, _occt_failure()) as err:
+        return None, None, {}, f"plain: {err or type(err).__name__}"
+    return document, rounded, report, "xde"
+
+
 def _read_back(out: Path, fmt: str, units: str, report: dict) -> dict:
     """The written file read back with OCCT: validity, solids, volume, and each rounded edge's new faces found
     again and measured (the rolling-ball error on the output file, :func:`symgeom.fillet.rounding.remeasure`)."""
@@ -258,6 +312,15 @@ def _read_back(out: Path, fmt: str, units: str, report: dict) -> dict:
     from symgeom.fillet.solid import count_solids, is_valid, volume
 
     back = read_shape(out, fmt, units)
+    doc = report.get("document")
+    if isinstance(doc, dict):  # rounded in an XDE document: the rows are in the parts' coordinates
+        from symgeom.fillet.document import DocumentError, remeasure_parts
+
+        try:
+            doc["parts_read_back"] = remeasure_parts(out, fmt, units, report)
+        except (DocumentError, _occt_failure()) as err:
+            doc["parts_read_back"] = f"not read back with XDE: {err}"
+        return {"valid": bool(is_valid(back)), "solids": count_solids(back), "volume": volume(back)}
     for row in report.get("edges", []):
         if row.get("new_face_centroids"):
             from symgeom.fillet.rounding import remeasure

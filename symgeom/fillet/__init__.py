@@ -10,7 +10,8 @@ Modules (each imports OCP only inside its functions; importing this package does
   Pythagorean half-angles), and the edge's convexity;
 * :mod:`~symgeom.fillet.canonical`: a plane and a cone moved (by at most 1e-9, reported) into the exact canonical
   placement of the plane/cone closed form, or a coaxial ring into a rational local frame;
-* :mod:`~symgeom.fillet.solid`: trimming the faces at the contact curves, sewing, validity, volume, OCCT's fillet.
+* :mod:`~symgeom.fillet.solid`: trimming the faces at the contact curves, sewing, validity, volume, OCCT's fillet;
+* :mod:`~symgeom.fillet.document`: rounding inside an XDE document (names, colours, layers, assembly kept).
 
 >>> import symgeom.fillet as fillet
 >>> "edge_table" in dir(fillet)
@@ -24,6 +25,7 @@ from symgeom.lazy import lazy_names
 __getattr__, __dir__, __all__ = lazy_names(
     globals(),
     {
+        "document": ["read_document", "round_in_document", "write_document"],
         "edges": ["EdgeInfo", "edge_by_number", "edge_table"],
         "rounding": ["FilletResult", "remeasure", "round_edges"],
     },

@@ -84,9 +84,16 @@ def snap_plane_cone(plane: Any, cone: Any, R: Any, tolerance: float) -> tuple[An
     a2 = shrink(minkowski_norm_squared(fs.minus - fs.plus) / 4)
     if c2 == 0:
         raise DegenerateConfigurationError("coaxial: the spine is a circle (use the torus)")
-    a = simplest_rational(math.sqrt(_f(a2)), tolerance)
-    c = simplest_rational(math.sqrt(_f(c2)), tolerance)
     v0 = simplest_rational(_f(shrink(dot3(n, fs.minus.center) - hR)), tolerance)
+    if cone.p0.radius == cone.p1.radius:
+        # a cylinder: the family's member is a cylinder only when b^2 = v0^2, so b = |v0| and (a, c) = b ((1 + t^2),
+        # 2 t) / (1 - t^2) with t = tan(theta / 2) rational, theta the axis's tilt (sin theta = c / a)
+        b = abs(v0)
+        t = simplest_rational(math.tan(math.asin(math.sqrt(_f(c2) / _f(a2))) / 2), tolerance)
+        a, c = b * (1 + t * t) / (1 - t * t), b * 2 * t / (1 - t * t)
+    else:
+        a = simplest_rational(math.sqrt(_f(a2)), tolerance)
+        c = simplest_rational(math.sqrt(_f(c2)), tolerance)
     O = [simplest_rational(_f(shrink((x + y) / 2)), tolerance) for x, y in zip(fpos, fneg)]
     off = shrink(hR - dot3(n, O))
     O = [shrink(x + off * y) for x, y in zip(O, n)]  # exactly on the offset plane

@@ -17,6 +17,9 @@ For each edge (1-based MapShapes number, :mod:`symgeom.fillet.edges`):
    faces inserted, sewn, checked with ``BRepCheck_Analyzer``);
 5. measured: the rolling-ball error of the new faces on the output (:func:`symgeom.cad.measure.measure_faces`
    against the two surfaces read), the volume, and the same for ``BRepFilletAPI_MakeFillet`` of the same edge.
+   An error above :data:`MAX_BLEND_ERROR` refuses the edge: the Laguerre blend of the oriented surfaces exists
+   for every radius, but past a cone's axis or apex its balls no longer roll on the faces (a convex ring of
+   radius 1 on a cone narrowing away from the plane, a ball of radius 3/2).
 
 >>> from OCP.BRepPrimAPI import BRepPrimAPI_MakeBox
 >>> round_edges(BRepPrimAPI_MakeBox(1.0, 1.0, 1.0).Shape(), [1], "1/10")
@@ -46,6 +49,10 @@ MAX_PERTURBATION = 1e-9
 CONTACT_TOLERANCE = 1e-9
 """The tolerance asked for the contact edges once their curves on the plane and the cone are refined (issue 15:
 pcurves within 1e-9; OCCT 8 stores at least 1e-7, the measured distance is reported)."""
+MAX_BLEND_ERROR = 1e-9
+"""The largest rolling-ball error of the new faces measured on the rebuilt solid; above it the edge is refused (a
+blend that is exact for the Laguerre data can still leave the faces: a ball past a cone's apex or across its
+axis)."""
 PCURVE_PRECISION = 1e-10
 """The precision asked of OCCT's projection of the contact curves onto the plane and the cone (``ShapeFix_Face``)."""
 
@@ -84,7 +91,7 @@ def round_edges(shape: Any, numbers: list[int], radius: Any, *, fallback: str | 
 
     require_ocp("fillet")
     from symgeom.fillet.edges import edge_by_number
-    from symgeom.fillet.solid import count_solids, edge_signature, find_edge, is_valid, volume
+    from symgeom.fillet.solid import edge_signature, find_edge, volume
 
     if fallback not in FALLBACKS:
         raise InputError(f"--fallback: {fallback!r:.40} is not one of: occt")
@@ -110,14 +117,9 @@ def round_edges(shape: Any, numbers: list[int], radius: Any, *, fallback: str | 
                 raise InputError(msg if msg.startswith(f"edge {n}:") else f"edge {n}: {msg}") from err
             current, row = occt_fallback(current, n, edge, Rf, str(err))
         rows.append(row)
-    report = {
-        "radius": str(R),
-        "edges": rows,
-        "volume": {"before": before, "after": volume(current)},
-        "valid": is_valid(current),
-        "solids": count_solids(current),
-    }
-    return FilletResult(current, report)
+    from symgeom.fillet.solid import solid_report
+
+    return FilletResult(current, solid_report(R, rows, before, current))
 
 
 def _analytic(specs: list[dict]) -> list:
@@ -150,12 +152,15 @@ def _moved(w: Any, Mt: list, T: list) -> Any:
     return SurfaceSet([p.transform(Mt, T) for p in ss.patches], list(ss.seams), dict(ss.meta))
 
 
-def exact_blend(plane_spec: dict, other_spec: dict, R: Any, number: int) -> tuple[Any, Any, dict, dict, str]:
+def exact_blend(
+    plane_spec: dict, other_spec: dict, R: Any, number: int, kind: str | None = None
+) -> tuple[Any, Any, dict, dict, str]:
     """The whole blend of the oriented plane and cone/cylinder specs: (WholeBlend, its surface set in place, plane
     spec used, other spec used, route). The data read are used as they are when the exact construction takes them;
     else the coaxial case is built in a local frame of small rationals and moved back exactly
     (:func:`~symgeom.fillet.canonical.coaxial_local`), and the general position with the cone snapped to the
-    canonical placement (:func:`~symgeom.fillet.canonical.snap_plane_cone`)."""
+    canonical placement (:func:`~symgeom.fillet.canonical.snap_plane_cone`). ``kind`` ("cone" or "cylinder") names
+    the face in the error."""
     from symgeom.blends.whole import whole_blend
     from symgeom.fillet.canonical import coaxial_local, snap_plane_cone
     from symgeom.laguerre.surfaces import quadric_from_json
@@ -183,9 +188,8 @@ def exact_blend(plane_spec: dict, other_spec: dict, R: Any, number: int) -> tupl
         return w, w.surface_set(), P.to_json(), {**C.to_json(), "type": "cone"}, "snapped to the canonical placement"
     except SymgeomError as err:
         tried.append(f"canonical placement: {err}")
-    raise InputError(
-        f"edge {number}: no exact blend of this plane and {other_spec['type']} ({first}; " + "; ".join(tried) + ")"
-    )
+    name = kind or other_spec["type"]
+    raise InputError(f"edge {number}: no exact blend of this plane and {name} ({first}; " + "; ".join(tried) + ")")
 
 
 def round_one(shape: Any, number: int, edge: Any, R: Any, Rf: float) -> tuple[Any, dict]:
@@ -210,6 +214,7 @@ def round_one(shape: Any, number: int, edge: Any, R: Any, Rf: float) -> tuple[An
         rebuild,
         refine_pcurves,
         seam_edges,
+        split_at_seam,
         tighten_tolerances,
         trimmed_face,
         volume,
@@ -238,7 +243,7 @@ def round_one(shape: Any, number: int, edge: Any, R: Any, Rf: float) -> tuple[An
     # face-oriented specs put the ball outside the material: right for a concave edge, reversed for a convex one
     ps, cs = (xp.spec, xc.spec) if conv == "concave" else (xp.reversed(), xc.reversed())
     t0 = time.perf_counter()
-    w, blend_set, ps_used, cs_used, route = exact_blend(ps, cs, R, number)
+    w, blend_set, ps_used, cs_used, route = exact_blend(ps, cs, R, number, kinds[1 - ip])
     if not w.closed:
         raise InputError(f"edge {number}: the blend is not a closed ring ({w.configuration})")
     construct_s = time.perf_counter() - t0
@@ -255,6 +260,11 @@ def round_one(shape: Any, number: int, edge: Any, R: Any, Rf: float) -> tuple[An
     surfaces = _analytic([xp.spec, xc.spec])
     on_plane = [float(np.max(surfaces[0].distance(curve_points(wr, 5)))) for wr in wires]
     kp = int(np.argmin(on_plane))
+    blend_shell, splits = split_at_seam(blend_shell, fc, wires[1 - kp])
+    if splits:
+        wires, info = free_boundary(blend_shell)
+        on_plane = [float(np.max(surfaces[0].distance(curve_points(wr, 5)))) for wr in wires]
+        kp = int(np.argmin(on_plane))
     wp, wc = wires[kp], wires[1 - kp]
     for f, wr, name in ((fp, wp, "plane"), (fc, wc, kinds[1 - ip])):
         if not points_inside_face(f, curve_points(wr, 16)):
@@ -278,6 +288,12 @@ def round_one(shape: Any, number: int, edge: Any, R: Any, Rf: float) -> tuple[An
     contact_deviation = tighten_tolerances(result, contact, CONTACT_TOLERANCE)
     tighten_tolerances(result, seam_edges(result), 1e-7)
     ours = measure_faces(new_faces, surfaces, Rf, GRID)
+    if not (ours["max_error"] is not None and ours["max_error"] <= MAX_BLEND_ERROR):
+        raise InputError(
+            f"edge {number}: the radius {R} is too large for this edge: the blend built misses the rolling-ball "
+            f"condition by {ours['max_error']:.3g} on the rebuilt solid (more than {MAX_BLEND_ERROR:g}; the balls' "
+            "centres cross the axis or the spine curves tighter than the ball); not rounded"
+        )
     total_s = time.perf_counter() - t_start
     occt = measure_occt(shape, edge, Rf, surfaces)
     before, after = volume(shape), volume(result)
@@ -390,6 +406,7 @@ def occt_fallback(shape: Any, number: int, edge: Any, Rf: float, reason: str) ->
 
 __all__ = [
     "FALLBACKS",
+    "MAX_BLEND_ERROR",
     "FilletResult",
     "exact_blend",
     "measure_occt",

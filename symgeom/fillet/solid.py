@@ -6,7 +6,9 @@ The route: the blend ring is exported as sewn faces with positive weights (:func
 build_shape`); its free boundary is two closed wires, the contact curves, as 3-D rational Bezier edges exactly on
 the patches' boundaries. Each of the two faces of the edge is rebuilt on its own surface (the one read, unchanged)
 from its wires without the rounded edge (and without its seam) plus the contact wire of its side; OCCT adds the
-pcurves (projection, :class:`ShapeFix_Face`; the tolerance reached is reported) and the seam of a cone. The new
+pcurves (projection, :class:`ShapeFix_Face`; the tolerance reached is reported) and the seam of a cone. Where the
+cone's seam line meets the contact curve inside one of its edges (not at a vertex), that edge is first split there
+in the blend shell (:func:`split_at_seam`), so the seam starts at a vertex both faces share. The new
 faces, the blend faces and the untouched faces are sewn (``BRepBuilderAPI_Sewing``), made a solid and fixed
 (``ShapeFix_Solid``), then checked with ``BRepCheck_Analyzer``. Trimming and sewing ourselves (rather than editing
 the result of ``BRepFilletAPI_MakeFillet``) works also where OCCT's fillet fails.
@@ -24,6 +26,7 @@ from typing import Any
 
 import numpy as np
 
+from symgeom.cad.shape import subshapes
 from symgeom.errors import InputError
 
 SEW_TOLERANCE = 1e-7
@@ -41,15 +44,7 @@ def volume(shape: Any) -> float:
 
 
 def count_solids(shape: Any) -> int:
-    from OCP.TopAbs import TopAbs_SOLID
-    from OCP.TopExp import TopExp_Explorer
-
-    n = 0
-    ex = TopExp_Explorer(shape, TopAbs_SOLID)
-    while ex.More():
-        n += 1
-        ex.Next()
-    return n
+    return len(subshapes(shape, "solid"))
 
 
 def is_valid(shape: Any) -> bool:
@@ -58,19 +53,23 @@ def is_valid(shape: Any) -> bool:
     return bool(BRepCheck_Analyzer(shape).IsValid())
 
 
+def solid_report(radius: Any, rows: list[dict], before: float, after: Any) -> dict:
+    """The report of a rounding: the radius, the edges' rows, the volume before and after, and whether the
+    result ``after`` is valid and how many solids it has (the same for a plain shape and an XDE document)."""
+    return {
+        "radius": str(radius),
+        "edges": rows,
+        "volume": {"before": before, "after": volume(after)},
+        "valid": is_valid(after),
+        "solids": count_solids(after),
+    }
+
+
 def max_tolerance(shape: Any) -> float:
     """The largest edge tolerance of the shape."""
     from OCP.BRep import BRep_Tool
-    from OCP.TopAbs import TopAbs_EDGE
-    from OCP.TopExp import TopExp_Explorer
-    from OCP.TopoDS import TopoDS
 
-    t = 0.0
-    ex = TopExp_Explorer(shape, TopAbs_EDGE)
-    while ex.More():
-        t = max(t, BRep_Tool.Tolerance_s(TopoDS.Edge(ex.Current())))
-        ex.Next()
-    return t
+    return max((BRep_Tool.Tolerance_s(e) for e in subshapes(shape, "edge")), default=0.0)
 
 
 def pcurve_deviation(shape: Any, samples: int = 33) -> float:
@@ -245,44 +244,19 @@ def edge_signature(edge: Any) -> tuple[np.ndarray, float]:
 
 
 def find_edge(shape: Any, signature: tuple[np.ndarray, float], tol: float = 1e-6) -> Any | None:
-    from OCP.TopAbs import TopAbs_EDGE
-    from OCP.TopExp import TopExp_Explorer
-    from OCP.TopoDS import TopoDS
-
-    ex = TopExp_Explorer(shape, TopAbs_EDGE)
-    while ex.More():
-        e = TopoDS.Edge(ex.Current())
+    for e in subshapes(shape, "edge"):
         p, L = edge_signature(e)
         if np.linalg.norm(p - signature[0]) < tol and abs(L - signature[1]) < tol:
             return e
-        ex.Next()
     return None
 
 
 def _edges_of(shape: Any) -> list:
-    from OCP.TopAbs import TopAbs_EDGE
-    from OCP.TopExp import TopExp_Explorer
-    from OCP.TopoDS import TopoDS
-
-    out = []
-    ex = TopExp_Explorer(shape, TopAbs_EDGE)
-    while ex.More():
-        out.append(TopoDS.Edge(ex.Current()))
-        ex.Next()
-    return out
+    return subshapes(shape, "edge")
 
 
 def _wires_of(face: Any) -> list:
-    from OCP.TopAbs import TopAbs_WIRE
-    from OCP.TopExp import TopExp_Explorer
-    from OCP.TopoDS import TopoDS
-
-    out = []
-    ex = TopExp_Explorer(face, TopAbs_WIRE)
-    while ex.More():
-        out.append(TopoDS.Wire(ex.Current()))
-        ex.Next()
-    return out
+    return subshapes(face, "wire")
 
 
 def curve_points(wire: Any, n: int = 24) -> np.ndarray:
@@ -353,6 +327,91 @@ def trimmed_face(face: Any, edge: Any, contact: Any, tol: float) -> Any:
     return out
 
 
+def _seam_crossings(face: Any, edge: Any, samples: int = 64) -> list[float]:
+    """The parameters (inside the edge, away from its ends) where the edge's 3-D curve crosses the seam line u = 0
+    of the cone or cylinder of ``face``: where the angle u of the points' projections wraps, then refined by
+    bisection of the sign of the point's coordinate along the surface's y direction (zero on the seam)."""
+    from OCP.BRep import BRep_Tool
+    from OCP.BRepAdaptor import BRepAdaptor_Curve, BRepAdaptor_Surface
+    from OCP.ShapeAnalysis import ShapeAnalysis_Surface
+
+    from symgeom.fillet.faces import surface_kind
+
+    kind = surface_kind(face)
+    if kind not in ("cone", "cylinder"):
+        return []
+    ad = BRepAdaptor_Surface(face, False)
+    ax3 = (ad.Cone() if kind == "cone" else ad.Cylinder()).Position()
+    o, y = ax3.Location(), ax3.YDirection()
+    sas = ShapeAnalysis_Surface(BRep_Tool.Surface_s(face))
+    c = BRepAdaptor_Curve(edge)
+    t0, t1 = c.FirstParameter(), c.LastParameter()
+
+    def side(t: float) -> float:
+        p = c.Value(t)
+        return (p.X() - o.X()) * y.X() + (p.Y() - o.Y()) * y.Y() + (p.Z() - o.Z()) * y.Z()
+
+    ts = np.linspace(t0, t1, samples)
+    us = [sas.ValueOfUV(c.Value(float(t)), 1e-12).X() for t in ts]
+    out = []
+    for k in range(samples - 1):
+        if abs(us[k + 1] - us[k]) < np.pi:
+            continue
+        a, b = float(ts[k]), float(ts[k + 1])
+        fa = side(a)
+        for _ in range(200):
+            m = 0.5 * (a + b)
+            if m in (a, b):
+                break
+            if (side(m) > 0) == (fa > 0):
+                a, fa = m, side(m)
+            else:
+                b = m
+        t = 0.5 * (a + b)
+        ends = (c.Value(t0), c.Value(t1))
+        if min(c.Value(t).Distance(p) for p in ends) > 1e-6:
+            out.append(t)
+    return out
+
+
+def split_at_seam(shell: Any, face: Any, wire: Any, tol: float = 1e-9) -> tuple[Any, int]:
+    """The blend ``shell`` with every edge of the contact ``wire`` that crosses the seam of ``face`` (a cone or
+    cylinder) split there into two edges (``ShapeFix_SplitTool``, the same curve on both sides), so that the face
+    rebuilt on the contact wire has a vertex where its seam starts (else OCCT's fix splits the edge on the face
+    alone and the sewing leaves it free); (the new shell, how many edges were split)."""
+    from OCP.BRep import BRep_Builder
+    from OCP.BRepAdaptor import BRepAdaptor_Curve
+    from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeVertex
+    from OCP.ShapeBuild import ShapeBuild_ReShape
+    from OCP.ShapeFix import ShapeFix_SplitTool
+    from OCP.TopAbs import TopAbs_FORWARD
+    from OCP.TopoDS import TopoDS, TopoDS_Compound, TopoDS_Edge
+
+    reshape = ShapeBuild_ReShape()
+    done = 0
+    for e in _edges_of(wire):
+        params = _seam_crossings(face, e)
+        if len(params) != 1:
+            if params:
+                raise InputError("a contact curve crosses the cone's seam more than once in one edge")
+            continue
+        (f,) = [g for g in all_faces(shell) if any(x.IsSame(e) for x in _edges_of(g))]
+        t = params[0]
+        ef = TopoDS.Edge(e.Oriented(TopAbs_FORWARD))
+        v = BRepBuilderAPI_MakeVertex(BRepAdaptor_Curve(ef).Value(t)).Vertex()
+        e1, e2 = TopoDS_Edge(), TopoDS_Edge()
+        if not ShapeFix_SplitTool().SplitEdge(ef, t, v, f, e1, e2, tol, tol):
+            raise InputError("OCCT could not split a contact curve at the cone's seam")
+        comp = TopoDS_Compound()
+        b = BRep_Builder()
+        b.MakeCompound(comp)
+        b.Add(comp, e1)
+        b.Add(comp, e2)
+        reshape.Replace(ef, comp)
+        done += 1
+    return (reshape.Apply(shell) if done else shell), done
+
+
 def assemble(shape: Any, replaced: list, new_faces: list, tol: float = SEW_TOLERANCE) -> Any:
     """Sew the faces of ``shape`` except ``replaced``, with ``new_faces``, into one solid, fixed by
     ``ShapeFix_Solid``; an :class:`InputError` (with what went wrong) unless the result is one closed solid."""
@@ -390,24 +449,13 @@ def assemble(shape: Any, replaced: list, new_faces: list, tol: float = SEW_TOLER
 
 
 def solids_of(shape: Any) -> list:
-    from OCP.TopAbs import TopAbs_SOLID
-    from OCP.TopExp import TopExp_Explorer
-    from OCP.TopoDS import TopoDS
-
-    out = []
-    ex = TopExp_Explorer(shape, TopAbs_SOLID)
-    while ex.More():
-        out.append(TopoDS.Solid(ex.Current()))
-        ex.Next()
-    return out
+    return subshapes(shape, "solid")
 
 
 def rebuild(shape: Any, replaced: list, new_faces: list, tol: float = SEW_TOLERANCE) -> Any:
     """:func:`assemble` on the solid of ``shape`` that holds the replaced faces; with several solids (a compound
     or multi-solid file) the others are kept as they are, in a compound in their order."""
     from OCP.BRep import BRep_Builder
-    from OCP.TopAbs import TopAbs_FACE
-    from OCP.TopExp import TopExp_Explorer
     from OCP.TopoDS import TopoDS_Compound
 
     solids = solids_of(shape)
@@ -415,12 +463,7 @@ def rebuild(shape: Any, replaced: list, new_faces: list, tol: float = SEW_TOLERA
         return assemble(shape, replaced, new_faces, tol)
 
     def holds(solid: Any) -> bool:
-        ex = TopExp_Explorer(solid, TopAbs_FACE)
-        while ex.More():
-            if ex.Current().IsSame(replaced[0]):
-                return True
-            ex.Next()
-        return False
+        return any(f.IsSame(replaced[0]) for f in subshapes(solid, "face"))
 
     comp = TopoDS_Compound()
     b = BRep_Builder()
@@ -494,7 +537,9 @@ __all__ = [
     "rebuild",
     "refine_pcurves",
     "seam_edges",
+    "solid_report",
     "solids_of",
+    "split_at_seam",
     "tighten_tolerances",
     "trimmed_face",
     "volume",

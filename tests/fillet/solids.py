@@ -59,15 +59,9 @@ def _boolean(a: Any, b: Any, cut: bool) -> Any:
 
 def _only_solid(shape: Any) -> Any:
     """The one solid of a boolean's result (OCCT returns a compound holding it)."""
-    from OCP.TopAbs import TopAbs_SOLID
-    from OCP.TopExp import TopExp_Explorer
-    from OCP.TopoDS import TopoDS
+    from symgeom.cad.shape import subshapes
 
-    solids = []
-    ex = TopExp_Explorer(shape, TopAbs_SOLID)
-    while ex.More():
-        solids.append(TopoDS.Solid(ex.Current()))
-        ex.Next()
+    solids = subshapes(shape, "solid")
     if len(solids) != 1:
         raise RuntimeError(f"OCCT boolean gave {len(solids)} solids")
     return solids[0]
