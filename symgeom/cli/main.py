@@ -42,7 +42,10 @@ COMMANDS = {
     "isotropic": ("isotropic", "quadrics in isotropic space, i-M circles and dual PN surfaces"),
     "march": ("march", "numeric rolling-ball blend by marching on the Voronoi surface (Jaiswal 2001)"),
     "offset": ("offset", "offset a curve or surface with a certified global error bound (Elber ch. 3)"),
-    "oracle": ("oracle", "exact test vectors: parameters and exact values (points, derivatives, curvature)"),
+    "oracle": (
+        "oracle",
+        "exact test vectors at chosen or random parameters: points, derivatives, Frenet frames, curvatures",
+    ),
     "schema": ("schema", "print the JSON Schema of an input or output format (--list: every name)"),
 }
 """The verbs of the modules of ``symgeom.cli``: verb -> (module, the help line its ``add_parser`` gives). A command

@@ -94,7 +94,8 @@ def _lines(path: str) -> list[str]:
 
 def add_parser(sub: Any) -> None:
     p = sub.add_parser(
-        "oracle", help="exact test vectors: parameters and exact values (points, derivatives, curvature)"
+        "oracle",
+        help="exact test vectors at chosen or random parameters: points, derivatives, Frenet frames, curvatures",
     )
     p.add_argument("--input", "-i", required=True, help="geometry JSON or expression JSON")
     p.add_argument("--points", type=bounded_int(1, 100_000), help="number of random test points")
