@@ -230,7 +230,7 @@ def _cmd_verify(args: argparse.Namespace) -> int:
             if o.status == "failed":
                 bar.write(f"    FAILED: {o.error}")
             elif o.status == "erratum":
-                bar.write(f"    printed wrong: {o.verdict.wrong}")
+                bar.write(f"    printed wrong ({o.verdict.kind}): {o.verdict.wrong}")
                 bar.write(f"    corrected:     {o.verdict.corrected}")
                 if args.verbose:
                     bar.write(f"    evidence:      {o.verdict.evidence}")
