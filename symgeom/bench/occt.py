@@ -41,7 +41,7 @@ from typing import Any
 import numpy as np
 
 from symgeom.bench.harness import CaseResult, Timing, case, time_interleaved
-from symgeom.cad.measure import Analytic, faces_of, measure_faces
+from symgeom.cad.measure import Analytic, face_distance, faces_of, measure_faces
 from symgeom.exact.doubles import nearest_double
 
 GRID = 21
@@ -185,17 +185,7 @@ def build_solid(conf: Configuration, analytic: list[Analytic]) -> Any:
 
 
 def _on_surface(face: Any, S: Analytic, tol: float = 1e-7) -> bool:
-    from OCP.BRepAdaptor import BRepAdaptor_Surface
-    from OCP.BRepTools import BRepTools
-
-    umin, umax, vmin, vmax = BRepTools.UVBounds_s(face)
-    ad = BRepAdaptor_Surface(face)
-    pts = []
-    for u in np.linspace(umin, umax, 3):
-        for v in np.linspace(vmin, vmax, 3):
-            p = ad.Value(float(u), float(v))
-            pts.append((p.X(), p.Y(), p.Z()))
-    return bool(np.max(S.distance(np.array(pts))) < tol)
+    return face_distance(face, S, 3) < tol
 
 
 def blend_edges(shape: Any, analytic: list[Analytic]) -> list:

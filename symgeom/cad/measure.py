@@ -103,6 +103,22 @@ class FaceError:
     """The ball centres P + R n (n on the ball's side), one per point with a normal."""
 
 
+def face_distance(face: Any, S: Analytic, grid: int = 9) -> float:
+    """The largest distance from a ``grid`` x ``grid`` sample of the face's UV bounds to the surface ``S`` (is the
+    face on S, as read?)."""
+    from OCP.BRepAdaptor import BRepAdaptor_Surface
+    from OCP.BRepTools import BRepTools
+
+    u0, u1, v0, v1 = BRepTools.UVBounds_s(face)
+    ad = BRepAdaptor_Surface(face)
+    pts = []
+    for u in np.linspace(u0, u1, grid):
+        for v in np.linspace(v0, v1, grid):
+            p = ad.Value(float(u), float(v))
+            pts.append((p.X(), p.Y(), p.Z()))
+    return float(np.max(S.distance(np.array(pts))))
+
+
 def face_description(face: Any) -> tuple[str, tuple | None]:
     """OCCT's type of the face's surface, and (degree u, degree v, poles u, poles v) for Bezier/B-spline."""
     from OCP.BRepAdaptor import BRepAdaptor_Surface
@@ -210,4 +226,13 @@ def measure_faces(faces: list, surfaces: list[Analytic], R: float, grid: int = G
     }
 
 
-__all__ = ["GRID", "Analytic", "FaceError", "ball_centre_error", "centres_inside", "faces_of", "measure_faces"]
+__all__ = [
+    "GRID",
+    "Analytic",
+    "FaceError",
+    "ball_centre_error",
+    "centres_inside",
+    "face_distance",
+    "faces_of",
+    "measure_faces",
+]

@@ -32,25 +32,11 @@ import math
 from dataclasses import dataclass
 from typing import Any
 
-from flint import arb, fmpq, fmpz
+from flint import arb, fmpq
 
 from symgeom.codegen.constants import decimal_string, enclosure, exact_string
-from symgeom.exact.field import FieldElement, Scalar, ball_sign, shrink
+from symgeom.exact.field import FieldElement, Scalar, ball_sign, rational_sqrt, shrink
 from symgeom.exact.vectors import sign as sign_of
-
-
-def rational_sqrt(r: Scalar) -> fmpq | None:
-    """sqrt(r) if r is the square of a rational, else None (field elements: None unless r is rational).
-
-    >>> rational_sqrt(fmpq(9, 4)), rational_sqrt(fmpq(2))
-    (3/2, None)
-    """
-    r = shrink(r)
-    if not isinstance(r, fmpq) or r < 0:
-        return None
-    p, q = fmpz(r.p), fmpz(r.q)
-    sp, sq = p.isqrt(), q.isqrt()
-    return fmpq(sp, sq) if sp * sp == p and sq * sq == q else None
 
 
 def _is_rational(x: Scalar) -> bool:
@@ -153,18 +139,6 @@ def quadratic(p: Scalar, q: Scalar, D: Scalar) -> Root:
     return Root(((p, fmpq(1)), (q, D)))
 
 
-def quadratic_parts(x: Root, D: Scalar) -> tuple[Scalar, Scalar]:
-    """(p, q) with x = p + q sqrt(D), for x built by :func:`quadratic` with the same D."""
-    p: Scalar = fmpq(0)
-    q: Scalar = fmpq(0)
-    for c, r in x.terms:
-        if shrink(r - 1) == 0:
-            p = shrink(p + c)
-        else:
-            q = shrink(q + c)
-    return p, q
-
-
 @dataclass(frozen=True)
 class Nested:
     """c / sqrt(N) with c = cp + cq sqrt(D) and N = Np + Nq sqrt(D) > 0."""
@@ -254,8 +228,6 @@ __all__ = [
     "Value",
     "exact_of",
     "quadratic",
-    "quadratic_parts",
-    "rational_sqrt",
     "value_decimal",
     "value_float",
     "value_json",

@@ -1013,14 +1013,32 @@ def _factor_int(n: int) -> list[tuple[int, int]]:
     return [(int(p), int(e)) for p, e in fmpz(n).factor()]
 
 
+def rational_sqrt(x: Any) -> fmpq | None:
+    """sqrt(x) if x is the square of a rational, else None (also for negative x and irrational field elements);
+    integer square roots only, no factoring.
+
+    >>> rational_sqrt(fmpq(9, 4)), rational_sqrt(fmpq(2)), rational_sqrt(fmpq(-1))
+    (3/2, None, None)
+    """
+    x = shrink(x) if isinstance(x, FieldElement) else x
+    if isinstance(x, FieldElement):
+        return None
+    q = fmpq(x)
+    if q < 0:
+        return None
+    p, r = fmpz(q.p), fmpz(q.q)
+    sp, sr = p.isqrt(), r.isqrt()
+    return fmpq(sp, sr) if sp * sp == p and sr * sr == r else None
+
+
 def _numeric_sqrt(q: fmpq) -> tuple[fmpq, list[int], bool]:
     """sqrt(q) = c * prod(sqrt(p) for p in primes) * (i if imag)."""
     imag = q < 0
     q = -q if imag else q
+    root = rational_sqrt(q)
+    if root is not None:  # a rational square: no factoring (its size may be past the factoring limit)
+        return root, [], imag
     p, r = int(q.p), int(q.q)
-    sp, sr = math.isqrt(p), math.isqrt(r)
-    if sp * sp == p and sr * sr == r:  # a rational square: no factoring (its size may be past the factoring limit)
-        return fmpq(sp, sr), [], imag
     n = p * r  # sqrt(p/r) = sqrt(p*r)/r
     c = fmpq(1, r)
     primes = []
@@ -1419,12 +1437,14 @@ __all__ = [
     "FieldElement",
     "Radical",
     "Scalar",
+    "ball_sign",
     "decimal",
     "exact",
     "exact_expression",
     "field_of",
     "from_sympy",
     "parse_expression",
+    "rational_sqrt",
     "reduce_radicals",
     "shrink",
     "sqrt_of",

@@ -28,7 +28,7 @@ from flint import fmpq
 
 from symgeom.errors import DegenerateConfigurationError
 from symgeom.exact.coerce import simplest_rational
-from symgeom.exact.field import exact, shrink
+from symgeom.exact.field import exact, rational_sqrt, shrink
 from symgeom.exact.vectors import cross, dot3, sub
 
 
@@ -48,15 +48,6 @@ def _householder(n: list) -> list[list]:
     H = [[fmpq(int(i == j)) - 2 * v[i] * v[j] / vv for j in range(3)] for i in range(3)]  # H e3 = n, det -1
     # compose with the reflection x -> -x of the first coordinate (fixes e3): det +1
     return [[-H[i][0], H[i][1], H[i][2]] for i in range(3)]
-
-
-def _rational_sqrt(q: Any) -> Any:
-    """The rational square root of q >= 0, or None."""
-    q = fmpq(q)
-    if q < 0:
-        return None
-    a, b = math.isqrt(int(q.p)), math.isqrt(int(q.q))
-    return fmpq(a, b) if a * a == int(q.p) and b * b == int(q.q) else None
 
 
 def _column(M: list[list], j: int) -> list:
@@ -159,7 +150,7 @@ def coaxial_local(plane: Any, cone: Any, R: Any, tolerance: float) -> tuple[Any,
     # the cone's oriented radius at the spine's height R above the plane (the axial point T + R n)
     Rf = _f(R)
     r_spine = _f(p0.radius) + _f(dr) * (s_ + Rf * dot) / L
-    cos = _rational_sqrt(shrink(1 - k * k))
+    cos = rational_sqrt(shrink(1 - k * k))
     if cos is None:
         raise DegenerateConfigurationError("the cone's half-angle has no rational cosine")
     # a ball (rho, 0, R; R) touches the cone iff rho cos = |R - r_spine| (Laguerre contact, Dahl 2014, Lemma 2.4)

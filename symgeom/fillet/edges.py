@@ -46,16 +46,6 @@ from symgeom.errors import InputError
 TANGENT_SINE = 1e-7
 """|n1 x n2| below this (the sine of the angle between the outward normals) makes an edge *tangent*."""
 
-SURFACE_TYPES = {
-    "GeomAbs_Plane": "plane",
-    "GeomAbs_Cylinder": "cylinder",
-    "GeomAbs_Cone": "cone",
-    "GeomAbs_Sphere": "sphere",
-    "GeomAbs_Torus": "torus",
-    "GeomAbs_BezierSurface": "bezier",
-    "GeomAbs_BSplineSurface": "bspline",
-}
-"""OCCT's surface types (``GeomAbs_SurfaceType`` names) -> the names of the table; any other is ``"other"``."""
 
 QUADRICS = ("plane", "sphere", "cylinder", "cone")
 """The face types whose pairs symgeom's exact blends take (Laguerre data, :mod:`symgeom.laguerre.surfaces`)."""
@@ -125,10 +115,10 @@ def edge_by_number(shape: Any, n: int) -> Any:
 
 
 def face_type(face: Any) -> str:
-    """The table's name of a face's surface type (``BRepAdaptor_Surface::GetType``)."""
-    from OCP.BRepAdaptor import BRepAdaptor_Surface
+    """The table's name of a face's surface type (:func:`symgeom.fillet.faces.surface_kind`)."""
+    from symgeom.fillet.faces import surface_kind
 
-    return SURFACE_TYPES.get(BRepAdaptor_Surface(face).GetType().name, "other")
+    return surface_kind(face)
 
 
 def _unit(v: Any) -> tuple[float, float, float] | None:

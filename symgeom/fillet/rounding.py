@@ -130,18 +130,10 @@ def _analytic(specs: list[dict]) -> list:
 
 def _perturbation(face: Any, spec: dict) -> float:
     """The largest distance from a grid of points of the face (as read) to the exact surface used."""
-    from OCP.BRepAdaptor import BRepAdaptor_Surface
-    from OCP.BRepTools import BRepTools
+    from symgeom.cad.measure import face_distance
 
     (S,) = _analytic([spec])
-    u0, u1, v0, v1 = BRepTools.UVBounds_s(face)
-    ad = BRepAdaptor_Surface(face)
-    pts = []
-    for u in np.linspace(u0, u1, 9):
-        for v in np.linspace(v0, v1, 9):
-            p = ad.Value(float(u), float(v))
-            pts.append((p.X(), p.Y(), p.Z()))
-    return float(np.max(S.distance(np.array(pts))))
+    return face_distance(face, S, 9)
 
 
 def _moved(w: Any, Mt: list, T: list) -> Any:

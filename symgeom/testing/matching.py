@@ -242,10 +242,20 @@ def assert_matches_oracle(
     results = compare(
         value, oracle_sample, rtol, quantity=quantity, columns=columns, skip_undefined=skip_undefined, atol=atol
     )
+    raise_if_differ(results, oracle_sample)
+
+
+def raise_if_differ(results: Sequence[Comparison], oracle_sample: Mapping[str, Any]) -> None:
+    """The AssertionError of :func:`assert_matches_oracle` when some of the comparisons ``results`` fail."""
     bad = [c for c in results if not c.allowed]
     if bad:
         head = f"symgeom oracle: {len(bad)} of {len(results)} columns differ at {_where(oracle_sample)}:"
         raise AssertionError("\n  ".join([head, *(c.line for c in bad)]))
+
+
+def errors_of(results: Sequence[Comparison]) -> dict[str, float]:
+    """{column: relative error} of comparisons, the columns undefined on both sides left out."""
+    return {c.column: c.error for c in results if not math.isnan(c.error)}
 
 
 def relative_errors(
@@ -264,8 +274,7 @@ def relative_errors(
     >>> relative_errors({"x": 2.5, "y": float("nan")}, sample)
     {'x': 0.125}
     """
-    results = compare(value, oracle_sample, quantity=quantity, columns=columns)
-    return {c.column: c.error for c in results if not math.isnan(c.error)}
+    return errors_of(compare(value, oracle_sample, quantity=quantity, columns=columns))
 
 
 @dataclass
@@ -329,5 +338,7 @@ __all__ = [
     "assert_matches_oracle",
     "columns_of",
     "compare",
+    "errors_of",
+    "raise_if_differ",
     "relative_errors",
 ]

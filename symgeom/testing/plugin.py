@@ -25,12 +25,12 @@ Fixtures:
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Mapping
 from typing import Any
 
 import pytest
 
-from symgeom.testing.matching import DEFAULT_RTOL, ErrorTable, assert_matches_oracle, relative_errors
+from symgeom.testing.matching import DEFAULT_RTOL, ErrorTable, compare, errors_of, raise_if_differ
 from symgeom.testing.samples import reference
 
 _TABLE = pytest.StashKey[ErrorTable]()
@@ -52,17 +52,14 @@ class Checker:
         oracle_sample: Mapping[str, Any],
         rtol: float = DEFAULT_RTOL,
         *,
-        quantity: str | None = None,
-        columns: Sequence[str] | None = None,
-        skip_undefined: bool = False,
-        atol: float = 0.0,
         operation: str | None = None,
+        **options: Any,
     ) -> None:
-        errors = relative_errors(value, oracle_sample, quantity=quantity, columns=columns)
-        self.table.add(operation or self.default_operation, errors, oracle_sample)
-        assert_matches_oracle(
-            value, oracle_sample, rtol, quantity=quantity, columns=columns, skip_undefined=skip_undefined, atol=atol
-        )
+        """``options``: those of :func:`~symgeom.testing.matching.compare` (quantity, columns, skip_undefined,
+        atol); one comparison gives both the recorded errors and the assertion."""
+        results = compare(value, oracle_sample, rtol, **options)
+        self.table.add(operation or self.default_operation, errors_of(results), oracle_sample)
+        raise_if_differ(results, oracle_sample)
 
 
 def pytest_configure(config: pytest.Config) -> None:

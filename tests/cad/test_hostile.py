@@ -11,6 +11,7 @@ from pathlib import Path
 import pytest
 
 from symgeom.cli.main import main
+from tests.cli.inprocess import refused_fd
 
 ROOT = Path(__file__).resolve().parents[2]
 EXAMPLES = ROOT / "examples"
@@ -30,12 +31,7 @@ def files(tmp_path_factory):
 
 
 def _one_error(capfd, argv, match):
-    capfd.readouterr()
-    assert main(argv) == 2
-    out, err = capfd.readouterr()
-    lines = err.splitlines()
-    assert out == "" and len(lines) == 1 and lines[0].startswith("symgeom: error: "), (out, err)
-    assert match in lines[0], lines[0]
+    refused_fd(capfd, argv, match)
 
 
 EXPORT_CASES = [

@@ -27,3 +27,14 @@ def refused(argv: list[str], *fragments: str) -> str:
     for f in fragments:
         assert f in err, err
     return err
+
+
+def refused_fd(capfd, argv: list[str], match: str) -> None:
+    """Like :func:`refused`, read from the file descriptors (``capfd``: OCCT's C++ code prints there too): exit 2,
+    nothing on stdout, one line ``symgeom: error: ...`` containing ``match``."""
+    capfd.readouterr()
+    assert main(argv) == 2
+    out, err = capfd.readouterr()
+    lines = err.splitlines()
+    assert out == "" and len(lines) == 1 and lines[0].startswith("symgeom: error: "), (out, err)
+    assert match in lines[0], lines[0]

@@ -17,6 +17,7 @@ from symgeom.cad.files import read_shape
 from symgeom.cli.main import main
 from symgeom.errors import InputError
 from symgeom.fillet.edges import EdgeInfo, edge_by_number, edge_table
+from tests.cli.inprocess import refused_fd
 from tests.fillet import solids
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -245,12 +246,7 @@ def test_edges_go_to_the_rounding_and_the_result_is_written(files, capfd, monkey
 
 
 def _one_error(capfd, argv, match):
-    capfd.readouterr()
-    assert main(argv) == 2
-    out, err = capfd.readouterr()
-    lines = err.splitlines()
-    assert out == "" and len(lines) == 1 and lines[0].startswith("symgeom: error: "), (out, err)
-    assert match in lines[0], lines[0]
+    refused_fd(capfd, argv, match)
 
 
 ROUND = ["--radius", "1/3", "-o", "{d}/x.step"]
