@@ -9,12 +9,13 @@ from flint import fmpq
 
 from derivations import DAHL
 from symgeom.blends.catalogue import build, cylinder_cylinder, quadratic_cone_cone, quartic_cone_cone, viviani
-from symgeom.blends.classify import classify
+from symgeom.blends.classify import classify, classify_at_radius
 from symgeom.canal.algorithm import ball_curve, canal_patch, gaussian_image, homogeneous_upolys
 from symgeom.exact import exact
 from symgeom.exact.field import shrink
 from symgeom.exact.upoly import UPoly
 from symgeom.laguerre import touching_curve
+from symgeom.laguerre.surfaces import Cone
 from symgeom.verify import Erratum, Proved, check, result
 
 I = exact("I")
@@ -105,6 +106,19 @@ def thm2_15():
     cv = classify(*vv.surfaces)
     check(cv.configuration == "cone and sphere", "Viviani: sphere on the isotropic quadric, not on the line")
     rows.append("Viviani sphere: on the cylinder's isotropic quadric, not on its line")
+    rod, bore = Cone([0, 0, -1, -1], [1, 0, -1, -1]), Cone([0, 0, 1, 1], [0, 1, 1, 1])
+    c2 = classify_at_radius(rod, bore, fmpq(1, 2))
+    check(c2.configuration == "isolated point" and c2.data["only_point"], "crossed cylinders: case 2 expected")
+    far = classify_at_radius(
+        Cone([0, 0, fmpq(1, 4), fmpq(5, 4)], [1, -3, fmpq(-3, 4), fmpq(1, 4)]),
+        Cone([0, 0, fmpq(-5, 2), fmpq(-3, 2)], [-3, -3, fmpq(-11, 2), fmpq(-9, 2)]),
+        1,
+    )
+    check(far.configuration == "isolated point" and not far.data["only_point"], "double cones: case 2 is local")
+    rows.append(
+        "crossed cylinders (touching radii -1 and 1) at R = 1/2: case 2, the offsets meet only in (0, 0, 1/2); "
+        "two double cones in case 2 whose offsets also meet away from the isolated point (case 2 is local)"
+    )
     # the degenerate case: v0 v1 = a^2 + c^2 - sqrt((a^2 + c^2)^2 - b^4) = 1 for (5, 3, 4)
     cd = classify(*quadratic_cone_cone("elliptic", 5, 3, 1, "1/2", 2).surfaces)
     check(cd.degenerate, "v0 v1 = 1 should hit the light-like degenerate case")
@@ -112,7 +126,9 @@ def thm2_15():
         wrong="(2.49) divides by the leading coefficient of (2.48), which vanishes when the plane spanned by the two "
         "lines is light-like; the theorem does not cover that case",
         corrected="if <q01, p01>^2 = ||q01||^2 ||p01||^2, (2.48) is linear or vanishes identically (every sphere "
-        "of Q touches P); symgeom reports the degenerate configuration instead of dividing by zero",
+        "of Q touches P); symgeom reports the degenerate configuration instead of dividing by zero; case 2 is local: "
+        "for cones (both nappes) the offsets can also meet away from the isolated point (symgeom decides it exactly "
+        "by the definiteness of the pencil member singular there, and blends along such a branch)",
         evidence="; ".join(rows) + "; elliptic cones with v0 v1 = 1 give (2.48) identically zero",
         kind="thesis",
     )

@@ -194,7 +194,38 @@ def assert_refused(argv: list[str], folder: Path, must_mention: str | None = Non
 # -- every option ---------------------------------------------------------------------------------------------
 # Each case: the argv with X where the hostile text goes, and the name the message must give (None: any).
 
+LAYOUT = ["layout", "--input", "layout-surface.json", "--tolerance", "1/2"]
+LAYOUT_OPTIONS = ["--chord", "--direction", "--split", "--speed", "--max-pieces", "--max-segments"]
+TOOLPATH = ["toolpath", "--input", "toolpath-surface.json", "--tool-radius", "3", "--scallop", "1/10"]
+TOOLPATH_OPTIONS = [
+    "--iso-distance",
+    "--direction",
+    "--tolerance",
+    "--safe-z",
+    "--feed",
+    "--plunge-feed",
+    "--spindle",
+    "--rough-step",
+    "--stock",
+    "--rough-tool-radius",
+    "--stock-to-leave",
+    "--stepover",
+    "--check-samples",
+    "--max-isocurves",
+]
 OPTION_CASES = [
+    (["layout", "--input", "layout-surface.json", "--tolerance=X", "-o", "p.json"], "--tolerance"),
+    *[([*LAYOUT, f"{opt}=X", "-o", "p.json"], opt) for opt in LAYOUT_OPTIONS],
+    (["layout", "--input=X", "--tolerance", "1/2", "-o", "p.json"], None),
+    ([*LAYOUT, "--output=X"], None),
+    (
+        ["toolpath", "--input", "toolpath-surface.json", "--tool-radius=X", "--scallop", "1/10", "-o", "p.nc"],
+        "--tool-radius",
+    ),
+    (["toolpath", "--input", "toolpath-surface.json", "--tool-radius", "3", "--scallop=X", "-o", "p.nc"], "--scallop"),
+    *[([*TOOLPATH, f"{opt}=X", "-o", "p.nc"], opt) for opt in TOOLPATH_OPTIONS],
+    (["toolpath", "--input=X", "--tool-radius", "3", "--scallop", "1/10", "-o", "p.nc"], None),
+    ([*TOOLPATH, "--output=X"], None),
     (["verify", "--list", "--jobs=X"], "--jobs"),
     (["verify", "--list", "--jobs=0"], "--jobs"),
     (["bench", "product", "--repeat=X"], "--repeat"),

@@ -23,7 +23,7 @@ from symgeom.blends.spec import blend_from_spec
 from symgeom.cli.main import main
 from symgeom.codegen.expression import EXPRESSION_KEYS, expression_from_json
 from symgeom.codegen.inputs import from_json_data
-from symgeom.errors import InputError
+from symgeom.errors import DegenerateConfigurationError, InputError
 from symgeom.exact.jsondata import pointer
 from symgeom.laguerre.surfaces import CAD_IMPORT_KEYS, QUADRIC_KEYS, quadric_from_json
 from symgeom.numeric.spec import SPEC_KEYS as MARCH_SPEC_KEYS
@@ -194,7 +194,11 @@ def test_every_example_is_valid_and_read(path):
     name = example_schema(path, doc)
     assert_valid(name, doc)
     if name == "blend-spec":
-        blend_from_spec(doc)  # raises on any key the reader does not know
+        if path.name == "blend-isolated-point.json":  # the README's refusal (Thm 2.15, case 2); keys are read first
+            with pytest.raises(DegenerateConfigurationError, match=r"isolated point \(Thm 2\.15, case 2\)"):
+                blend_from_spec(doc)
+        else:
+            blend_from_spec(doc)  # raises on any key the reader does not know
     elif name == "march-spec":
         faces_from_spec(doc)
     else:

@@ -12,6 +12,20 @@ into the isotropic quadric of P:
 they are in oriented contact iff B^2 - A C = 0, at v0 = -B / A (2.49). With p(u0) the sphere of P touching q(v0):
 equal radii, two touching points; radii of opposite signs, an isolated point; else one touching point. A = 0 (a
 light-like plane of p01, q01; dahl_blends.md sec. 2.2.5) is degenerate; if also B = C = 0 every sphere of Q touches P.
+
+The blend of radius R lives on the R-offsets, and offsetting subtracts R from every radius: the contact and case 1
+do not change, but cases 2 and 3 do (case 2 holds for the offsets iff R lies strictly between the two touching
+radii). :func:`classify_at_radius` classifies the offsets; for a cone and a sphere touching at T it also tells the
+isolated point (the second fundamental forms at T differ by a definite form, r_S / r_p < 1) from the nodal quartic
+(r_S / r_p > 1), and for an isolated point decides exactly whether it is the only real point of the offsets (the
+member of their pencil singular at T is a definite cone). :func:`isolated_point_error` is the refusal.
+
+>>> P = Cone([0, 0, -1, 1], [1, 0, -1, 1])  # cylinders of radii 1 and 4 whose 2-offsets (radii -1, 2) ...
+>>> Q = Cone([0, 0, 2, 4], [0, 1, 2, 4])    # ... cross on both sides of the plane z = 0, touching at 0
+>>> classify(P, Q).configuration, classify_at_radius(P, Q, 2).configuration
+('one touching point', 'isolated point')
+>>> print(isolated_point_error(P, Q, 2, classify_at_radius(P, Q, 2)))  # doctest: +ELLIPSIS
+cylinder/cylinder, radius 2: the offsets meet in an isolated point (Thm 2.15, case 2) at (0, 0, 0) and nowhere ...
 """
 
 from __future__ import annotations
@@ -19,8 +33,9 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
+from symgeom.blends.quadrics import quadric_form
 from symgeom.errors import DegenerateConfigurationError
-from symgeom.exact.field import shrink
+from symgeom.exact.field import exact, shrink
 from symgeom.exact.vectors import cross, sign
 from symgeom.laguerre.minkowski import OrientedSphere, minkowski_norm_squared, minkowski_product
 from symgeom.laguerre.surfaces import Cone, NaturalQuadric, OrientedPlane, SphereSurface
@@ -179,4 +194,109 @@ def classify(s0: NaturalQuadric, s1: NaturalQuadric) -> Classification:
     )
 
 
-__all__ = ["Any", "Classification", "classify", "classify_cones", "cone_cone_quadratic"]
+def _definite(K: list) -> bool:
+    """Is the symmetric 3x3 form K definite (Sylvester's criterion: leading minors d1, d2, d3 with d2 > 0 and
+    sign d1 = sign d3 != 0), exactly?"""
+    d1 = K[0][0]
+    d2 = shrink(K[0][0] * K[1][1] - K[0][1] * K[1][0])
+    d3 = shrink(
+        K[0][0] * (K[1][1] * K[2][2] - K[1][2] * K[2][1])
+        - K[0][1] * (K[1][0] * K[2][2] - K[1][2] * K[2][0])
+        + K[0][2] * (K[1][0] * K[2][1] - K[1][1] * K[2][0])
+    )
+    s1 = sign(shrink(d1))
+    return sign(d2) > 0 and s1 != 0 and sign(d3) == s1
+
+
+def singular_pencil_member(o0: NaturalQuadric, o1: NaturalQuadric, T: tuple) -> list:
+    """The quadratic part K of F0 - lambda F1, the member of the pencil of the two (offset) quadrics that is
+    singular at their common point of tangency T (F0 - lambda F1 = (X - T)^T K (X - T)): every real common point
+    X lies on the real cone (X - T)^T K (X - T) = 0, so a definite K leaves T the only one."""
+    (A0, g0, _c0), (A1, g1, _c1) = quadric_form(o0), quadric_form(o1)
+    G0 = [shrink(sum(A0[i][j] * T[j] for j in range(3)) + g0[i]) for i in range(3)]
+    G1 = [shrink(sum(A1[i][j] * T[j] for j in range(3)) + g1[i]) for i in range(3)]
+    k = next(i for i in range(3) if G1[i] != 0)
+    lam = shrink(G0[k] / G1[k])
+    return [[shrink(A0[i][j] - lam * A1[i][j]) for j in range(3)] for i in range(3)]
+
+
+def classify_at_radius(s0: NaturalQuadric, s1: NaturalQuadric, R: Any) -> Classification:
+    """Thm 2.15 where the blend of radius R lives: :func:`classify` of the R-offsets, with the isolated point of a
+    cone and a sphere told apart (see the module docstring). For an isolated point, ``data`` holds the point
+    (``"point"``), the offsets' touching radii (``"radii"``) and ``"only_point"``: True when it is the only real
+    common point of the offsets (decided exactly), so that no ball of radius R touches both surfaces anywhere."""
+    R = exact(R)
+    o0, o1 = s0.offset(R), s1.offset(R)
+    cl = classify(o0, o1)
+    if cl.configuration == "cone and sphere":
+        p, S = cl.touching_spheres
+        if p.radius != 0 and sign(shrink(S.radius / p.radius - 1)) < 0:
+            cl = Classification(
+                True,
+                "isolated point",
+                f"the offset sphere and the offset cone touch with r_S / r_p = {shrink(S.radius / p.radius)} < 1: "
+                "their second fundamental forms at the touching point differ by a definite form, so they meet in an "
+                "isolated point there (the cone/sphere form of Thm 2.15, case 2)",
+                cl.touching_spheres,
+                cl.touching_point,
+                data=dict(cl.data),
+            )
+    if cl.configuration == "isolated point":
+        p, q = cl.touching_spheres
+        T = p.touching_point(q)
+        only = _definite(singular_pencil_member(o0, o1, T))
+        cl.data.update(point=T, radii=(p.radius, q.radius), only_point=only)
+        at = ", ".join(str(x) for x in T)
+        cl.reason = (
+            f"the offsets meet only in the isolated point ({at}) (Thm 2.15, case 2): no ball of radius {R} touches both"
+            if only
+            else f"the offsets meet in an isolated point at ({at}) (Thm 2.15, case 2), and the member of their pencil "
+            "singular there is not definite, so they can meet again away from it (a real branch where it is "
+            "indefinite): the blend runs along such a branch"
+        )
+    return cl
+
+
+def isolated_point_error(s0: NaturalQuadric, s1: NaturalQuadric, R: Any, cl: Classification) -> Exception:
+    """The refusal of a blend whose R-offsets meet in an isolated point (Thm 2.15, case 2), naming the
+    configuration, the point, the offsets' touching radii and the radii at which the same surfaces do blend."""
+    R = exact(R)
+    names = "/".join(s.kind_name if isinstance(s, Cone) else s.kind for s in (s0, s1))
+    rp, rq = cl.data["radii"]
+    T = ", ".join(str(x) for x in cl.data["point"])
+    if isinstance(s0, Cone) and isinstance(s1, Cone):
+        # case 2 for the offsets iff R lies strictly between the touching radii rp + R, rq + R of the surfaces
+        lo, hi = shrink(rp + R), shrink(rq + R)
+        if sign(shrink(lo - hi)) > 0:
+            lo, hi = hi, lo
+        why = f"the offsets' touching spheres have radii {rp} and {rq}, of opposite signs"
+        other = f"case 2 holds exactly for {f'{lo} < ' if sign(lo) > 0 else ''}R < {hi} (case 3 outside)"
+    else:
+        rP, rS = rp, rq  # classify gives (the cone's touching sphere, the sphere) in either order
+        why = (
+            f"in its cone/sphere form: the offset sphere's radius {rS} and the offset cone's touching sphere's {rP} "
+            "have ratio below 1"
+        )
+        other = f"the pair meets in a nodal quartic for R {'<' if sign(shrink(rS - rP)) > 0 else '>'} {shrink(rP + R)}"
+    if not cl.data.get("only_point"):  # the pencil's cone is not definite: T need not be the only real point
+        return DegenerateConfigurationError(
+            f"{names}, radius {R}: the offsets meet in an isolated point (Thm 2.15, case 2) at ({T}) ({why}); the "
+            "member of their pencil singular there is not definite, so they can meet away from it, but symgeom found "
+            "no real branch there to blend along"
+        )
+    return DegenerateConfigurationError(
+        f"{names}, radius {R}: the offsets meet in an isolated point (Thm 2.15, case 2) at ({T}) and nowhere else "
+        f"({why}), so no rolling ball of that radius exists; {other}"
+    )
+
+
+__all__ = [
+    "Any",
+    "Classification",
+    "classify",
+    "classify_at_radius",
+    "classify_cones",
+    "cone_cone_quadratic",
+    "isolated_point_error",
+    "singular_pencil_member",
+]

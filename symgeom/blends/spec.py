@@ -36,10 +36,16 @@ from symgeom.bezier import BezierCurve
 from symgeom.bezier.convert import curve_from_functions
 from symgeom.bezier.zeros import isolate_roots
 from symgeom.blends.catalogue import build, quadratic_cone_cone
-from symgeom.blends.classify import classify
+from symgeom.blends.classify import classify, classify_at_radius
 from symgeom.blends.plane_cone import DEFAULT_T_RANGE, canonical_frame, plane_cone_blend_general
 from symgeom.blends.special import special_blend, special_position
-from symgeom.blends.spine import find_spine, normalize_parameter, spine_components, square_root
+from symgeom.blends.spine import (
+    NODE_CASES,
+    find_spine,
+    normalize_parameter,
+    spine_components,
+    square_root,
+)
 from symgeom.canal.algorithm import ball_curve, blend_from_curve
 from symgeom.canal.patch import BlendPatch, check_spine_poles, parameter_interval
 from symgeom.errors import DegenerateConfigurationError, FieldError, InputError, NotRationalError, SymgeomError
@@ -223,8 +229,9 @@ def blend_from_spec(spec: Any) -> BlendPatch:
 
 
 def blend_two_surfaces(s0, s1, R, t0=None, t1=None) -> BlendPatch:
-    """Fixed-radius blend of any rationally stable pair: classification (Thm 2.15), the spine as a rational
-    curve (:mod:`symgeom.blends.spine`), Alg. 2.13."""
+    """Fixed-radius blend of any rationally stable pair: classification (Thm 2.15; cases 2 and 3 decided on the
+    R-offsets, whose isolated point is refused with :func:`~symgeom.blends.classify.isolated_point_error`), the
+    spine as a rational curve (:mod:`symgeom.blends.spine`), Alg. 2.13."""
     R = exact(R)
     if sign(R) <= 0:
         raise InputError(f"the radius must be positive, got {R}")
@@ -241,6 +248,8 @@ def blend_two_surfaces(s0, s1, R, t0=None, t1=None) -> BlendPatch:
         canon = _two_point_cones_canonical(s0, s1, R, *given)
         if canon is not None:
             return _check_common_apex(canon, cl)
+    if cl.configuration in NODE_CASES:  # the touching point's case is the R-offsets' one (it depends on R)
+        cl = classify_at_radius(s0, s1, R)
     spine = normalize_parameter(find_spine(s0, s1, R))
     check_spine_poles(spine, t0, t1)
     try:

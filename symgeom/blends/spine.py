@@ -19,7 +19,8 @@ from typing import Any
 
 from flint import fmpq
 
-from symgeom.blends.classify import classify
+from symgeom.blends.classify import classify, classify_at_radius, isolated_point_error
+from symgeom.blends.quadrics import quadric_form
 from symgeom.errors import DegenerateConfigurationError, NotRationalError
 from symgeom.exact.field import FieldElement, exact, field_of, shrink, sqrt_of, to_sympy
 from symgeom.exact.upoly import UPoly
@@ -34,28 +35,6 @@ def square_root(x):
     2*sqrt(2)
     """
     return sqrt_of(shrink(exact(x)))[0]
-
-
-def quadric_form(surface: NaturalQuadric) -> tuple[list[list[Any]], list[Any], Any]:
-    """(A, g, c) with the implicit equation F(X) = X^T A X + 2 g . X + c of the surface (the point spheres (X; 0)
-    in oriented contact): A = 0 for planes, I for spheres, dc dc^T - ||d||^2 I for the cone of Cor. 2.5.
-
-    >>> quadric_form(SphereSurface((1, 2, 3, 1)))
-    ([[1, 0, 0], [0, 1, 0], [0, 0, 1]], [-1, -2, -3], 13)
-    """
-    if isinstance(surface, OrientedPlane):
-        zero = exact(0)
-        return [[zero] * 3 for _ in range(3)], [shrink(x / 2) for x in surface.normal], shrink(-surface.h)
-    if isinstance(surface, SphereSurface):
-        c, r = surface.sphere.center, surface.sphere.radius
-        A = [[exact(int(i == j)) for j in range(3)] for i in range(3)]
-        return A, [shrink(-x) for x in c], shrink(dot3(c, c) - r * r)
-    # the cone: <X - p0, d>^2 - ||X - p0||^2 ||d||^2 with X = (x; 0), <X - p0, d> = x . dc - k0
-    c0, r0, dc, dr, D = surface.p0.center, surface.p0.radius, surface.direction[:3], surface.direction[3], surface.norm2
-    k0 = shrink(dot3(c0, dc) - r0 * dr)
-    A = [[shrink(dc[i] * dc[j] - (D if i == j else 0)) for j in range(3)] for i in range(3)]
-    g = [shrink(D * c0[i] - k0 * dc[i]) for i in range(3)]
-    return A, g, shrink(k0 * k0 - D * (dot3(c0, c0) - r0 * r0))
 
 
 def _grad(A, g, P):
@@ -300,16 +279,38 @@ def find_spine(s0: NaturalQuadric, s1: NaturalQuadric, R: Any) -> list:
             raise DegenerateConfigurationError("the offsets do not meet in a circle for this radius")
         return circle_spine(centre, normal, r2)
     Q0, Q1 = quadric_form(o0), quadric_form(o1)
-    if cl.configuration in ("one touching point", "cone and sphere"):
-        # the node is the touching point of the offset touching spheres (offsetting keeps the contact; the
-        # classification of the offsets may differ, e.g. an isolated point when R lies between the two radii)
-        p, q = (s.offset(R) for s in cl.touching_spheres)
-        if p.radius == q.radius:
-            raise DegenerateConfigurationError("the offset touching spheres coincide: no node, no quartic spine")
-        return node_spine(Q0, Q1, list(p.touching_point(q)))
+    if cl.configuration in NODE_CASES:
+        return offsets_node_spine(s0, s1, R)
     if cl.configuration == "two touching points":
         return _two_conics(Q0, Q1, o0, o1)[0]
     raise NotRationalError(f"no rational spine for the configuration '{cl.configuration}'")
+
+
+NODE_CASES = ("one touching point", "isolated point", "cone and sphere")
+"""The configurations of :func:`~symgeom.blends.classify.classify` whose offsets touch at one point; which of
+Thm 2.15's cases 2 and 3 the offsets are in depends on R (:func:`~symgeom.blends.classify.classify_at_radius`)."""
+
+
+def offsets_node_spine(s0: NaturalQuadric, s1: NaturalQuadric, R: Any) -> list:
+    """The quartic spine through the node of the R-offsets (:func:`node_spine`), decided on the offsets' own
+    classification (Thm 2.15, cases 2 and 3 depend on R): a pair whose surfaces meet in an isolated point may have
+    offsets in case 3, and the reverse; offsets whose isolated point is their only common point are refused with
+    :func:`~symgeom.blends.classify.isolated_point_error`, and an isolated point with a real branch away from it
+    is blended along that branch."""
+    R = exact(R)
+    cl = classify_at_radius(s0, s1, R)
+    if cl.configuration == "isolated point" and cl.data["only_point"]:
+        raise isolated_point_error(s0, s1, R, cl)
+    o0, o1 = s0.offset(R), s1.offset(R)
+    p, q = cl.touching_spheres
+    if p.radius == q.radius:  # pragma: no cover - case 1 does not change under offsets
+        raise DegenerateConfigurationError("the offset touching spheres coincide: no node, no quartic spine")
+    try:
+        return node_spine(quadric_form(o0), quadric_form(o1), list(p.touching_point(q)))
+    except NotRationalError:
+        if cl.configuration == "isolated point":
+            raise isolated_point_error(s0, s1, R, cl) from None
+        raise
 
 
 def spine_components(s0: NaturalQuadric, s1: NaturalQuadric, R: Any) -> list[list]:

@@ -40,6 +40,10 @@ COMMANDS = {
     "fillet": ("fillet", "round edges of a STEP, IGES or BREP solid with exact rolling-ball blends (needs [cad])"),
     "import": ("import_cad", "read a STEP, IGES or BREP file into exact symgeom JSON (needs [cad])"),
     "isotropic": ("isotropic", "quadrics in isotropic space, i-M circles and dual PN surfaces"),
+    "layout": (
+        "layout",
+        "flat sheet pieces of a surface: piecewise ruled approximation with a bound, unrolled (Elber ch. 5)",
+    ),
     "march": ("march", "numeric rolling-ball blend by marching on the Voronoi surface (Jaiswal 2001)"),
     "offset": ("offset", "offset a curve or surface with a certified global error bound (Elber ch. 3)"),
     "oracle": (
@@ -47,6 +51,7 @@ COMMANDS = {
         "exact test vectors at chosen or random parameters: points, derivatives, Frenet frames, curvatures",
     ),
     "schema": ("schema", "print the JSON Schema of an input or output format (--list: every name)"),
+    "toolpath": ("toolpath", "gouge-free ball-end toolpath with a certified scallop height, as G-code (Elber ch. 5)"),
 }
 """The verbs of the modules of ``symgeom.cli``: verb -> (module, the help line its ``add_parser`` gives). A command
 line imports only the module of its verb; the others appear in the parser by name and help line only
