@@ -543,7 +543,9 @@ def _pocket(
 # --- clearance ----------------------------------------------------------------------------------------------
 
 
-def _level_segments(level: RoughLevel) -> np.ndarray:
+def level_segments(level: RoughLevel) -> np.ndarray:
+    """The tool-centre segments a level cuts, shape (n, 2, 2): the edges of every loop and the links at the cutting
+    feed between loops (``links[i]``)."""
     segs = []
     for i, loop in enumerate(level.loops):
         a = np.asarray(loop)
@@ -730,7 +732,7 @@ def rough_plan(
             cut_area=float(swept.intersection(stock_rect).area),
             left_area=float(left.area),
         )
-        min_clear = min(min_clear, tool_clearance(samples, z, _level_segments(level), R, cap))
+        min_clear = min(min_clear, tool_clearance(samples, z, level_segments(level), R, cap))
         levels.append(level)
         here = np.asarray(loops[-1][-1])
     if min_clear < s - CLEARANCE_TOLERANCE * size:

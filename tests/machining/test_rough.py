@@ -22,7 +22,7 @@ from symgeom.bezier.floateval import evaluate_points
 from symgeom.errors import InputError
 from symgeom.io import loads
 from symgeom.machining import rough
-from symgeom.machining.rough import CLEARANCE_TOLERANCE, RoughPlan, parse_stock, rough_plan
+from symgeom.machining.rough import CLEARANCE_TOLERANCE, RoughPlan, level_segments, parse_stock, rough_plan
 
 pytest.importorskip("shapely")
 
@@ -77,16 +77,6 @@ def surface_samples(surface: object, n: int, seed: int = 1) -> np.ndarray:
         v = np.concatenate([v, np.zeros_like(t), np.ones_like(t), t, t])
         out.append(evaluate_points(net, P.rational, [u, v]))
     return np.concatenate(out)
-
-
-def level_segments(level) -> np.ndarray:
-    segs = []
-    for i, loop in enumerate(level.loops):
-        a = np.asarray(loop)
-        segs.append(np.stack([a[:-1], a[1:]], axis=1))
-        if i and level.links[i]:
-            segs.append(np.asarray([[level.loops[i - 1][-1], loop[0]]]))
-    return np.concatenate(segs)
 
 
 def horizontal_distance(points: np.ndarray, segs: np.ndarray) -> np.ndarray:
