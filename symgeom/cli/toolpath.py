@@ -67,7 +67,7 @@ def add_parser(sub: Any) -> None:
         default=80,
         help="measure the scallop and clearance on about N x N surface samples (0: skip; default 80)",
     )
-    p.add_argument("--max-isocurves", type=bounded_int(2, 20000), default=4096, help="most passes (default 4096)")
+    p.add_argument("--max-isocurves", type=bounded_int(2, 20000), default=1024, help="most passes (default 1024)")
     p.add_argument("--json", action="store_true", help="print the report as JSON instead of the summary")
     p.add_argument(
         "-o", "--output", action="append", required=True, help="FILE.nc (G-code) or FILE.json; may be given twice"

@@ -54,7 +54,11 @@ from symgeom.errors import InputError
 from symgeom.exact.bernstein import power_to_bernstein
 from symgeom.exact.coerce import to_rational
 from symgeom.exact.realroots import isolate_roots
-from symgeom.machining.scallop import PatchGrid, strip_pieces
+from symgeom.machining.scallop import BoxBudget, PatchGrid, strip_pieces
+
+MAX_TOTAL_BOXES = 250_000
+"""The interval boxes :func:`adaptive_isocurves` may spend on scallop certificates in one run (about two minutes
+on one core): a scallop height too small for the surface is refused, not run for hours."""
 
 
 @dataclass(frozen=True)
@@ -249,6 +253,7 @@ def adaptive_isocurves(
     max_isocurves: int = 4096,
     max_boxes: int = 1500,
     min_gap: Any = "1/65536",
+    max_total_boxes: int = MAX_TOTAL_BOXES,
 ) -> Coverage:
     """Adaptive isocurves of a Bezier or B-spline surface (polynomial or rational) in 3-space (module
     docstring): every adjacent pair has Delta^2 <= iso_distance^2 on its common domain and/or a certified scallop
@@ -284,6 +289,15 @@ def adaptive_isocurves(
     if not isinstance(max_isocurves, int) or max_isocurves < 2:
         raise InputError("max_isocurves must be an integer >= 2")
     G = PatchGrid(surface, direction)
+    budget = (
+        BoxBudget(
+            max_total_boxes,
+            f"--scallop: certifying a scallop of {float(H):g} on this surface needs more than {max_total_boxes} "
+            "interval boxes (minutes of work); raise --scallop",
+        )
+        if H is not None
+        else None
+    )
     (ta, tb), (va, vb) = G.t_domain, G.v_domain
     min_dv = gap * (vb - va)
 
@@ -293,7 +307,7 @@ def adaptive_isocurves(
     work = [(va, vb, ta, tb)]
     while work:
         v1, v2, t0, t1 = work.pop()
-        stretches = _desliver(_classify(G, v1, v2, t0, t1, delta, H, R, sl, max_boxes), (t1 - t0) / 1024)
+        stretches = _desliver(_classify(G, v1, v2, t0, t1, delta, H, R, sl, max_boxes, budget), (t1 - t0) / 1024)
         for a, b, close, dsq, sc in stretches:
             if close or v2 - v1 <= min_dv:
                 raw_pairs.append((v1, v2, a, b, dsq, sc, close))
@@ -322,6 +336,7 @@ def _classify(
     R: fmpq | None,
     sl: fmpq,
     max_boxes: int,
+    budget: BoxBudget | None = None,
 ) -> list[tuple[fmpq, fmpq, bool, fmpq, fmpq | None]]:
     """[t0, t1] in stretches (start, end, close, Delta^2 bound, scallop bound)."""
     spans = G.span_pieces(t0, t1)
@@ -343,7 +358,7 @@ def _classify(
             if not c:
                 parts.append((a, b, False))
                 continue
-            for p in strip_pieces(G, v1, v2, a, b, R, sl, target=H, max_boxes=max_boxes):
+            for p in strip_pieces(G, v1, v2, a, b, R, sl, target=H, max_boxes=max_boxes, budget=budget):
                 # a wall is accepted uncertified (3-axis cannot cut it; halving the passes would not help)
                 ok = p.wall or (p.bound is not None and (H is None or p.bound <= H))
                 scal[(p.start, p.end)] = p.bound

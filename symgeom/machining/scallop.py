@@ -220,6 +220,25 @@ def stepover_estimate(height: Any, tool_radius: Any, curvature: Any = 0) -> floa
 # ----------------------------------------------------------------------------------------------------------
 
 
+class BoxBudget:
+    """The interval boxes one run may spend over all its strips (sizes are bounded before big work: a scallop
+    height too small for the surface ends with :class:`~symgeom.errors.InputError`, not with an endless run).
+
+    >>> b = BoxBudget(2, "--scallop: too small")
+    >>> b.spend(); b.spend(); b.left
+    0
+    """
+
+    def __init__(self, most: int, message: str) -> None:
+        self.most, self.left, self.message = most, most, message
+
+    def spend(self) -> None:
+        """Take one box; refuse when none is left."""
+        self.left -= 1
+        if self.left < 0:
+            raise InputError(self.message)
+
+
 @dataclass(frozen=True)
 class StripPiece:
     """A stretch [start, end] (pass parameter) of a strip with its certified scallop bound (None: not
@@ -297,6 +316,7 @@ def strip_pieces(
     *,
     target: Any = None,
     max_boxes: int = 20000,
+    budget: BoxBudget | None = None,
 ) -> list[StripPiece]:
     """The strip between the passes at v1 < v2 over [t0, t1] in stretches with their certified bounds: one
     stretch per final t-column of boxes (merged where all certify), so that a caller can refine only where the
@@ -310,7 +330,7 @@ def strip_pieces(
     if not v1 < v2:
         raise InputError("the lower pass must have the smaller level")
     H = None if target is None else to_rational(target, "target")
-    return certify(G, v1, v2, t0, t1, R, sl, H, max_boxes)
+    return certify(G, v1, v2, t0, t1, R, sl, H, max_boxes, budget)
 
 
 # ----------------------------------------------------------------------------------------------------------
@@ -777,7 +797,16 @@ def _float_screen(G, v1, v2, i, s0, s1, R, slack, H, count) -> list[bool]:
 
 
 def certify(
-    G: PatchGrid, v1: fmpq, v2: fmpq, t0: fmpq, t1: fmpq, R: fmpq, slack: fmpq, H: fmpq | None, max_boxes: int
+    G: PatchGrid,
+    v1: fmpq,
+    v2: fmpq,
+    t0: fmpq,
+    t1: fmpq,
+    R: fmpq,
+    slack: fmpq,
+    H: fmpq | None,
+    max_boxes: int,
+    budget: BoxBudget | None = None,
 ) -> list[StripPiece]:
     """Box subdivision of the strip (see :func:`strip_pieces`)."""
     strip = _Strip(G, v1, v2, R, slack, H)
@@ -818,6 +847,8 @@ def certify(
             box.bound, box.reason = None, "in a stretch where the target cannot be met"
             final.append(box)
             continue
+        if budget is not None:
+            budget.spend()
         strip.bound(box)
         used += 1
         if box.hopeless or (H is not None and box.two_ball is not None and box.two_ball > H):

@@ -98,9 +98,23 @@ def z_bounds(S: Any) -> tuple[float, float]:
     return top, samp
 
 
+MAX_DEGREE = 15
+"""The largest degree per direction a toolpath accepts (CAD surfaces are cubic to degree 9 or so)."""
+MAX_PATCHES = 400
+"""The most Bezier patches a toolpath accepts."""
+
+
 def check_surface(S: Any) -> None:
-    """Refuse what the 3-axis plan cannot use: not 3-D, weights not positive."""
+    """Refuse what the 3-axis plan cannot use (not 3-D, weights not positive) or what exceeds its size limits
+    (:data:`MAX_DEGREE`, :data:`MAX_PATCHES`)."""
     P0 = S.bezier_patches()[0][1]
+    if max(S.degree) > MAX_DEGREE:
+        raise InputError(
+            f"--input: degree {tuple(S.degree)} above the toolpath limit {MAX_DEGREE} per direction (every interval "
+            "box and every chord bound grows with the degree); split or approximate the surface"
+        )
+    if len(S.bezier_patches()) > MAX_PATCHES:
+        raise InputError(f"--input: more than {MAX_PATCHES} Bezier patches (the toolpath limit)")
     dim = P0.ncoords - (1 if P0.rational else 0)
     if dim != 3:
         raise InputError(f"--input: a toolpath needs a surface in 3-space, got {dim} coordinates")
@@ -123,7 +137,7 @@ def plan_toolpath(
     plunge_feed: Any = 200,
     spindle: Any = 10000,
     coverage: Any = None,
-    max_isocurves: int = 4096,
+    max_isocurves: int = 1024,
     reach_grid: int = 24,
 ) -> Toolpath:
     """The finishing toolpath of a surface (module docstring). ``coverage``: passes to use instead of
@@ -140,6 +154,11 @@ def plan_toolpath(
     if tol >= H:
         raise InputError(f"--tolerance: must be below the scallop height {H}")
     if tol < MIN_TOLERANCE:
+        if tolerance is None:
+            raise InputError(
+                f"--scallop: at least {float(10 * MIN_TOLERANCE):g} (the default --tolerance H/10 must be at least "
+                f"{float(MIN_TOLERANCE):g}, a tenth of the output step 1e-4)"
+            )
         raise InputError(f"--tolerance: at least {float(MIN_TOLERANCE):g} (a tenth of the output step 1e-4)")
     if direction not in ("u", "v"):
         raise InputError(f"--direction: 'u' or 'v', got {direction!r}")
@@ -164,7 +183,7 @@ def plan_toolpath(
     if coverage is None:
         from symgeom.machining.isocurves import adaptive_isocurves
 
-        _check_pass_count(S, direction, R - slack, H, max_isocurves)
+        _check_pass_count(S, direction, R - slack, H - slack, max_isocurves)
 
         coverage = adaptive_isocurves(
             S,
@@ -218,7 +237,8 @@ def plan_toolpath(
 
 
 def _check_pass_count(S: Any, direction: str, radius: Any, H: Any, most: int) -> None:
-    """Refuse, before any work, a scallop height that needs more than ``most`` passes: the two boundary passes
+    """Refuse, before any work, a scallop height that needs more than ``most`` passes (``H``: the margin left
+    by the slack, H - slack, since the shrunk balls leave the slack at their contact points): the two boundary passes
     are at least the distance d of their middle points apart, and two adjacent passes about
     w = sqrt(8 H / (1/r + kappa)) apart (kappa the normal curvature across the passes, negative where concave);
     8 sqrt(r H) exceeds w unless the surface is concave with a radius below 4/3 r along the whole cross
@@ -232,8 +252,9 @@ def _check_pass_count(S: Any, direction: str, radius: Any, H: Any, most: int) ->
     need = d / (8 * math.sqrt(float(radius) * float(H)))
     if need > most:
         raise InputError(
-            f"--scallop: {float(H):g} needs at least {int(need)} passes for this surface and tool (more than "
-            f"{most}); raise --scallop or --max-isocurves"
+            f"--scallop: needs at least {int(need)} passes for this surface and tool (more than {most}; the "
+            f"margin left above the tolerance and the output rounding is {float(H):.3g}); raise --scallop or "
+            "--max-isocurves"
         )
 
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 
 import pytest
+from flint import fmpq
 
 import symgeom.cli.main as cli_main
 from symgeom import io
@@ -198,3 +199,33 @@ def test_a_tolerance_needing_too_many_points_is_refused(small, tmp_path, capsys)
     args = ["--input", small, "--tool-radius", 2, "--scallop", "1/5", "--tolerance", "1e-30", "-o", tmp_path / "o.nc"]
     code, _, err = _run(args, capsys)
     assert code == 2 and "--tolerance" in err
+
+
+def _degree_16(tmp_path):
+    n = 16
+    pts = [[[str(i), str(j), str((i * j) % 3)] for j in range(n + 1)] for i in range(n + 1)]
+    p = tmp_path / "d16.json"
+    p.write_text(json.dumps({"type": "bezier-surface", "degree": [n, n], "points": pts}))
+    return p
+
+
+def test_sizes_are_bounded_before_the_work(tmp_path, capsys):
+    # a degree above the limit, and a scallop below ten times the smallest tolerance: refused at once
+    code, _, err = _run(
+        ["--input", _degree_16(tmp_path), "--tool-radius", 2, "--scallop", "1/5", "-o", tmp_path / "o.nc"], capsys
+    )
+    assert code == 2 and err.count("\n") == 1 and "degree (16, 16)" in err and "limit 15" in err
+    small = tmp_path / "s.json"
+    small.write_text(SMALL)
+    code, _, err = _run(["--input", small, "--tool-radius", 2, "--scallop", "1e-9", "-o", tmp_path / "o.nc"], capsys)
+    assert code == 2 and err.count("\n") == 1 and err.startswith("symgeom: error: --scallop: at least")
+
+
+def test_the_scallop_certificates_have_a_box_budget():
+    from symgeom.errors import InputError
+    from symgeom.machining.isocurves import adaptive_isocurves
+
+    S = io.loads(SMALL)
+    with pytest.raises(InputError, match=r"--scallop: .* more than 3 interval boxes"):
+        adaptive_isocurves(S, scallop="1/5", tool_radius=2, max_total_boxes=3)
+    assert adaptive_isocurves(S, scallop="1/5", tool_radius=2).max_scallop <= fmpq(1, 5)
