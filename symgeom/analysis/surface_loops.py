@@ -56,6 +56,7 @@ from typing import Any
 
 import numpy as np
 
+from symgeom.bezier.floateval import split_net
 from symgeom.errors import InputError
 
 EPS = 1e-12
@@ -126,18 +127,6 @@ def _patches(surface: Any) -> list[tuple[tuple[float, float, float, float], np.n
             raise InputError("surface: rational surfaces need positive weights")
         out.append((tuple(float(x) for x in dom), net))
     return out
-
-
-def _split(H: np.ndarray, axis: int) -> tuple[np.ndarray, np.ndarray]:
-    """de Casteljau at 1/2 along ``axis`` of a homogeneous control net."""
-    A = np.moveaxis(H, axis, 0)
-    left, right = [A[0]], [A[-1]]
-    t = A
-    for _ in range(A.shape[0] - 1):
-        t = 0.5 * (t[:-1] + t[1:])
-        left.append(t[0])
-        right.append(t[-1])
-    return np.moveaxis(np.stack(left), 0, axis), np.moveaxis(np.stack(right[::-1]), 0, axis)
 
 
 @lru_cache(maxsize=64)
@@ -385,7 +374,7 @@ def surface_self_intersections(
                 inter_active_list(k, zmin)
         else:
             axis = 0 if du >= dv else 1
-            A, B = _split(H, axis)
+            A, B = split_net(H, 0.5, axis)
             if axis == 0:
                 um = 0.5 * (u0 + u1)
                 halves = ((A, (u0, um, v0, v1)), (B, (um, u1, v0, v1)))

@@ -110,6 +110,26 @@ def _tiny(x: np.ndarray, power: np.ndarray) -> np.ndarray:
     return (np.abs(power) < TINY) & (x != 0)
 
 
+def split_net(P: np.ndarray, t: float = 0.5, axis: int = 0) -> tuple[np.ndarray, np.ndarray]:
+    """de Casteljau's subdivision of a float Bernstein control array at ``t`` along ``axis``: the control arrays
+    of the pieces over [0, t] and [t, 1] (the other axes, batches or coordinates, are carried along; homogeneous
+    coefficients subdivide the same way).
+
+    >>> left, right = split_net(np.array([[0.0], [1.0], [0.0]]))   # the parabola 2t(1 - t) at t = 1/2
+    >>> left.ravel().tolist(), right.ravel().tolist()
+    ([0.0, 0.5, 0.5], [0.5, 0.5, 0.0])
+    """
+    A = np.moveaxis(np.asarray(P, dtype=float), axis, 0)
+    n = A.shape[0] - 1
+    left, right = np.empty_like(A), np.empty_like(A)
+    Q = A
+    for r in range(n + 1):
+        left[r], right[n - r] = Q[0], Q[-1]
+        if Q.shape[0] > 1:
+            Q = (1 - t) * Q[:-1] + t * Q[1:]
+    return np.moveaxis(left, 0, axis), np.moveaxis(right, 0, axis)
+
+
 def bernstein_basis(n: int, t: np.ndarray) -> np.ndarray:
     """Bernstein basis values ``B_i^n(t_k)`` of shape (len(t), n + 1) (the transpose of :func:`bernstein_rows`).
 

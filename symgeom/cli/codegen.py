@@ -187,6 +187,8 @@ def run(args: argparse.Namespace) -> int:
             flags = shlex.split(args.flags)
         except ValueError as err:
             raise InputError(f"--flags {args.flags!r} cannot be split into arguments: {err}") from None
+        if not flags:
+            raise InputError("--flags: empty; omit the option for the target's default flags")
         check_flags(flags, backend(args.target).toolchain_kind)
     check_identifier(args.name, "--name")
     _check_output_and_input(args.output, args.input)

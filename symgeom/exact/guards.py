@@ -54,6 +54,13 @@ class Limits:
     the degree (isotropic duals, canal curvature, blends along a curve of spheres)."""
     max_construction_bits: int = 256
     """Largest size, in bits, of the numbers in the data given to those constructions."""
+    max_toolpath_degree: int = 15
+    """Largest degree per direction of a surface given to ``symgeom toolpath`` (every interval box of the scallop
+    certificate and every chord bound grows with it)."""
+    max_toolpath_patches: int = 400
+    """Most Bezier patches of a surface given to ``symgeom toolpath``."""
+    max_scallop_boxes: int = 250_000
+    """Most interval boxes the scallop certificates of one toolpath may take (about two minutes on one core)."""
     max_radicand_bits: int = 200
     """Largest numeric radicand of ``sqrt`` (square roots of numbers are factored into primes)."""
     max_nesting: int = 100

@@ -42,6 +42,7 @@ from symgeom.analysis.normals import unit_vector
 from symgeom.analysis.offset_surface import as_bspline_surface
 from symgeom.analysis.properties import SurfaceAnalysis
 from symgeom.bezier import BezierSurface
+from symgeom.bezier.floateval import bernstein_basis, split_net
 from symgeom.errors import DegenerateConfigurationError, InputError
 
 REL_MARGIN = 1.0 + 2.0**-30
@@ -52,40 +53,11 @@ MAX_HALVINGS = 40
 """Deepest dyadic halving of a span interval before a chord is accepted with the bound it has."""
 
 
-def _bern(n: int, t: float) -> np.ndarray:
-    k = np.arange(n + 1)
-    return np.array([math.comb(n, int(i)) for i in k], dtype=float) * t**k * (1.0 - t) ** (n - k)
-
-
 def _restrict(net: np.ndarray, a: float, b: float) -> np.ndarray:
     """Control points of a Bernstein curve (rows of ``net``) restricted to [a, b], by de Casteljau (floats)."""
-    P = _right(net, a) if a > 0 else net
+    P = split_net(net, a)[1] if a > 0 else net
     t = (b - a) / (1 - a) if a < 1 else 1.0
-    return _left(P, t) if t < 1 else P
-
-
-def _left(P: np.ndarray, t: float) -> np.ndarray:
-    """Control points on [0, t] of a Bernstein curve."""
-    n = P.shape[0] - 1
-    out = np.empty_like(P)
-    Q = P.copy()
-    for r in range(n + 1):
-        out[r] = Q[0]
-        if Q.shape[0] > 1:
-            Q = (1 - t) * Q[:-1] + t * Q[1:]
-    return out
-
-
-def _right(P: np.ndarray, t: float) -> np.ndarray:
-    """Control points on [t, 1] of a Bernstein curve."""
-    n = P.shape[0] - 1
-    out = np.empty_like(P)
-    Q = P.copy()
-    for r in range(n + 1):
-        out[n - r] = Q[-1]
-        if Q.shape[0] > 1:
-            Q = (1 - t) * Q[:-1] + t * Q[1:]
-    return out
+    return split_net(P, t)[0] if t < 1 else P
 
 
 def _diff(P: np.ndarray) -> np.ndarray:
@@ -186,10 +158,10 @@ def _spans(S: Any, level: fmpq, start: fmpq, end: fmpq) -> list[_Span]:
         sv = (level - v0) / (v1 - v0)
         forms = _normal_forms(P)
         H = P.float_control_net()
-        bv = _bern(H.shape[1] - 1, float(sv))
+        bv = bernstein_basis(H.shape[1] - 1, np.array([float(sv)]))[0]
         X = np.einsum("ijd,j->id", H, bv)
         Nn = np.stack([f.float_control_net()[..., 0] for f in forms], axis=-1)
-        N = np.einsum("ijd,j->id", Nn, _bern(Nn.shape[1] - 1, float(sv)))
+        N = np.einsum("ijd,j->id", Nn, bernstein_basis(Nn.shape[1] - 1, np.array([float(sv)]))[0])
         out.append(_Span(P, u0, u1, sv, forms, X, N))
     out.sort(key=lambda s: s.u0)
     return out

@@ -37,6 +37,7 @@ from typing import Any
 import numpy as np
 
 from symgeom.analysis.offset_surface import as_bspline_surface
+from symgeom.bezier.floateval import split_net
 from symgeom.errors import InputError
 
 MAX_DEPTH = 22
@@ -58,20 +59,6 @@ class GougeResult:
     clearance: np.ndarray
     ok: np.ndarray
     gouge: np.ndarray
-
-
-def _split_u(nets: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """de Casteljau at 1/2 in the first parameter of a batch of nets (K, m+1, n+1, d)."""
-    m = nets.shape[1] - 1
-    left = np.empty_like(nets)
-    right = np.empty_like(nets)
-    Q = nets
-    for r in range(m + 1):
-        left[:, r] = Q[:, 0]
-        right[:, m - r] = Q[:, -1]
-        if Q.shape[1] > 1:
-            Q = 0.5 * (Q[:, :-1] + Q[:, 1:])
-    return left, right
 
 
 def _cartesian(nets: np.ndarray, rational: bool) -> np.ndarray:
@@ -138,10 +125,10 @@ class GougeChecker:
         """First child id (4 consecutive) of each node, creating missing children in one batch."""
         need = np.unique(nodes[self.child[nodes] < 0])
         if len(need):
-            L, Rr = _split_u(self.nets[need])
+            L, Rr = split_net(self.nets[need], 0.5, 1)
             halves = np.concatenate([L, Rr])  # (2K, ...)
             sw = np.swapaxes(halves, 1, 2)
-            A, B = _split_u(sw)
+            A, B = split_net(sw, 0.5, 1)
             kids = np.swapaxes(np.stack([A, B], axis=1), 2, 3)  # (2K, 2, m+1, n+1, d)
             K = len(need)
             kids = kids.reshape(2, K, 2, *kids.shape[2:]).transpose(1, 0, 2, 3, 4, 5).reshape(4 * K, *kids.shape[2:])

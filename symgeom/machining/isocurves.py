@@ -53,12 +53,9 @@ from flint import fmpq, fmpq_poly
 from symgeom.errors import InputError
 from symgeom.exact.bernstein import power_to_bernstein
 from symgeom.exact.coerce import to_rational
+from symgeom.exact.guards import LIMITS
 from symgeom.exact.realroots import isolate_roots
 from symgeom.machining.scallop import BoxBudget, PatchGrid, strip_pieces
-
-MAX_TOTAL_BOXES = 250_000
-"""The interval boxes :func:`adaptive_isocurves` may spend on scallop certificates in one run (about two minutes
-on one core): a scallop height too small for the surface is refused, not run for hours."""
 
 
 @dataclass(frozen=True)
@@ -253,7 +250,7 @@ def adaptive_isocurves(
     max_isocurves: int = 4096,
     max_boxes: int = 1500,
     min_gap: Any = "1/65536",
-    max_total_boxes: int = MAX_TOTAL_BOXES,
+    max_total_boxes: int | None = None,
 ) -> Coverage:
     """Adaptive isocurves of a Bezier or B-spline surface (polynomial or rational) in 3-space (module
     docstring): every adjacent pair has Delta^2 <= iso_distance^2 on its common domain and/or a certified scallop
@@ -289,11 +286,12 @@ def adaptive_isocurves(
     if not isinstance(max_isocurves, int) or max_isocurves < 2:
         raise InputError("max_isocurves must be an integer >= 2")
     G = PatchGrid(surface, direction)
+    most = LIMITS.max_scallop_boxes if max_total_boxes is None else max_total_boxes
     budget = (
         BoxBudget(
-            max_total_boxes,
-            f"--scallop: certifying a scallop of {float(H):g} on this surface needs more than {max_total_boxes} "
-            "interval boxes (minutes of work); raise --scallop",
+            most,
+            f"--scallop: certifying a scallop of {float(H):g} on this surface needs more than {most} "
+            "interval boxes (minutes of work); raise --scallop, or --limit max_scallop_boxes=N",
         )
         if H is not None
         else None

@@ -34,7 +34,7 @@ from typing import Any
 import numpy as np
 
 from symgeom.analysis.offset_surface import as_bspline_surface
-from symgeom.bezier.floateval import evaluate_grid
+from symgeom.bezier.floateval import evaluate_grid, split_net
 
 CONCAVE = "concave radius < R"
 WALL = "wall or undercut (n_z <= 0)"
@@ -176,19 +176,6 @@ def _width(maps: list[dict], k: int) -> float:
     return float(b[k + 1] - b[k])
 
 
-def _halves(net: np.ndarray, axis: int) -> tuple[np.ndarray, np.ndarray]:
-    """de Casteljau at 1/2 along ``axis`` of a float Bernstein net."""
-    P = np.moveaxis(net, axis, 0)
-    n = P.shape[0] - 1
-    left, right = np.empty_like(P), np.empty_like(P)
-    Q = P
-    for r in range(n + 1):
-        left[r], right[n - r] = Q[0], Q[-1]
-        if Q.shape[0] > 1:
-            Q = 0.5 * (Q[:-1] + Q[1:])
-    return np.moveaxis(left, 0, axis), np.moveaxis(right, 0, axis)
-
-
 def certified_free_share(surface: Any, tool_radius: Any, depth: int = 3) -> float:
     """The share of the parameter domain *certified* free of both kinds of unreachable places, from the
     curvature bound xi = k1^2 + k2^2 (sec. 4.2.2, max |k| <= sqrt(xi)) and the normal numerator: a cell of a
@@ -227,8 +214,8 @@ def certified_free_share(surface: Any, tool_radius: Any, depth: int = 3) -> floa
             if d == 0:
                 return 0.0
             out = 0.0
-            for xa, za in zip(_halves(x, 0), _halves(z, 0)):
-                for xb, zb in zip(_halves(xa, 1), _halves(za, 1)):
+            for xa, za in zip(split_net(x, 0.5, 0), split_net(z, 0.5, 0)):
+                for xb, zb in zip(split_net(xa, 0.5, 1), split_net(za, 0.5, 1)):
                     out += share(xb, zb, d - 1) / 4
             return out
 

@@ -48,13 +48,12 @@ from symgeom.bspline import BSplineCurve, BSplineSurface
 from symgeom.bspline.knots import KnotVector
 from symgeom.errors import DegenerateConfigurationError, InputError
 from symgeom.exact.coerce import to_rational
+from symgeom.exact.guards import LIMITS
 
 SPLITS = ("curvature", "midpoint")
 SPEEDS = ("best", "greville", "projection")
 MAX_NET = 20_000
 """Most control points of an input surface."""
-MAX_DEGREE = 24
-"""Largest degree of an input surface in either direction."""
 GRID = 32
 """Samples per piece in v (and 33 in u) of the curvature profile; splits are at k / GRID, 4 <= k <= 28."""
 FLAT_PROFILE = 1.05
@@ -141,9 +140,10 @@ def working_surface(surface: Any, direction: str = "u") -> BSplineSurface:
     nu, nv = len(S.points), len(S.points[0])
     if S.dimension != 3:
         raise InputError(f"layout needs a surface in 3-space, got dimension {S.dimension}")
-    if nu * nv > MAX_NET or max(S.degree) > MAX_DEGREE:
+    if nu * nv > MAX_NET or max(S.degree) > LIMITS.max_construction_degree:
         raise InputError(
-            f"layout takes at most {MAX_NET} control points and degree {MAX_DEGREE}; got {nu} x {nv}, degree {S.degree}"
+            f"layout takes at most {MAX_NET} control points and degree max_construction_degree = "
+            f"{LIMITS.max_construction_degree} (--limit raises it); got {nu} x {nv}, degree {S.degree}"
         )
     if min(S.degree) < 1:
         raise InputError(f"layout needs degree >= 1 in both directions, got {S.degree}")

@@ -39,8 +39,9 @@ import numpy as np
 from flint import fmpq
 
 from symgeom.analysis.offset_surface import as_bspline_surface
-from symgeom.errors import InputError
+from symgeom.errors import InputError, ResourceLimitError
 from symgeom.exact.coerce import to_rational
+from symgeom.exact.guards import LIMITS
 from symgeom.machining.centres import CentrePath, centre_path
 from symgeom.machining.gcode import ROUNDING, Program, round4
 from symgeom.machining.gouge import GougeChecker
@@ -98,23 +99,20 @@ def z_bounds(S: Any) -> tuple[float, float]:
     return top, samp
 
 
-MAX_DEGREE = 15
-"""The largest degree per direction a toolpath accepts (CAD surfaces are cubic to degree 9 or so)."""
-MAX_PATCHES = 400
-"""The most Bezier patches a toolpath accepts."""
-
-
 def check_surface(S: Any) -> None:
     """Refuse what the 3-axis plan cannot use (not 3-D, weights not positive) or what exceeds its size limits
-    (:data:`MAX_DEGREE`, :data:`MAX_PATCHES`)."""
+    (``max_toolpath_degree``, ``max_toolpath_patches`` of :data:`symgeom.exact.guards.LIMITS`)."""
     P0 = S.bezier_patches()[0][1]
-    if max(S.degree) > MAX_DEGREE:
-        raise InputError(
-            f"--input: degree {tuple(S.degree)} above the toolpath limit {MAX_DEGREE} per direction (every interval "
-            "box and every chord bound grows with the degree); split or approximate the surface"
+    if max(S.degree) > LIMITS.max_toolpath_degree:
+        raise ResourceLimitError(
+            f"--input: degree {tuple(S.degree)} above the toolpath limit {LIMITS.max_toolpath_degree} per direction "
+            "(every interval box and chord bound grows with the degree; --limit max_toolpath_degree=N raises it)"
         )
-    if len(S.bezier_patches()) > MAX_PATCHES:
-        raise InputError(f"--input: more than {MAX_PATCHES} Bezier patches (the toolpath limit)")
+    if len(S.bezier_patches()) > LIMITS.max_toolpath_patches:
+        raise ResourceLimitError(
+            f"--input: more than max_toolpath_patches = {LIMITS.max_toolpath_patches} Bezier patches "
+            "(--limit max_toolpath_patches=N raises it)"
+        )
     dim = P0.ncoords - (1 if P0.rational else 0)
     if dim != 3:
         raise InputError(f"--input: a toolpath needs a surface in 3-space, got {dim} coordinates")
